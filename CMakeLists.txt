@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.22)
+project(lab2road VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LAB2ROAD_WERROR "Treat warnings as errors (CI)" OFF)
+option(LAB2ROAD_BUILD_TESTS "Build the tests" ON)
+option(LAB2ROAD_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(LAB2ROAD_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# The shared data (cycles, measured trips) lives beside the source tree: ../shared/data.
+get_filename_component(LAB2ROAD_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(LAB2ROAD_SHARED_DATA_DIR "${LAB2ROAD_SHARED_DATA_DIR}" CACHE PATH "Directory of the shared data (cycles, trips)")
+
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+# The model library: no SUMO inside.
+add_library(lab2road_model
+  src/environment.cpp
+  src/road_load.cpp
+  src/wheels.cpp
+  src/drivetrain.cpp
+  src/gearbox.cpp
+  src/engine.cpp
+  src/fuel.cpp
+  src/thermal.cpp
+  src/electrics.cpp
+  src/effects.cpp
+  src/generic_calibration.cpp
+  src/vehicle_model.cpp
+  src/simulation.cpp
+  src/io/atomic_file.cpp
+  src/io/cycles.cpp
+  src/io/trip_csv.cpp
+  src/io/vehicle_json.cpp
+)
+target_include_directories(lab2road_model PUBLIC src)
+target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json)
+target_compile_definitions(lab2road_model PRIVATE
+  LAB2ROAD_DEFAULT_CYCLES_DIR="${LAB2ROAD_SHARED_DATA_DIR}/cycles")
+
+# The command-line tool.
+add_executable(lab2road
+  plugin/cli/main.cpp
+  plugin/cli/cycle_command.cpp
+)
+target_link_libraries(lab2road PRIVATE lab2road_model Boost::program_options)
+target_compile_definitions(lab2road PRIVATE LAB2ROAD_VERSION="${PROJECT_VERSION}")
+
+if(LAB2ROAD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(LAB2ROAD_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(model_bench tests/bench/step_bench.cpp)
+  target_link_libraries(model_bench PRIVATE lab2road_model benchmark::benchmark)
+  target_compile_definitions(model_bench PRIVATE
+    LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
+    LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

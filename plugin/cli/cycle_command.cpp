@@ -1,0 +1,149 @@
+// `lab2road cycle`: one vehicle over a driving cycle or a recorded trip; totals and per-phase g/km.
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.hpp"
+#include "io/atomic_file.hpp"
+#include "io/cycles.hpp"
+#include "io/vehicle_json.hpp"
+#include "simulation.hpp"
+#include "units.hpp"
+
+namespace lab2road::cli {
+
+namespace po = boost::program_options;
+
+namespace {
+
+std::string timeseries_csv(const ProcedureResult& result) {
+  std::ostringstream csv;
+  csv << "segment,time_s,speed_kmh,accel_mps2,grade_pct,ambient_c,gear,engine_speed_rpm,engine_power_kw,"
+         "wheel_power_kw,fuel_gps,co2_gps,coolant_c,soc_pct,engine_on,fuel_cut,power_limited\n";
+  char row[512];
+  for (std::size_t s = 0; s < result.segments.size(); ++s) {
+    for (const StepRecord& r : result.segments[s].history) {
+      std::snprintf(row, sizeof row, "%zu,%.2f,%.3f,%.4f,%.3f,%.1f,%d,%.1f,%.3f,%.3f,%.5f,%.5f,%.2f,%.2f,%d,%d,%d\n",
+                    s, r.time_s, mps_to_kmh(r.input.speed_mps), r.input.accel_mps2, r.input.grade_pct,
+                    r.input.ambient_c, r.output.gear, r.output.engine_speed_rpm, r.output.engine_power_kw,
+                    r.output.wheel_power_kw, r.output.fuel_gps, r.output.co2_gps, r.output.coolant_c,
+                    100.0 * r.output.soc, r.output.engine_on, r.output.fuel_cut, r.output.power_limited);
+      csv << row;
+    }
+  }
+  return csv.str();
+}
+
+nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& result, const LoadedVehicle& vehicle,
+                           const std::vector<std::string>& warnings, double step_s) {
+  const double density = params.fuel_constants.density_g_per_l;
+  nlohmann::json phases = nlohmann::json::array();
+  for (const PhaseResult& phase : result.phases) {
+    phases.push_back({{"name", phase.name},
+                      {"start_s", phase.start_s},
+                      {"end_s", phase.end_s},
+                      {"distance_km", phase.distance_km},
+                      {"co2_g", phase.co2_g},
+                      {"co2_gkm", phase.co2_gkm()},
+                      {"fuel_l_per_100km", phase.distance_km > 0 ? phase.fuel_g / density / phase.distance_km * 100 : 0.0}});
+  }
+  std::size_t power_limited_steps = 0;
+  for (const TripResult& segment : result.segments) power_limited_steps += segment.power_limited_steps;
+  return {{"vehicle_id", params.id},
+          {"cycle", result.name},
+          {"weighting", result.weighting == Weighting::epa_ftp75 ? "epa_ftp75" : "distance"},
+          {"co2_gkm", result.co2_gkm},
+          {"fuel_l_per_100km", result.fuel_l_per_100km},
+          {"distance_km", result.distance_km},
+          {"duration_s", result.duration_s},
+          {"co2_g", result.co2_g},
+          {"fuel_g", result.fuel_g},
+          {"cold_co2_share", result.co2_g > 0 ? result.cold_co2_g / result.co2_g : 0.0},
+          {"ambient_c", result.ambient_c},
+          {"start_coolant_c", result.start_coolant_c},
+          {"step_s", step_s},
+          {"power_limited_steps", power_limited_steps},
+          {"phases", phases},
+          {"derived", vehicle.derived},
+          {"warnings", warnings}};
+}
+
+void print_text(const ProcedureResult& result, const VehicleParams& params, double step_s) {
+  const double density = params.fuel_constants.density_g_per_l;
+  std::printf("vehicle  %s (%s, %s %d, test mass %.0f kg)\n", params.id.c_str(), std::string(to_string(params.fuel)).c_str(),
+              std::string(to_string(params.gearbox.type)).c_str(), params.gearbox.gear_count, params.road_load.mass_kg);
+  std::printf("cycle    %s, %.0f s, %.2f km, ambient %.1f °C, start coolant %.1f °C, step %s\n", result.name.c_str(),
+              result.duration_s, result.distance_km, result.ambient_c, result.start_coolant_c,
+              step_s > 0 ? (std::to_string(step_s) + " s").c_str() : "as sampled");
+  std::printf("\n%-12s %12s %10s %10s %18s\n", "phase", "distance_km", "co2_g", "co2_gkm", "fuel_l_per_100km");
+  for (const PhaseResult& phase : result.phases) {
+    std::printf("%-12s %12.3f %10.1f %10.1f %18.2f\n", phase.name.c_str(), phase.distance_km, phase.co2_g,
+                phase.co2_gkm(), phase.distance_km > 0 ? phase.fuel_g / density / phase.distance_km * 100 : 0.0);
+  }
+  std::printf("%-12s %12.3f %10.1f %10.1f %18.2f%s\n", "total", result.distance_km, result.co2_g, result.co2_gkm,
+              result.fuel_l_per_100km, result.weighting == Weighting::epa_ftp75 ? "   (EPA FTP-75 weighted)" : "");
+}
+
+}  // namespace
+
+int cycle_command(int argc, const char* const* argv) {
+  po::options_description options(
+      "lab2road cycle: drive one vehicle over a driving cycle or a recorded trip\n\n"
+      "usage: lab2road cycle --vehicle V.vehicle.json --cycle NAME|TRIP.csv [options]\n\noptions");
+  std::string vehicle_path, cycle, timeseries_path, cycles_dir;
+  std::vector<std::string> effects;
+  double step_s = 0.0;
+  options.add_options()
+      ("help,h", "show this help")
+      ("vehicle", po::value(&vehicle_path)->required(), "vehicle spec (*.vehicle.json)")
+      ("cycle", po::value(&cycle)->required(), ("cycle name (" + cycle_names() + ") or a trip CSV path").c_str())
+      ("ambient-c", po::value<double>(), "ambient temperature, °C (default: the trip's, else 23)")
+      ("start-coolant-c", po::value<double>(), "coolant temperature at the start, °C (default: the trip's first row, else ambient: a cold start)")
+      ("step-s", po::value(&step_s)->default_value(0.0), "step length, s (0: one step per sample of the cycle)")
+      ("effect", po::value(&effects)->composing(), ("switch on an effect, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())
+      ("timeseries", po::value(&timeseries_path), "write the per-step signals to this CSV")
+      ("json", "print one JSON object on stdout instead of the table")
+      ("cycles-dir", po::value(&cycles_dir), "directory of the cycle CSVs (default: $LAB2ROAD_CYCLES_DIR or ../shared/data/cycles)");
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, options), vm);
+  if (vm.count("help")) {
+    std::cout << options << "\nOutputs total and per-phase CO2 g/km and l/100 km; ftp75 is EPA-weighted.\n";
+    return kExitOk;
+  }
+  po::notify(vm);
+  if (step_s < 0.0 || step_s > 10.0) throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
+
+  LoadedVehicle vehicle = load_vehicle(vehicle_path);
+  for (const std::string& effect : effects) set_effect_from_assignment(vehicle.params.effects, effect);
+  const TestProcedure procedure = load_procedure(cycle, cycles_dir.empty() ? default_cycles_dir() : std::filesystem::path(cycles_dir));
+
+  SimulationOptions sim;
+  sim.step_s = step_s;
+  if (vm.count("ambient-c")) sim.ambient_c = vm["ambient-c"].as<double>();
+  if (vm.count("start-coolant-c")) sim.start_coolant_c = vm["start-coolant-c"].as<double>();
+  sim.record_history = !timeseries_path.empty();
+  const ProcedureResult result = simulate_procedure(vehicle.params, procedure, sim);
+
+  std::vector<std::string> warnings = vehicle.warnings;
+  for (const auto& segment : procedure.segments) warnings.insert(warnings.end(), segment.trip.warnings.begin(), segment.trip.warnings.end());
+  std::size_t power_limited_steps = 0;
+  for (const TripResult& segment : result.segments) power_limited_steps += segment.power_limited_steps;
+  if (power_limited_steps > 0) {
+    warnings.push_back(std::to_string(power_limited_steps) +
+                       " steps asked for more than the engine's full-load power; the power was capped");
+  }
+  for (const std::string& warning : warnings) std::cerr << "lab2road cycle: warning: " << warning << "\n";
+
+  if (!timeseries_path.empty()) write_file_atomically(timeseries_path, timeseries_csv(result));
+  if (vm.count("json")) {
+    std::cout << result_json(vehicle.params, result, vehicle, warnings, step_s).dump(2) << "\n";
+  } else {
+    print_text(result, vehicle.params, step_s);
+  }
+  return kExitOk;
+}
+
+}  // namespace lab2road::cli

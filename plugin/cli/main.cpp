@@ -1,0 +1,66 @@
+// lab2road: per-vehicle calibrated CO2 models for SUMO. `lab2road SUBCOMMAND --help` for each.
+#include <boost/program_options/errors.hpp>
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string_view>
+
+#include "commands.hpp"
+#include "io/input_error.hpp"
+
+#ifndef LAB2ROAD_VERSION
+#define LAB2ROAD_VERSION "0.0.0"
+#endif
+
+namespace {
+
+struct Subcommand {
+  std::string_view name;
+  int (*run)(int, const char* const*);
+  std::string_view summary;
+};
+
+constexpr Subcommand kSubcommands[] = {
+    {"cycle", lab2road::cli::cycle_command, "drive one vehicle over a driving cycle or a recorded trip"},
+};
+
+void print_usage(std::ostream& out) {
+  out << "lab2road " << LAB2ROAD_VERSION << ": calibrated vehicle CO2 models for SUMO\n\n"
+      << "usage: lab2road SUBCOMMAND [OPTIONS]   (lab2road SUBCOMMAND --help for its options)\n\nsubcommands:\n";
+  for (const auto& sub : kSubcommands) out << "  " << sub.name << std::string(10 - sub.name.size(), ' ') << sub.summary << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace lab2road::cli;
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    print_usage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? kExitBadInput : kExitOk;
+  }
+  if (std::strcmp(argv[1], "--version") == 0) {
+    std::cout << "lab2road " << LAB2ROAD_VERSION << "\n";
+    return kExitOk;
+  }
+  for (const auto& sub : kSubcommands) {
+    if (sub.name != argv[1]) continue;
+    try {
+      return sub.run(argc - 1, argv + 1);
+    } catch (const lab2road::InputError& error) {
+      std::cerr << "lab2road " << sub.name << ": error: " << error.what() << "\n";
+      return kExitBadInput;
+    } catch (const boost::program_options::error& error) {
+      std::cerr << "lab2road " << sub.name << ": " << error.what() << " (see lab2road " << sub.name << " --help)\n";
+      return kExitBadInput;
+    } catch (const std::invalid_argument& error) {
+      std::cerr << "lab2road " << sub.name << ": " << error.what() << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& error) {
+      std::cerr << "lab2road " << sub.name << ": error: " << error.what() << "\n";
+      return kExitFailure;
+    }
+  }
+  std::cerr << "lab2road: unknown subcommand '" << argv[1] << "'\n\n";
+  print_usage(std::cerr);
+  return kExitBadInput;
+}

@@ -1,0 +1,67 @@
+#include "effects.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+namespace lab2road {
+
+const std::array<EffectInfo, 7>& effect_catalogue() {
+  static const std::array<EffectInfo, 7> catalogue{{
+      {"payload_mass", "kg", "mass added to the vehicle", &Effects::payload_mass_kg},
+      {"rolling_resistance", "-", "factor on F0 (F0 *= 1 + strength)", &Effects::rolling_resistance_factor},
+      {"aero_drag", "-", "factor on F2 (F2 *= 1 + strength)", &Effects::aero_drag_factor},
+      {"auxiliary_load_ambient", "kW/K", "engine load per K of ambient temperature above 20 °C (A/C)",
+       &Effects::auxiliary_load_ambient_kw_per_k},
+      {"auxiliary_load_constant", "kW", "constant electric consumers", &Effects::auxiliary_load_constant_kw},
+      {"altitude_engine", "1/km", "fractional fuel penalty per km of altitude under load",
+       &Effects::altitude_engine_per_km},
+      {"cold_start", "-", "factor on the cold-engine penalty", &Effects::cold_start_factor},
+  }};
+  return catalogue;
+}
+
+const EffectInfo* find_effect(std::string_view name) {
+  for (const auto& info : effect_catalogue()) {
+    if (info.name == name) return &info;
+  }
+  return nullptr;
+}
+
+std::string effect_names() {
+  std::string names;
+  for (const auto& info : effect_catalogue()) {
+    if (!names.empty()) names += ", ";
+    names += info.name;
+  }
+  return names;
+}
+
+void set_effect(Effects& effects, std::string_view name, double strength) {
+  const EffectInfo* info = find_effect(name);
+  if (info == nullptr) {
+    throw std::invalid_argument("unknown effect '" + std::string(name) + "'; expected one of: " + effect_names());
+  }
+  if (!std::isfinite(strength)) {
+    throw std::invalid_argument("effect '" + std::string(name) + "': strength must be a finite number");
+  }
+  effects.*(info->strength) = strength;
+}
+
+void set_effect_from_assignment(Effects& effects, std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos) {
+    throw std::invalid_argument("effect '" + std::string(assignment) + "': expected NAME=STRENGTH, e.g. payload_mass=150");
+  }
+  const std::string_view name = assignment.substr(0, eq);
+  const std::string_view value = assignment.substr(eq + 1);
+  double strength = 0.0;
+  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), strength);
+  if (error != std::errc{} || end != value.data() + value.size()) {
+    throw std::invalid_argument("effect '" + std::string(name) + "': strength '" + std::string(value) +
+                                "' is not a number");
+  }
+  set_effect(effects, name, strength);
+}
+
+}  // namespace lab2road

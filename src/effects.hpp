@@ -1,0 +1,44 @@
+// Effects that what-if studies and the diagnosis switch on by name. Each has one strength parameter
+// with a unit; all are zero by default, so a model without effects is the calibrated model itself.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+
+namespace lab2road {
+
+struct Effects {
+  double payload_mass_kg = 0.0;                 // added to the vehicle mass (inertia, grade, rolling)
+  double rolling_resistance_factor = 0.0;       // F0 *= 1 + factor
+  double aero_drag_factor = 0.0;                // F2 *= 1 + factor
+  double auxiliary_load_ambient_kw_per_k = 0.0; // shaft power per K of ambient above 20 °C (A/C)
+  double auxiliary_load_constant_kw = 0.0;      // electric consumers, supplied through the alternator
+  double altitude_engine_per_km = 0.0;          // fuel *= 1 + strength * altitude_km under load
+  double cold_start_factor = 0.0;               // cold-engine friction penalty *= 1 + factor
+};
+
+struct EffectInfo {
+  std::string_view name;  // the catalogue id used on command lines and in reports
+  std::string_view unit;
+  std::string_view meaning;
+  double Effects::*strength;
+};
+
+inline constexpr double kAuxiliaryAmbientThreshold_c = 20.0;
+
+const std::array<EffectInfo, 7>& effect_catalogue();
+
+// nullptr when the name is not in the catalogue.
+const EffectInfo* find_effect(std::string_view name);
+
+// Sets an effect by its catalogue name; throws std::invalid_argument naming the valid ids.
+void set_effect(Effects& effects, std::string_view name, double strength);
+
+// Parses "name=value"; throws std::invalid_argument with what was expected.
+void set_effect_from_assignment(Effects& effects, std::string_view assignment);
+
+// All catalogue ids, comma-separated, for messages and --help.
+std::string effect_names();
+
+}  // namespace lab2road

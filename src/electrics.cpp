@@ -1,0 +1,25 @@
+#include "electrics.hpp"
+
+#include <algorithm>
+
+namespace lab2road {
+
+double alternator_power_w(const ElectricsParams& electrics, double soc, double load_w, bool engine_on, bool overrun) {
+  if (!engine_on) return 0.0;
+  if (overrun && electrics.brake_energy_recuperation && soc < 1.0) return electrics.alternator_max_power_w;
+  const double wanted_w = load_w + electrics.soc_gain_w * (electrics.balance_soc - soc);
+  return std::clamp(wanted_w, 0.0, electrics.alternator_max_power_w);
+}
+
+double next_soc(const ElectricsParams& electrics, double soc, double alternator_w, double load_w, double dt_s) {
+  const double delta = (alternator_w - load_w) * dt_s / (electrics.battery_capacity_wh * 3600.0);
+  return std::clamp(soc + delta, 0.0, 1.0);
+}
+
+bool start_stop_engine_off(const ElectricsParams& electrics, bool vehicle_stopped, double time_since_start_s,
+                           double coolant_c, double soc) {
+  return electrics.start_stop && vehicle_stopped && time_since_start_s >= electrics.start_stop_activation_s &&
+         coolant_c >= electrics.start_stop_min_coolant_c && soc > electrics.min_soc;
+}
+
+}  // namespace lab2road

@@ -1,0 +1,71 @@
+#include "fuel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "units.hpp"
+
+namespace lab2road {
+
+namespace {
+struct GasolineCorrection {
+  double a_factor, l_factor;
+};
+constexpr GasolineCorrection kGasolineNaturalCorrection{1.1568, 0.9578};
+constexpr GasolineCorrection kGasolineTurboCorrection{1.1460, 1.2657};
+constexpr double kGasolineColdExponent = 3.79;
+}  // namespace
+
+FuelProperties fuel_properties(FuelType fuel) {
+  switch (fuel) {
+    case FuelType::diesel:
+      return {43100.0, 832.0, 3.16};
+    case FuelType::gasoline:
+      break;
+  }
+  return {43200.0, 745.0, 3.17};
+}
+
+std::string_view to_string(FuelType fuel) { return fuel == FuelType::diesel ? "diesel" : "gasoline"; }
+
+WillansParams default_willans(FuelType fuel, bool turbo, int cylinders) {
+  WillansParams willans;
+  if (fuel == FuelType::diesel) {
+    willans = {0.391197, 0.028604, -0.00196, -0.0012, -1.55291, -0.0076};
+  } else if (turbo) {
+    willans = {0.468678, 0.011859, -0.00069, -0.00266, -2.14063, -0.0025};
+  } else {
+    willans = {0.4851, 0.01193, -0.00065, -0.00385, -2.39882, -0.00286};
+  }
+  if (fuel == FuelType::gasoline) {
+    // Gasoline factors on CO2MPAS's a and l, fitted on the EPA 2022 test cars (docs/validation.md):
+    // today's engines convert better (a) than CO2MPAS's database, turbos with more friction (l).
+    const GasolineCorrection& correction = turbo ? kGasolineTurboCorrection : kGasolineNaturalCorrection;
+    willans.a *= correction.a_factor;
+    willans.l *= correction.l_factor;
+    willans.l2 *= correction.l_factor;
+    willans.cold_exponent = kGasolineColdExponent;
+  }
+  // The methodology scales l and l2 with cylinders/4; on the EPA cars that doubles a V8's friction
+  // and overpredicts it by 80 %, so friction is per displacement only (see docs/validation.md).
+  (void)cylinders;
+  return willans;
+}
+
+double cold_friction_multiplier(const WillansParams& willans, double coolant_c, double cold_start_factor) {
+  const double tn = std::min(1.0, celsius_to_kelvin(coolant_c) / celsius_to_kelvin(willans.target_coolant_c));
+  if (tn >= 1.0) return 1.0;
+  return 1.0 + (1.0 + cold_start_factor) * (std::pow(tn, -willans.cold_exponent) - 1.0);
+}
+
+double fuel_mep_bar(const WillansParams& willans, double bmep_bar, double cm_mps, double cold_multiplier) {
+  const double linear = willans.a + (willans.b + willans.c * cm_mps) * cm_mps;
+  const double friction = (willans.l + willans.l2 * cm_mps * cm_mps) * cold_multiplier;
+  const double constant = friction - bmep_bar;  // a2·x² + linear·x + constant = 0
+  if (willans.a2 == 0.0) return std::max(0.0, -constant / linear);
+  const double discriminant = linear * linear - 4.0 * willans.a2 * constant;
+  if (discriminant <= 0.0) return std::max(0.0, -linear / (2.0 * willans.a2));
+  return std::max(0.0, (-linear + std::sqrt(discriminant)) / (2.0 * willans.a2));
+}
+
+}  // namespace lab2road

@@ -1,0 +1,60 @@
+// Gear choice: manual (WLTP-style rules), automatic and DCT (shift speeds per gear), CVT (an engine
+// speed operating line); and generic gear ratios for a spec without them.
+#pragma once
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "engine.hpp"
+
+namespace lab2road {
+
+enum class TransmissionType { manual, automatic, dct, cvt };
+std::string_view to_string(TransmissionType type);
+
+inline constexpr int kMaxGears = 10;
+
+struct GearboxParams {
+  TransmissionType type = TransmissionType::manual;
+  int gear_count = 6;
+  std::array<double, kMaxGears> ratios{};               // gearbox ratios, 1st to top (CVT: lowest, highest)
+  // Automatic and DCT: vehicle speed for the shift from gear g to g+1 (up) and from g to g−1 (down),
+  // at light load; `shift_load_gain` raises both by that fraction at full load.
+  std::array<double, kMaxGears> upshift_speed_mps{};
+  std::array<double, kMaxGears> downshift_speed_mps{};
+  double shift_load_gain = 0.6;
+  double min_gear_hold_s = 2.0;        // manual: a gear is held at least this long
+  double manual_min_drive_share = 0.125;  // manual, 3rd gear up: n ≥ idle + share·(rated − idle) (WLTP: 0.125)
+  double power_reserve = 0.9;          // a gear is allowed when this share of its full load covers the demand
+  // CVT operating line: n = cvt_base_speed_rpm + cvt_speed_per_kw·P, within the ratio range.
+  double cvt_base_speed_rpm = 1200.0;
+  double cvt_speed_per_kw_rpm = 40.0;
+};
+
+struct GearState {
+  int gear = 0;
+  double time_in_gear_s = 0.0;
+};
+
+struct GearChoice {
+  int gear;                  // 0 = neutral
+  double gearbox_speed_rpm;  // gearbox input speed from the wheels (0 in neutral)
+};
+
+// `rpm_per_mps_per_ratio` = final drive · 60/(2π·r): gearbox input rpm per m/s per unit gear ratio.
+// `demand_kw` is the engine power needed (for the full-load check); `stopped` the vehicle at rest.
+GearChoice choose_gear(const GearboxParams& gearbox, const EngineParams& engine, double rpm_per_mps_per_ratio,
+                       GearState& state, double speed_mps, double accel_mps2, double demand_kw, double dt_s);
+
+// Generic gear ratios: top gear from the overall top-gear ratio, the others in a geometric
+// progression over a ratio spread typical of the gear count.
+std::vector<double> generic_gear_ratios(int gear_count, double top_gear_ratio);
+double typical_ratio_spread(int gear_count);
+
+// Light-load shift speeds for an automatic or DCT: up into g+1 when its engine speed reaches
+// `upshift_engine_rpm`, down from g when its speed falls below `downshift_engine_rpm`.
+void set_generic_shift_speeds(GearboxParams& gearbox, double rpm_per_mps_per_ratio, double upshift_engine_rpm,
+                              double downshift_engine_rpm);
+
+}  // namespace lab2road

@@ -1,0 +1,239 @@
+#include "generic_calibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "environment.hpp"
+#include "units.hpp"
+#include "wheels.hpp"
+
+namespace lab2road {
+
+namespace {
+
+// Constants chosen on the EPA 2022 test-car table (even rows; the odd rows score them), together
+// with the gasoline Willans factors in fuel.cpp: docs/validation.md.
+constexpr double kBaseElectricLoad_w = 616.0;       // electrics and everything the model lacks at low speed
+constexpr double kCvtHotEfficiency = 0.93;          // belt or chain, pump and converter
+constexpr double kUpshiftSpeedShare = 0.126;        // automatic/DCT upshift at idle + share·(rated − idle)
+constexpr double kManualMinDriveShare = 0.21;       // manual gears from idle + share·(rated − idle); WLTP: 0.125
+constexpr double kConverterLockupSpeed_mps = 8.16;  // ≈ 29 km/h
+constexpr double kTurboSpecificPower_kw_per_l = 75.0;
+
+std::string format(const char* pattern, double value) {
+  char text[160];
+  std::snprintf(text, sizeof text, pattern, value);
+  return text;
+}
+
+double default_rated_speed_rpm(FuelType fuel, bool turbo) {
+  if (fuel == FuelType::diesel) return 4000.0;
+  return turbo ? 5500.0 : 6000.0;
+}
+
+int default_cylinders(double capacity_cc) {
+  if (capacity_cc <= 1300.0) return 3;
+  if (capacity_cc <= 2700.0) return 4;
+  if (capacity_cc <= 4000.0) return 6;
+  return 8;
+}
+
+int default_gear_count(TransmissionType type) {
+  switch (type) {
+    case TransmissionType::automatic: return 8;
+    case TransmissionType::dct: return 7;
+    case TransmissionType::cvt: return 2;
+    case TransmissionType::manual: break;
+  }
+  return 6;
+}
+
+// Stroke from the cylinder volume and a typical stroke/bore ratio (V = π/4·b²·s, b = s/r).
+double default_stroke_mm(double capacity_cc, int cylinders, bool diesel) {
+  const double stroke_to_bore = diesel ? 1.15 : 1.05;
+  const double cylinder_cm3 = capacity_cc / cylinders;
+  return 10.0 * std::cbrt(4.0 * cylinder_cm3 * stroke_to_bore * stroke_to_bore / std::numbers::pi);
+}
+
+// Top speed where 90 % of rated power meets the road load (flat, reference air).
+double estimated_max_speed_kmh(const RoadLoadParams& road, double rated_power_kw) {
+  double speed_kmh = 100.0;
+  for (; speed_kmh < 400.0; speed_kmh += 1.0) {
+    const double force_n = road.f0_n + road.f1_n_per_kmh * speed_kmh + road.f2_n_per_kmh2 * speed_kmh * speed_kmh;
+    if (force_n * speed_kmh / kKmhPerMps > 0.9 * rated_power_kw * 1000.0) break;
+  }
+  return speed_kmh;
+}
+
+}  // namespace
+
+double wltp_test_mass_kg(double running_order_mass_kg, double max_mass_kg) {
+  constexpr double kOptionalEquipment_kg = 25.0;
+  constexpr double kPayloadShare = 0.15;
+  return running_order_mass_kg + kOptionalEquipment_kg +
+         kPayloadShare * std::max(0.0, max_mass_kg - running_order_mass_kg - kOptionalEquipment_kg);
+}
+
+GenericCalibration generic_calibration(const VehicleSpec& spec) {
+  GenericCalibration result;
+  VehicleParams& p = result.params;
+  auto& derived = result.derived;
+  const bool diesel = spec.fuel == FuelType::diesel;
+  const EngineSpec& es = spec.engine;
+  const BodySpec& body = spec.vehicle;
+
+  p.id = spec.id;
+  p.fuel = spec.fuel;
+  p.fuel_constants = fuel_properties(spec.fuel);
+
+  // Masses.
+  if (body.test_mass_kg) {
+    p.road_load.mass_kg = *body.test_mass_kg;
+  } else {
+    const double max_mass_kg = body.max_mass_kg.value_or(1.3 * *body.mass_kg);
+    p.road_load.mass_kg = wltp_test_mass_kg(*body.mass_kg, max_mass_kg);
+    derived.push_back(format("test mass %.0f kg from the mass in running order (WLTP rule)", p.road_load.mass_kg));
+  }
+  p.running_order_mass_kg = body.mass_kg.value_or(p.road_load.mass_kg - 25.0 - 0.15 * 0.3 * p.road_load.mass_kg);
+
+  // Road load.
+  if (body.road_load) {
+    p.road_load.f0_n = body.road_load->f0_n;
+    p.road_load.f1_n_per_kmh = body.road_load->f1_n_per_kmh;
+    p.road_load.f2_n_per_kmh2 = body.road_load->f2_n_per_kmh2;
+  } else {
+    RoadLoadCoefficients coefficients{};
+    if (body.cd || body.frontal_area_m2 || body.body) {
+      constexpr double kGenericRollingResistance_kg_per_t = 8.4;  // C1 tyre, label class C
+      const double cd = body.cd.value_or(generic_drag_coefficient(body.body.value_or("")));
+      const double area_m2 = body.frontal_area_m2.value_or(generic_frontal_area_m2(p.road_load.mass_kg));
+      coefficients = generic_road_load(p.road_load.mass_kg, kGenericRollingResistance_kg_per_t, cd, area_m2);
+      derived.push_back(format("road load from mass, RRC 8.4 kg/t and aerodynamics (Cd %.2f)", cd));
+    } else {
+      coefficients = road_load_from_mass(p.road_load.mass_kg);
+      derived.push_back("road load from test mass alone (regression)");
+    }
+    p.road_load.f0_n = coefficients.f0_n;
+    p.road_load.f1_n_per_kmh = coefficients.f1_n_per_kmh;
+    p.road_load.f2_n_per_kmh2 = coefficients.f2_n_per_kmh2;
+  }
+
+  // Wheels.
+  if (body.dynamic_radius_mm) {
+    p.dynamic_radius_m = *body.dynamic_radius_mm / 1000.0;
+  } else if (const auto tyre = body.tyre ? parse_tyre_code(*body.tyre) : std::nullopt) {
+    p.dynamic_radius_m = dynamic_radius_m(*tyre);
+  } else {
+    p.dynamic_radius_m = kGenericDynamicRadius_m;
+    derived.push_back(format("dynamic wheel radius %.3f m (generic)", p.dynamic_radius_m));
+  }
+
+  // Engine.
+  EngineParams& engine = p.engine;
+  engine.capacity_cc = es.capacity_cc;
+  engine.rated_power_kw = es.rated_power_kw;
+  const bool turbo = es.turbo.value_or(diesel || es.rated_power_kw / (es.capacity_cc / 1000.0) > kTurboSpecificPower_kw_per_l);
+  if (!es.turbo) derived.push_back(turbo ? "turbocharged (from specific power)" : "naturally aspirated (from specific power)");
+  engine.cylinders = es.cylinders.value_or(default_cylinders(es.capacity_cc));
+  if (!es.cylinders) derived.push_back(format("%.0f cylinders (from capacity)", engine.cylinders));
+  engine.rated_speed_rpm = es.rated_speed_rpm.value_or(default_rated_speed_rpm(spec.fuel, turbo));
+  if (!es.rated_speed_rpm) derived.push_back(format("rated speed %.0f rpm (generic)", engine.rated_speed_rpm));
+  engine.idle_speed_rpm = es.idle_speed_rpm.value_or(diesel ? 800.0 : 750.0);
+  if (!es.idle_speed_rpm) derived.push_back(format("idle speed %.0f rpm (generic)", engine.idle_speed_rpm));
+  engine.stroke_mm = es.stroke_mm.value_or(default_stroke_mm(es.capacity_cc, engine.cylinders, diesel));
+  if (!es.stroke_mm) derived.push_back(format("stroke %.1f mm (typical stroke/bore)", engine.stroke_mm));
+  const double rated_torque_nm = es.rated_power_kw * 1000.0 / rpm_to_radps(engine.rated_speed_rpm);
+  engine.max_torque_nm = es.peak_torque_nm.value_or(rated_torque_nm * (diesel ? 1.1 : 1.25));
+  if (!es.peak_torque_nm) derived.push_back(format("maximum torque %.0f N·m (from rated power)", engine.max_torque_nm));
+  engine.full_load_power_fraction = default_full_load_curve(diesel);
+  engine.max_gear_speed_rpm = speed_at_power_fraction_above_rated_rpm(engine, 0.95);
+  engine.inertia_kgm2 = generic_engine_inertia_kgm2(es.capacity_cc, diesel);
+  engine.auxiliary_torque_nm = generic_auxiliary_torque_nm(es.capacity_cc);
+  engine.auxiliary_power_kw = kGenericAuxiliaryPower_kw;
+
+  p.willans = default_willans(spec.fuel, turbo, engine.cylinders);
+  p.thermal = generic_thermal(es.rated_power_kw, diesel);
+  p.willans.target_coolant_c = p.thermal.thermostat_c;
+
+  // Transmission.
+  const TransmissionSpec& ts = spec.transmission;
+  GearboxParams& gearbox = p.gearbox;
+  DrivetrainParams& drivetrain = p.drivetrain;
+  gearbox.type = ts.type;
+  gearbox.manual_min_drive_share = kManualMinDriveShare;
+  const bool cvt = ts.type == TransmissionType::cvt;
+  drivetrain.torque_converter = ts.torque_converter.value_or(ts.type == TransmissionType::automatic || cvt);
+  drivetrain.final_drive_efficiency = body.driven_axles == DrivenAxles::awd ? 0.98 : 1.0;
+  set_generic_gearbox_losses(drivetrain, engine.max_torque_nm, drivetrain.torque_converter);
+  if (cvt) {
+    // Belt or chain losses on top of the converter's: CVTs run at about 93 % when hot.
+    drivetrain.hot.efficiency = kCvtHotEfficiency;
+    drivetrain.cold.efficiency = 0.91;
+  }
+  drivetrain.converter_lockup_speed_mps = kConverterLockupSpeed_mps;
+  drivetrain.clutch_launch_speed_rpm =
+      engine.idle_speed_rpm + 0.08 * (engine.rated_speed_rpm - engine.idle_speed_rpm);
+
+  gearbox.gear_count = cvt ? 2 : ts.gears.value_or(ts.ratios.empty() ? default_gear_count(ts.type)
+                                                                      : static_cast<int>(ts.ratios.size()));
+  if (!cvt && !ts.gears && ts.ratios.empty()) derived.push_back(format("%.0f gears (generic)", gearbox.gear_count));
+  const double rpm_per_mps_per_overall_ratio = kRpmPerRadps / p.dynamic_radius_m;
+
+  // Overall top-gear ratio: from n/v, from the given ratios, or from the maximum speed.
+  double top_overall_ratio = 0.0;
+  if (body.n_v_ratio_rpm_per_kmh) {
+    top_overall_ratio = *body.n_v_ratio_rpm_per_kmh * kKmhPerMps / rpm_per_mps_per_overall_ratio;
+  } else if (!ts.ratios.empty() && ts.final_drive && !cvt) {
+    top_overall_ratio = ts.ratios.back() * *ts.final_drive;
+  } else {
+    const double max_speed_kmh = body.max_speed_kmh.value_or(estimated_max_speed_kmh(p.road_load, es.rated_power_kw));
+    // At top speed, diesels in top gear run a little past rated speed, gasoline cars well below it.
+    const double rated_share = diesel ? 1.15 : 0.8;
+    top_overall_ratio = rated_share * engine.rated_speed_rpm / (max_speed_kmh / kKmhPerMps) /
+                        rpm_per_mps_per_overall_ratio;
+    derived.push_back(format("top gear from the maximum speed (%.0f km/h)", max_speed_kmh));
+  }
+
+  if (!ts.ratios.empty() && !cvt) {
+    drivetrain.final_drive_ratio = ts.final_drive.value_or(top_overall_ratio / ts.ratios.back());
+    if (!ts.final_drive) derived.push_back(format("final drive %.2f (from n/v)", drivetrain.final_drive_ratio));
+    std::copy(ts.ratios.begin(), ts.ratios.end(), gearbox.ratios.begin());
+  } else {
+    drivetrain.final_drive_ratio = ts.final_drive.value_or(3.5);
+    if (!ts.final_drive) derived.push_back("final drive 3.5 (generic)");
+    const double top_ratio = top_overall_ratio / drivetrain.final_drive_ratio;
+    if (cvt) {
+      constexpr double kCvtRatioSpread = 6.0;
+      gearbox.ratios[0] = top_ratio * kCvtRatioSpread;
+      gearbox.ratios[1] = top_ratio;
+    } else {
+      const auto ratios = generic_gear_ratios(gearbox.gear_count, top_ratio);
+      std::copy(ratios.begin(), ratios.end(), gearbox.ratios.begin());
+      derived.push_back("gear ratios (generic progression)");
+    }
+  }
+  const double rpm_per_mps_per_ratio = drivetrain.final_drive_ratio * rpm_per_mps_per_overall_ratio;
+  const double speed_range_rpm = engine.rated_speed_rpm - engine.idle_speed_rpm;
+  if (ts.type == TransmissionType::automatic || ts.type == TransmissionType::dct) {
+    set_generic_shift_speeds(gearbox, rpm_per_mps_per_ratio, engine.idle_speed_rpm + kUpshiftSpeedShare * speed_range_rpm,
+                             engine.idle_speed_rpm + 0.04 * speed_range_rpm);
+  }
+  if (cvt) {
+    gearbox.cvt_base_speed_rpm = engine.idle_speed_rpm + 0.08 * speed_range_rpm;
+    gearbox.cvt_speed_per_kw_rpm = (engine.rated_speed_rpm - gearbox.cvt_base_speed_rpm) / es.rated_power_kw;
+  }
+
+  // Electrics and start-stop (paper, Table 7: loads and battery scale with engine capacity).
+  ElectricsParams& electrics = p.electrics;
+  const double capacity_l = es.capacity_cc / 1000.0;
+  electrics.electric_load_w = kBaseElectricLoad_w + 60.0 * capacity_l;
+  electrics.alternator_max_power_w = 1000.0 * body.alternator_nominal_power_kw.value_or(1.0 + 0.4 * capacity_l);
+  electrics.battery_capacity_wh =
+      body.battery_capacity_ah.value_or(40.0 + 15.0 * capacity_l) * body.battery_voltage_v.value_or(12.0);
+  electrics.start_stop = body.start_stop.value_or(false);
+  electrics.start_stop_min_coolant_c = p.thermal.thermostat_c - 5.0;
+  return result;
+}
+
+}  // namespace lab2road

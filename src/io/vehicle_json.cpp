@@ -1,0 +1,294 @@
+#include "io/vehicle_json.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/input_error.hpp"
+
+namespace lab2road {
+
+namespace {
+
+using nlohmann::json;
+
+struct Range {
+  double min, max;
+  const char* unit;
+  const char* hint;  // a likely unit mistake, said when the value is out of range
+};
+
+// Plausible ranges: a value outside is most often a unit mistake (litres for cm³, m/s for km/h).
+const Range kCapacity{50, 10000, "cm³", "a value below 50 looks like litres: give cm³, e.g. 1598"};
+const Range kPower{5, 1500, "kW", "give kW (1 hp = 0.7457 kW)"};
+const Range kEngineSpeed{1000, 12000, "rpm", ""};
+const Range kIdleSpeed{300, 1500, "rpm", ""};
+const Range kTorque{10, 2500, "N·m", ""};
+const Range kStroke{30, 200, "mm", "give mm"};
+const Range kMass{300, 6000, "kg", "give kg"};
+const Range kRatio{0.2, 25, "-", ""};
+const Range kRadius{150, 600, "mm", "give the dynamic radius in mm"};
+const Range kMaxSpeed{40, 450, "km/h", "give km/h"};
+const Range kF0{0, 2000, "N", ""};
+const Range kF1{-10, 10, "N/(km/h)", ""};
+const Range kF2{0, 0.3, "N/(km/h)²", "a value above 0.3 looks like N/(m/s)²: divide by 12.96"};
+const Range kCd{0.1, 1.5, "-", ""};
+const Range kArea{0.5, 10, "m²", ""};
+const Range kNv{3, 300, "rpm/(km/h)", "an EPA n/v is in rpm/mph: divide by 1.609"};
+const Range kAlternator{0.1, 10, "kW", ""};
+const Range kBatteryAh{5, 500, "Ah", ""};
+const Range kBatteryV{6, 60, "V", ""};
+
+class SpecReader {
+ public:
+  explicit SpecReader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const { throw InputError(source_, "key '" + key + "'", what); }
+
+  const json& section(const json& root, const char* name, bool required) {
+    static const json empty = json::object();
+    if (!root.contains(name)) {
+      if (required) fail(name, "missing; expected an object");
+      return empty;
+    }
+    const json& value = root.at(name);
+    if (!value.is_object()) fail(name, "expected an object, got " + describe(value));
+    return value;
+  }
+
+  std::optional<double> number(const json& obj, const std::string& prefix, const char* key, const Range& range,
+                               bool required = false) {
+    const std::string full = prefix + key;
+    if (!obj.contains(key) || obj.at(key).is_null()) {
+      if (required) fail(full, std::string("missing; expected a number in ") + range.unit);
+      return std::nullopt;
+    }
+    const json& value = obj.at(key);
+    if (!value.is_number()) fail(full, std::string("expected a number in ") + range.unit + ", got " + describe(value));
+    const double number = value.get<double>();
+    if (!std::isfinite(number)) fail(full, "expected a finite number");
+    if (number < range.min || number > range.max) {
+      std::ostringstream what;
+      what << "expected " << range.unit << " between " << range.min << " and " << range.max << ", got " << number;
+      if (*range.hint) what << " (" << range.hint << ")";
+      fail(full, what.str());
+    }
+    return number;
+  }
+
+  std::optional<int> integer(const json& obj, const std::string& prefix, const char* key, int min, int max) {
+    const std::string full = prefix + key;
+    if (!obj.contains(key) || obj.at(key).is_null()) return std::nullopt;
+    const json& value = obj.at(key);
+    if (!value.is_number_integer() && !value.is_number_unsigned()) fail(full, "expected an integer, got " + describe(value));
+    const long long number = value.get<long long>();
+    if (number < min || number > max) {
+      fail(full, "expected an integer between " + std::to_string(min) + " and " + std::to_string(max) + ", got " +
+                     std::to_string(number));
+    }
+    return static_cast<int>(number);
+  }
+
+  std::optional<bool> boolean(const json& obj, const std::string& prefix, const char* key) {
+    if (!obj.contains(key) || obj.at(key).is_null()) return std::nullopt;
+    if (!obj.at(key).is_boolean()) fail(prefix + key, "expected true or false, got " + describe(obj.at(key)));
+    return obj.at(key).get<bool>();
+  }
+
+  std::optional<std::string> string(const json& obj, const std::string& prefix, const char* key, bool required = false) {
+    if (!obj.contains(key) || obj.at(key).is_null()) {
+      if (required) fail(prefix + key, "missing; expected a string");
+      return std::nullopt;
+    }
+    if (!obj.at(key).is_string()) fail(prefix + key, "expected a string, got " + describe(obj.at(key)));
+    return obj.at(key).get<std::string>();
+  }
+
+  template <std::size_t N>
+  std::string choice(const json& obj, const std::string& prefix, const char* key, const std::array<const char*, N>& allowed,
+                     bool required) {
+    const auto value = string(obj, prefix, key, required);
+    if (!value) return "";
+    for (const char* option : allowed) {
+      if (*value == option) return *value;
+    }
+    std::string options;
+    for (const char* option : allowed) options += std::string(options.empty() ? "" : ", ") + option;
+    fail(prefix + key, "unknown value '" + *value + "'; expected one of: " + options);
+  }
+
+  void note_unknown_keys(const json& obj, const std::string& prefix, std::initializer_list<const char*> known) {
+    for (const auto& [key, value] : obj.items()) {
+      if (std::none_of(known.begin(), known.end(), [&key](const char* k) { return key == k; })) {
+        warnings.push_back(source_ + ": key '" + prefix + key + "' is not part of the vehicle format; ignored");
+      }
+    }
+  }
+
+  static std::string describe(const json& value) {
+    std::string text = value.dump();
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    return std::string(value.type_name()) + " " + text;
+  }
+
+  std::vector<std::string> warnings;
+
+ private:
+  std::string source_;
+};
+
+// "line L, column C" for a byte offset, for JSON syntax errors.
+std::string line_and_column(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < std::min(byte, text.size()); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+}  // namespace
+
+VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& source) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& error) {
+    // The byte of a parse error is one past the offending character.
+    throw InputError(source, line_and_column(text, error.byte == 0 ? 0 : error.byte - 1),
+                     "not valid JSON (" + std::string(error.what()).substr(std::string(error.what()).find(':') + 2) + ")");
+  }
+  SpecReader reader(source);
+  if (!root.is_object()) throw InputError(source, "", "expected a JSON object at the top level");
+  VehicleSpecFile file;
+  VehicleSpec& spec = file.spec;
+
+  spec.id = *reader.string(root, "", "id", true);
+  if (spec.id.empty()) reader.fail("id", "expected a non-empty string");
+  spec.fuel = reader.choice(root, "", "fuel", std::array{"gasoline", "diesel"}, true) == "diesel" ? FuelType::diesel
+                                                                                                  : FuelType::gasoline;
+  reader.note_unknown_keys(root, "", {"id", "fuel", "engine", "transmission", "vehicle", "provenance", "reference",
+                                      "notes", "$schema"});
+
+  const json& engine = reader.section(root, "engine", true);
+  const std::string e = "engine.";
+  spec.engine.capacity_cc = *reader.number(engine, e, "capacity_cc", kCapacity, true);
+  spec.engine.rated_power_kw = *reader.number(engine, e, "rated_power_kw", kPower, true);
+  spec.engine.rated_speed_rpm = reader.number(engine, e, "rated_speed_rpm", kEngineSpeed);
+  spec.engine.peak_torque_nm = reader.number(engine, e, "peak_torque_nm", kTorque);
+  spec.engine.idle_speed_rpm = reader.number(engine, e, "idle_speed_rpm", kIdleSpeed);
+  spec.engine.stroke_mm = reader.number(engine, e, "stroke_mm", kStroke);
+  spec.engine.cylinders = reader.integer(engine, e, "cylinders", 1, 16);
+  spec.engine.turbo = reader.boolean(engine, e, "turbo");
+  if (spec.engine.rated_speed_rpm && spec.engine.idle_speed_rpm &&
+      *spec.engine.idle_speed_rpm >= *spec.engine.rated_speed_rpm) {
+    reader.fail("engine.idle_speed_rpm", "expected an idle speed below the rated speed");
+  }
+  reader.note_unknown_keys(engine, e, {"capacity_cc", "rated_power_kw", "rated_speed_rpm", "peak_torque_nm",
+                                       "idle_speed_rpm", "stroke_mm", "cylinders", "turbo"});
+
+  const json& transmission = reader.section(root, "transmission", true);
+  const std::string t = "transmission.";
+  const std::string type =
+      reader.choice(transmission, t, "type", std::array{"manual", "automatic", "dct", "cvt"}, true);
+  spec.transmission.type = type == "automatic" ? TransmissionType::automatic
+                           : type == "dct"     ? TransmissionType::dct
+                           : type == "cvt"     ? TransmissionType::cvt
+                                               : TransmissionType::manual;
+  spec.transmission.gears = reader.integer(transmission, t, "gears", 1, kMaxGears);
+  if (transmission.contains("ratios")) {
+    const json& ratios = transmission.at("ratios");
+    if (!ratios.is_array() || ratios.empty()) reader.fail(t + "ratios", "expected a list of gear ratios, 1st to top");
+    for (std::size_t i = 0; i < ratios.size(); ++i) {
+      const json& ratio = ratios[i];
+      if (!ratio.is_number() || ratio.get<double>() < kRatio.min || ratio.get<double>() > kRatio.max) {
+        reader.fail(t + "ratios[" + std::to_string(i) + "]", "expected a gear ratio between 0.2 and 25, got " +
+                                                                 SpecReader::describe(ratio));
+      }
+      if (i > 0 && ratio.get<double>() >= ratios[i - 1].get<double>()) {
+        reader.fail(t + "ratios[" + std::to_string(i) + "]", "expected ratios decreasing from 1st to top gear");
+      }
+      spec.transmission.ratios.push_back(ratio.get<double>());
+    }
+    if (spec.transmission.ratios.size() > static_cast<std::size_t>(kMaxGears)) {
+      reader.fail(t + "ratios", "expected at most " + std::to_string(kMaxGears) + " gears");
+    }
+    if (spec.transmission.gears && *spec.transmission.gears != static_cast<int>(spec.transmission.ratios.size())) {
+      reader.fail(t + "ratios", "has " + std::to_string(spec.transmission.ratios.size()) + " ratios but 'gears' is " +
+                                    std::to_string(*spec.transmission.gears));
+    }
+  }
+  spec.transmission.final_drive = reader.number(transmission, t, "final_drive", kRatio);
+  spec.transmission.torque_converter = reader.boolean(transmission, t, "torque_converter");
+  reader.note_unknown_keys(transmission, t, {"type", "gears", "ratios", "final_drive", "torque_converter"});
+
+  const json& vehicle = reader.section(root, "vehicle", true);
+  const std::string v = "vehicle.";
+  BodySpec& body = spec.vehicle;
+  body.mass_kg = reader.number(vehicle, v, "mass_kg", kMass);
+  body.test_mass_kg = reader.number(vehicle, v, "test_mass_kg", kMass);
+  if (!body.mass_kg && !body.test_mass_kg) {
+    reader.fail("vehicle.mass_kg", "missing; expected vehicle.mass_kg or vehicle.test_mass_kg in kg");
+  }
+  body.max_mass_kg = reader.number(vehicle, v, "max_mass_kg", kMass);
+  if (const std::string axles = reader.choice(vehicle, v, "driven_axles", std::array{"front", "rear", "awd"}, false);
+      !axles.empty()) {
+    body.driven_axles = axles == "awd" ? DrivenAxles::awd : axles == "rear" ? DrivenAxles::rear : DrivenAxles::front;
+  }
+  body.tyre = reader.string(vehicle, v, "tyre");
+  body.body = reader.string(vehicle, v, "body");
+  body.dynamic_radius_mm = reader.number(vehicle, v, "dynamic_radius_mm", kRadius);
+  body.start_stop = reader.boolean(vehicle, v, "start_stop");
+  body.max_speed_kmh = reader.number(vehicle, v, "max_speed_kmh", kMaxSpeed);
+  const auto f0 = reader.number(vehicle, v, "f0_n", kF0);
+  const auto f1 = reader.number(vehicle, v, "f1_n_per_kmh", kF1);
+  const auto f2 = reader.number(vehicle, v, "f2_n_per_kmh2", kF2);
+  if (f0 && f1 && f2) {
+    body.road_load = RoadLoadSpec{*f0, *f1, *f2};
+  } else if (f0 || f1 || f2) {
+    reader.fail(!f0 ? "vehicle.f0_n" : !f1 ? "vehicle.f1_n_per_kmh" : "vehicle.f2_n_per_kmh2",
+                "missing; the road load needs all of f0_n, f1_n_per_kmh and f2_n_per_kmh2, or none");
+  }
+  body.cd = reader.number(vehicle, v, "cd", kCd);
+  body.frontal_area_m2 = reader.number(vehicle, v, "frontal_area_m2", kArea);
+  body.n_v_ratio_rpm_per_kmh = reader.number(vehicle, v, "n_v_ratio_rpm_per_kmh", kNv);
+  body.alternator_nominal_power_kw = reader.number(vehicle, v, "alternator_nominal_power_kw", kAlternator);
+  body.battery_capacity_ah = reader.number(vehicle, v, "battery_capacity_ah", kBatteryAh);
+  body.battery_voltage_v = reader.number(vehicle, v, "battery_voltage_v", kBatteryV);
+  reader.note_unknown_keys(vehicle, v, {"mass_kg", "test_mass_kg", "max_mass_kg", "driven_axles", "tyre", "body",
+                                        "dynamic_radius_mm", "start_stop", "max_speed_kmh", "f0_n", "f1_n_per_kmh",
+                                        "f2_n_per_kmh2", "cd", "frontal_area_m2", "n_v_ratio_rpm_per_kmh",
+                                        "alternator_nominal_power_kw", "battery_capacity_ah", "battery_voltage_v"});
+  if (body.mass_kg && body.test_mass_kg && *body.test_mass_kg < *body.mass_kg - 100.0) {
+    reader.fail("vehicle.test_mass_kg", "expected the test mass at or above the mass in running order");
+  }
+  file.warnings = std::move(reader.warnings);
+  return file;
+}
+
+VehicleSpecFile read_vehicle_spec(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", "cannot open the vehicle file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_vehicle_spec(text.str(), path.string());
+}
+
+}  // namespace lab2road
+
+namespace lab2road {
+
+LoadedVehicle load_vehicle(const std::filesystem::path& path) {
+  VehicleSpecFile file = read_vehicle_spec(path);
+  GenericCalibration calibration = generic_calibration(file.spec);
+  return {std::move(calibration.params), std::move(calibration.derived), std::move(file.warnings)};
+}
+
+}  // namespace lab2road

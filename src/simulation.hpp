@@ -1,0 +1,76 @@
+// Drives one vehicle model over a trip or a test procedure and adds up the results, in total and per
+// phase. The per-step history is recorded only when asked for (it is the costly part).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/cycles.hpp"
+#include "trip.hpp"
+#include "vehicle_model.hpp"
+
+namespace lab2road {
+
+// Below this coolant temperature the engine counts as cold (the EU RDE definition).
+inline constexpr double kColdEngineCoolant_c = 70.0;
+inline constexpr double kDefaultAmbient_c = 23.0;
+
+struct SimulationOptions {
+  double step_s = 0.0;                     // 0: one step per trip sample interval
+  std::optional<double> ambient_c;         // overrides the trip's ambient temperature
+  std::optional<double> start_coolant_c;   // overrides the trip's start temperature (default: ambient)
+  bool record_history = false;
+};
+
+struct PhaseResult {
+  std::string name;
+  double start_s = 0.0, end_s = 0.0;
+  double distance_km = 0.0, co2_g = 0.0, fuel_g = 0.0;
+  double co2_gkm() const { return distance_km > 0.0 ? co2_g / distance_km : 0.0; }
+};
+
+struct StepRecord {
+  double time_s;
+  StepInput input;
+  StepOutput output;
+};
+
+struct TripResult {
+  double duration_s = 0.0, distance_km = 0.0, co2_g = 0.0, fuel_g = 0.0;
+  double cold_co2_g = 0.0;              // emitted while the coolant was below kColdEngineCoolant_c
+  double wheel_energy_kwh = 0.0;        // ∫ P_wheel dt (negative parts included)
+  double positive_wheel_energy_kwh = 0.0;
+  std::size_t steps = 0, power_limited_steps = 0;
+  double start_coolant_c = 0.0, end_coolant_c = 0.0;
+  std::vector<PhaseResult> phases;
+  std::vector<StepRecord> history;
+};
+
+// Advances `state` over the trip (the caller owns the state, so trips can follow one another).
+TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const Trip& trip,
+                         const SimulationOptions& options);
+
+struct ProcedureResult {
+  std::string name;
+  double co2_gkm = 0.0, fuel_l_per_100km = 0.0;  // weighted as the procedure prescribes
+  double distance_km = 0.0, duration_s = 0.0, co2_g = 0.0, fuel_g = 0.0, cold_co2_g = 0.0;
+  double ambient_c = 0.0, start_coolant_c = 0.0;
+  Weighting weighting = Weighting::distance;
+  std::vector<PhaseResult> phases;
+  std::vector<TripResult> segments;
+};
+
+ProcedureResult simulate_procedure(const VehicleParams& params, const TestProcedure& procedure,
+                                   const SimulationOptions& options);
+
+// Start temperature of a trip: the option, else the trip's first-row coolant, else ambient.
+double start_coolant_c(const Trip& trip, const SimulationOptions& options);
+// Ambient temperature of the trip's first sample: the option, else the trip's column, else 23 °C.
+double start_ambient_c(const Trip& trip, const SimulationOptions& options);
+
+// Road grade per sample: the grade column where given, else from altitude over at least 20 m of road,
+// clamped to ±25 %; 0 without either.
+std::vector<double> trip_grade_pct(const Trip& trip);
+
+}  // namespace lab2road

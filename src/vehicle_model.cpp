@@ -1,0 +1,136 @@
+#include "vehicle_model.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "environment.hpp"
+#include "units.hpp"
+
+namespace lab2road {
+
+VehicleState initial_state(const VehicleParams& params, double start_coolant_c) {
+  VehicleState state;
+  state.coolant_c = start_coolant_c;
+  state.soc = params.electrics.balance_soc;
+  return state;
+}
+
+namespace {
+// Rough drivetrain efficiency for the gear's full-load check, before the gear (and its losses) is known.
+constexpr double kDemandDrivetrainEfficiency = 0.93;
+constexpr double kInertiaMinSpeed_mps = 1.0;
+
+double cached_air_density_ratio(VehicleState& state, double altitude_m, double ambient_c) {
+  if (altitude_m != state.cached_altitude_m || ambient_c != state.cached_ambient_c) {
+    state.cached_altitude_m = altitude_m;
+    state.cached_ambient_c = ambient_c;
+    state.air_density_ratio = air_density_ratio(altitude_m, ambient_c);
+  }
+  return state.air_density_ratio;
+}
+}  // namespace
+
+StepOutput step(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s) {
+  const EngineParams& engine = params.engine;
+  const Effects& effects = params.effects;
+  const double speed_mps = std::max(0.0, input.speed_mps);
+  StepOutput out;
+
+  const double density_ratio = cached_air_density_ratio(state, input.altitude_m, input.ambient_c);
+  const double wheel_force_n_ =
+      wheel_force_n(params.road_load, effects, speed_mps, input.accel_mps2, input.grade_pct, density_ratio);
+  const double wheel_power_kw = wheel_force_n_ * speed_mps / 1000.0;
+  out.wheel_power_kw = wheel_power_kw;
+
+  const double electric_load_w = params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw;
+  const double auxiliary_kw =
+      engine.auxiliary_power_kw +
+      effects.auxiliary_load_ambient_kw_per_k * std::max(0.0, input.ambient_c - kAuxiliaryAmbientThreshold_c);
+
+  // Gear and the gearbox input speed.
+  const double rpm_per_mps_per_ratio =
+      params.drivetrain.final_drive_ratio * kRpmPerRadps / params.dynamic_radius_m;
+  const double demand_kw = std::max(0.0, wheel_power_kw) / kDemandDrivetrainEfficiency + auxiliary_kw +
+                           electric_load_w / params.electrics.alternator_efficiency / 1000.0;
+  const GearChoice choice = choose_gear(params.gearbox, engine, rpm_per_mps_per_ratio, state.gear, speed_mps,
+                                        input.accel_mps2, demand_kw, dt_s);
+  out.gear = choice.gear;
+
+  // Torque back from the wheels to the crankshaft.
+  double engine_speed_rpm = engine.idle_speed_rpm;
+  double drive_kw = 0.0;
+  if (choice.gear > 0) {
+    const double wheel_torque_nm = wheel_force_n_ * params.dynamic_radius_m;
+    const double overall_ratio = choice.gearbox_speed_rpm / (speed_mps * rpm_per_mps_per_ratio) *
+                                 params.drivetrain.final_drive_ratio;
+    const double fd_efficiency = params.drivetrain.final_drive_efficiency;
+    const double output_torque_at_input_nm =
+        wheel_torque_nm / overall_ratio * (wheel_torque_nm >= 0.0 ? 1.0 / fd_efficiency : fd_efficiency);
+    const double gearbox_torque_nm = gearbox_input_torque_nm(params.drivetrain, output_torque_at_input_nm,
+                                                             choice.gearbox_speed_rpm, state.coolant_c);
+    const CouplingPoint coupling = couple_engine(params.drivetrain, choice.gearbox_speed_rpm, gearbox_torque_nm,
+                                                 speed_mps, engine.idle_speed_rpm, engine.max_torque_nm);
+    engine_speed_rpm = coupling.engine_speed_rpm;
+    drive_kw = coupling.engine_torque_nm * rpm_to_radps(engine_speed_rpm) / 1000.0;
+    const bool locked = coupling.engine_speed_rpm == choice.gearbox_speed_rpm;
+    if (locked && speed_mps > kInertiaMinSpeed_mps) {
+      // Same gear, engine speed ∝ vehicle speed: dω/dt = ω·a/v. Shifts add no spike.
+      const double omega_radps = rpm_to_radps(engine_speed_rpm);
+      drive_kw += engine.inertia_kgm2 * omega_radps * omega_radps * input.accel_mps2 / speed_mps / 1000.0;
+    }
+  }
+
+  const bool stopped = speed_mps < kStandstillSpeed_mps;
+  const bool engine_on = !start_stop_engine_off(params.electrics, stopped, state.time_since_start_s, state.coolant_c,
+                                                state.soc);
+  double alternator_w = 0.0;
+  if (engine_on) {
+    const double mechanical_kw =
+        drive_kw + auxiliary_kw + engine.auxiliary_torque_nm * rpm_to_radps(engine_speed_rpm) / 1000.0;
+    alternator_w = alternator_power_w(params.electrics, state.soc, electric_load_w, true, false);
+    double engine_kw = mechanical_kw + alternator_w / params.electrics.alternator_efficiency / 1000.0;
+    out.fuel_cut = engine_kw < 0.0 && choice.gear > 0 &&
+                   engine_speed_rpm > engine.fuel_cutoff_speed_ratio * engine.idle_speed_rpm;
+    if (out.fuel_cut) {
+      // Overrun: the wheels drive the engine; the alternator recuperates at full power.
+      alternator_w = alternator_power_w(params.electrics, state.soc, electric_load_w, true, true);
+      engine_kw = mechanical_kw + alternator_w / params.electrics.alternator_efficiency / 1000.0;
+    } else {
+      const double full_load_kw = full_load_power_kw(engine, engine_speed_rpm);
+      if (engine_kw > full_load_kw) {
+        engine_kw = full_load_kw;
+        out.power_limited = true;
+      }
+      const double bmep = bmep_bar(std::max(0.0, engine_kw), engine_speed_rpm, engine.capacity_cc);
+      const double cold = cold_friction_multiplier(params.willans, state.coolant_c, effects.cold_start_factor);
+      const double x_bar =
+          fuel_mep_bar(params.willans, bmep, mean_piston_speed_mps(engine.stroke_mm, engine_speed_rpm), cold);
+      out.fuel_gps = fuel_rate_gps(x_bar, engine_speed_rpm, engine.capacity_cc,
+                                   params.fuel_constants.lower_heating_value_kj_per_kg);
+      if (engine_kw > 0.0 && input.altitude_m > 0.0) {
+        out.fuel_gps *= 1.0 + effects.altitude_engine_per_km * input.altitude_m / 1000.0;
+      }
+    }
+    out.engine_power_kw = engine_kw;
+    out.engine_speed_rpm = engine_speed_rpm;
+  }
+  out.engine_on = engine_on;
+  out.co2_gps = out.fuel_gps * params.fuel_constants.co2_g_per_fuel_g;
+
+  const double fuel_power_w = out.fuel_gps * params.fuel_constants.lower_heating_value_kj_per_kg;
+  state.coolant_c = next_coolant_c(params.thermal, state.coolant_c, fuel_power_w, input.ambient_c, speed_mps, dt_s);
+  state.soc = next_soc(params.electrics, state.soc, alternator_w, electric_load_w, dt_s);
+  state.time_since_start_s += dt_s;
+  out.coolant_c = state.coolant_c;
+  out.soc = state.soc;
+  return out;
+}
+
+void step_batch(std::span<const VehicleParams* const> params, std::span<VehicleState> states,
+                std::span<const StepInput> inputs, double dt_s, std::span<StepOutput> outputs) {
+  assert(params.size() == states.size() && states.size() == inputs.size() && inputs.size() == outputs.size());
+  for (std::size_t i = 0; i < states.size(); ++i) outputs[i] = step(*params[i], states[i], inputs[i], dt_s);
+}
+
+}  // namespace lab2road

@@ -1,0 +1,80 @@
+// One vehicle's CO2 model: a typed parameter struct, a small state struct, and one narrow call that
+// advances it by dt for (speed, acceleration, grade, altitude, ambient temperature). A batch form
+// advances many vehicles at once for the SUMO coupling.
+#pragma once
+
+#include <limits>
+#include <span>
+#include <string>
+
+#include "drivetrain.hpp"
+#include "effects.hpp"
+#include "electrics.hpp"
+#include "engine.hpp"
+#include "fuel.hpp"
+#include "gearbox.hpp"
+#include "road_load.hpp"
+#include "thermal.hpp"
+
+namespace lab2road {
+
+struct VehicleParams {
+  std::string id;
+  FuelType fuel = FuelType::gasoline;
+  FuelProperties fuel_constants = fuel_properties(FuelType::gasoline);
+  RoadLoadParams road_load;
+  double running_order_mass_kg = 0.0;  // mass in running order, for road trips and payload studies
+  double dynamic_radius_m = 0.0;
+  DrivetrainParams drivetrain;
+  GearboxParams gearbox;
+  EngineParams engine;
+  WillansParams willans;
+  ThermalParams thermal;
+  ElectricsParams electrics;
+  Effects effects;
+};
+
+struct VehicleState {
+  double coolant_c = 23.0;
+  double soc = 0.8;
+  GearState gear;
+  double time_since_start_s = 0.0;
+  // The air density ratio is recomputed only when altitude or ambient temperature change.
+  double cached_altitude_m = std::numeric_limits<double>::quiet_NaN();
+  double cached_ambient_c = std::numeric_limits<double>::quiet_NaN();
+  double air_density_ratio = 1.0;
+};
+
+VehicleState initial_state(const VehicleParams& params, double start_coolant_c);
+
+struct StepInput {
+  double speed_mps = 0.0;      // mean speed over the step
+  double accel_mps2 = 0.0;     // acceleration over the step
+  double grade_pct = 0.0;      // rise over run, percent
+  double altitude_m = 0.0;
+  double ambient_c = 23.0;
+};
+
+struct StepOutput {
+  double co2_gps = 0.0;
+  double fuel_gps = 0.0;
+  double engine_speed_rpm = 0.0;
+  double engine_power_kw = 0.0;  // at the crankshaft, including auxiliaries and alternator
+  double wheel_power_kw = 0.0;
+  double coolant_c = 0.0;        // at the end of the step
+  double soc = 0.0;              // battery state of charge, 0..1, at the end of the step
+  int gear = 0;
+  bool engine_on = false;
+  bool fuel_cut = false;
+  bool power_limited = false;    // the demand exceeded the full-load power and was capped
+};
+
+// Advances one vehicle by dt_s (0.1 s … 1 s and beyond: every rate is integrated over the step).
+StepOutput step(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s);
+
+// Advances vehicles i = 0..n−1 by the same dt_s: params[i] (shared between vehicles of one model),
+// states[i], inputs[i] → outputs[i]. All spans have the same length.
+void step_batch(std::span<const VehicleParams* const> params, std::span<VehicleState> states,
+                std::span<const StepInput> inputs, double dt_s, std::span<StepOutput> outputs);
+
+}  // namespace lab2road
