@@ -54,7 +54,8 @@ void set_effect_from_assignment(Effects& effects, std::string_view assignment) {
     throw std::invalid_argument("effect '" + std::string(assignment) + "': expected NAME=STRENGTH, e.g. payload_mass=150");
   }
   const std::string_view name = assignment.substr(0, eq);
-  const std::string_view value = assignment.substr(eq + 1);
+  std::string_view value = assignment.substr(eq + 1);
+  if (!value.empty() && value.front() == '+') value.remove_prefix(1);  // from_chars takes no '+'
   double strength = 0.0;
   const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), strength);
   if (error != std::errc{} || end != value.data() + value.size()) {

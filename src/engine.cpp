@@ -39,6 +39,7 @@ double full_load_power_kw(const EngineParams& engine, double speed_rpm) {
 double speed_at_power_fraction_above_rated_rpm(const EngineParams& engine, double fraction) {
   const FullLoadCurve& curve = engine.full_load_power_fraction;
   const int rated_index = static_cast<int>(std::lround(1.0 / kFullLoadSpeedStep));
+  if (curve[rated_index] < fraction) return engine.rated_speed_rpm;  // the curve never reaches it above rated
   for (int i = rated_index; i + 1 < kFullLoadPoints; ++i) {
     if (curve[i] >= fraction && curve[i + 1] < fraction) {
       const double normalised = (i + (curve[i] - fraction) / (curve[i] - curve[i + 1])) * kFullLoadSpeedStep;

@@ -18,7 +18,9 @@ double wheel_force_n(const RoadLoadParams& params, const Effects& effects, doubl
   const double cos_grade = 1.0 / std::sqrt(1.0 + grade * grade);
   const double sin_grade = grade * cos_grade;
   const double speed_kmh = mps_to_kmh(speed_mps);
-  const double f0_n = params.f0_n * (1.0 + effects.rolling_resistance_factor) * (mass_kg / params.mass_kg);
+  // Rolling resistance is proportional to the load: payload scales F0.
+  const double load_factor = params.mass_kg > 0.0 ? mass_kg / params.mass_kg : 1.0;
+  const double f0_n = params.f0_n * (1.0 + effects.rolling_resistance_factor) * load_factor;
   const double f2_n_per_kmh2 = params.f2_n_per_kmh2 * (1.0 + effects.aero_drag_factor) * air_density_ratio;
   return f0_n * cos_grade + params.f1_n_per_kmh * speed_kmh + f2_n_per_kmh2 * speed_kmh * speed_kmh + inertia_n +
          mass_kg * kGravity_mps2 * sin_grade;

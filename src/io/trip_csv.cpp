@@ -79,7 +79,7 @@ Trip parse_trip_csv(const std::string& text, const std::string& source) {
     }
     if (found == header.size()) {
       if (column.required) {
-        throw InputError(source, "line 1", std::string("missing column '") + column.name +
+        throw InputError(source, "line " + std::to_string(line_number), std::string("missing column '") + column.name +
                                                "'; expected a header with at least time_s,speed_kmh");
       }
       continue;
