@@ -32,9 +32,9 @@ double gearbox_input_torque_nm(const DrivetrainParams& drivetrain, double output
 }
 
 CouplingPoint couple_engine(const DrivetrainParams& drivetrain, double gearbox_speed_rpm, double gearbox_torque_nm,
-                            double vehicle_speed_mps, double idle_speed_rpm, double max_torque_nm) {
+                            double vehicle_speed_mps, double idle_speed_rpm, double max_torque_nm, int gear) {
   if (!drivetrain.torque_converter) {
-    const double launch_rpm = std::max(drivetrain.clutch_launch_speed_rpm, idle_speed_rpm);
+    const double launch_rpm = gear == 1 ? std::max(drivetrain.clutch_launch_speed_rpm, idle_speed_rpm) : idle_speed_rpm;
     // A slipping clutch passes the torque and dissipates the speed difference.
     return {std::max(gearbox_speed_rpm, launch_rpm), gearbox_torque_nm};
   }

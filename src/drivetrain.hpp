@@ -5,7 +5,8 @@
 namespace lab2road {
 
 // CO2MPAS's gearbox loss model: T_in = (T_out + constant + per_rpm·n_in) / efficiency when driving;
-// on overrun the losses still brake: T_in = T_out·efficiency − constant − per_rpm·n_in.
+// on overrun the losses still brake: T_in = T_out·efficiency + constant + per_rpm·n_in (less torque
+// reaches the engine).
 struct GearboxLoss {
   double constant_nm = 0.0;
   double per_rpm_nm = 0.0;
@@ -24,6 +25,8 @@ struct DrivetrainParams {
   double converter_stall_torque_ratio = 1.9;
   double converter_coupling_speed_ratio = 0.87;  // above it, no torque multiplication
   double converter_lockup_speed_mps = 13.3;      // 48 km/h (CO2MPAS)
+  // Engine torque the converter absorbs at rest in Drive, brakes on.
+  double converter_standstill_torque_nm = 0.0;
   double clutch_launch_speed_rpm = 0.0;          // engine speed held while a clutch slips at launch
 };
 
@@ -40,11 +43,12 @@ struct CouplingPoint {
   double engine_torque_nm;
 };
 
-// Engine side of the launch device for a gearbox input speed and torque. A clutch slips while the
-// gearbox input is below `clutch_launch_speed_rpm` (torque passes unchanged, speed is held); an
+// Engine side of the launch device for a gearbox input speed and torque. A clutch slips in 1st gear
+// while the gearbox input is below `clutch_launch_speed_rpm`, and in any gear below idle (torque
+// passes unchanged, the engine speed is held); an
 // unlocked converter slips as n_e = sqrt(n_t² + n_stall²·T/T_max) and multiplies torque below its
 // coupling point. Above lock-up or when locked, engine and gearbox input turn together.
 CouplingPoint couple_engine(const DrivetrainParams& drivetrain, double gearbox_speed_rpm, double gearbox_torque_nm,
-                            double vehicle_speed_mps, double idle_speed_rpm, double max_torque_nm);
+                            double vehicle_speed_mps, double idle_speed_rpm, double max_torque_nm, int gear);
 
 }  // namespace lab2road

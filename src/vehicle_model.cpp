@@ -70,7 +70,7 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
     const double gearbox_torque_nm = gearbox_input_torque_nm(params.drivetrain, output_torque_at_input_nm,
                                                              choice.gearbox_speed_rpm, state.coolant_c);
     const CouplingPoint coupling = couple_engine(params.drivetrain, choice.gearbox_speed_rpm, gearbox_torque_nm,
-                                                 speed_mps, engine.idle_speed_rpm, engine.max_torque_nm);
+                                                 speed_mps, engine.idle_speed_rpm, engine.max_torque_nm, choice.gear);
     engine_speed_rpm = coupling.engine_speed_rpm;
     drive_kw = coupling.engine_torque_nm * rpm_to_radps(engine_speed_rpm) / 1000.0;
     const bool locked = coupling.engine_speed_rpm == choice.gearbox_speed_rpm;
@@ -82,6 +82,9 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
   }
 
   const bool stopped = speed_mps < kStandstillSpeed_mps;
+  if (stopped && params.drivetrain.torque_converter) {
+    drive_kw = params.drivetrain.converter_standstill_torque_nm * rpm_to_radps(engine_speed_rpm) / 1000.0;
+  }
   const bool engine_on = !start_stop_engine_off(params.electrics, stopped, state.time_since_start_s, state.coolant_c,
                                                 state.soc);
   double alternator_w = 0.0;
