@@ -28,7 +28,7 @@ FuelProperties fuel_properties(FuelType fuel) {
 
 std::string_view to_string(FuelType fuel) { return fuel == FuelType::diesel ? "diesel" : "gasoline"; }
 
-WillansParams default_willans(FuelType fuel, bool turbo, int cylinders) {
+WillansParams default_willans(FuelType fuel, bool turbo) {
   WillansParams willans;
   if (fuel == FuelType::diesel) {
     willans = {0.391197, 0.028604, -0.00196, -0.0012, -1.55291, -0.0076};
@@ -46,9 +46,6 @@ WillansParams default_willans(FuelType fuel, bool turbo, int cylinders) {
     willans.l2 *= correction.l_factor;
     willans.cold_exponent = kGasolineColdExponent;
   }
-  // The methodology scales l and l2 with cylinders/4; on the EPA cars that doubles a V8's friction
-  // and overpredicts it by 80 %, so friction is per displacement only (see docs/validation.md).
-  (void)cylinders;
   return willans;
 }
 

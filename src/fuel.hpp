@@ -25,8 +25,10 @@ struct WillansParams {
   double target_coolant_c = 85.0;        // the warm engine's coolant temperature
 };
 
-// CO2MPAS's initial guesses by engine type, with gasoline factors fitted on the EPA test cars.
-WillansParams default_willans(FuelType fuel, bool turbo, int cylinders);
+// CO2MPAS's initial guesses by engine type, with gasoline factors fitted on the EPA test cars. The
+// methodology scales l and l2 with cylinders/4; on the EPA cars that doubles a V8's friction and
+// overpredicts it by 80 %, so friction is per displacement here (docs/validation.md).
+WillansParams default_willans(FuelType fuel, bool turbo);
 
 // Tn^(−t) scaled by the cold_start effect: 1 for a warm engine, > 1 when cold.
 double cold_friction_multiplier(const WillansParams& willans, double coolant_c, double cold_start_factor);

@@ -14,9 +14,16 @@ namespace {
 
 // Constants chosen on the EPA 2022 test-car table (even rows; the odd rows score them), together
 // with the gasoline Willans factors in fuel.cpp: docs/validation.md.
-constexpr double kBaseElectricLoad_w = 616.0;       // electrics and everything the model lacks at low speed
+constexpr double kBaseElectricLoad_w = 590.0;       // consumers and engine electrics (fuel pump, ignition, ECU, fan)
 constexpr double kCvtHotEfficiency = 0.93;          // belt or chain, pump and converter
-constexpr double kUpshiftSpeedShare = 0.126;        // automatic/DCT upshift at idle + share·(rated − idle)
+constexpr double kUpshiftSpeedShare = 0.126;        // automatic upshift at idle + share·(rated − idle)
+constexpr double kDctUpshiftSpeedShare = 0.172;     // DCTs hold gears longer
+constexpr double kConverterCreepTorque_nm_per_l = 6.0;  // drag at rest in Drive: ~1 kW for 2.5 L at idle
+constexpr double kReferenceSpecificPower_kw_per_l = 75.0;
+constexpr double kReferenceCapacity_cc = 2000.0;
+constexpr double kFrictionSpecificPowerExponent = 0.138;
+constexpr double kFrictionCapacityExponent = -0.0545;
+constexpr double kConversionSpecificPowerExponent = 0.0337;
 constexpr double kManualMinDriveShare = 0.21;       // manual gears from idle + share·(rated − idle); WLTP: 0.125
 constexpr double kConverterLockupSpeed_mps = 8.16;  // ≈ 29 km/h
 constexpr double kTurboSpecificPower_kw_per_l = 75.0;
@@ -95,7 +102,9 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
     p.road_load.mass_kg = wltp_test_mass_kg(*body.mass_kg, max_mass_kg);
     derived.push_back(format("test mass %.0f kg from the mass in running order (WLTP rule)", p.road_load.mass_kg));
   }
-  p.running_order_mass_kg = body.mass_kg.value_or(p.road_load.mass_kg - 25.0 - 0.15 * 0.3 * p.road_load.mass_kg);
+  // Without it, the inverse of the WLTP rule with the default maximum mass (1.3 × running order):
+  // test = m + 25 + 0.15·(0.3·m − 25) = 1.045·m + 21.25.
+  p.running_order_mass_kg = body.mass_kg.value_or((p.road_load.mass_kg - 21.25) / 1.045);
 
   // Road load.
   if (body.road_load) {
@@ -152,7 +161,17 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   engine.auxiliary_torque_nm = generic_auxiliary_torque_nm(es.capacity_cc);
   engine.auxiliary_power_kw = kGenericAuxiliaryPower_kw;
 
-  p.willans = default_willans(spec.fuel, turbo, engine.cylinders);
+  p.willans = default_willans(spec.fuel, turbo);
+  if (!diesel) {
+    // Gasoline engines of high specific power run with more friction and convert a little better;
+    // large ones have less friction per displacement (cylinder deactivation, long strokes).
+    const double specific_power_ratio = es.rated_power_kw / (es.capacity_cc / 1000.0) / kReferenceSpecificPower_kw_per_l;
+    const double friction_factor = std::pow(specific_power_ratio, kFrictionSpecificPowerExponent) *
+                                   std::pow(es.capacity_cc / kReferenceCapacity_cc, kFrictionCapacityExponent);
+    p.willans.l *= friction_factor;
+    p.willans.l2 *= friction_factor;
+    p.willans.a *= std::pow(specific_power_ratio, kConversionSpecificPowerExponent);
+  }
   p.thermal = generic_thermal(es.rated_power_kw, diesel);
   p.willans.target_coolant_c = p.thermal.thermostat_c;
 
@@ -172,6 +191,9 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
     drivetrain.cold.efficiency = 0.91;
   }
   drivetrain.converter_lockup_speed_mps = kConverterLockupSpeed_mps;
+  if (drivetrain.torque_converter) {
+    drivetrain.converter_standstill_torque_nm = kConverterCreepTorque_nm_per_l * es.capacity_cc / 1000.0;
+  }
   drivetrain.clutch_launch_speed_rpm =
       engine.idle_speed_rpm + 0.08 * (engine.rated_speed_rpm - engine.idle_speed_rpm);
 
@@ -216,7 +238,7 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   const double rpm_per_mps_per_ratio = drivetrain.final_drive_ratio * rpm_per_mps_per_overall_ratio;
   const double speed_range_rpm = engine.rated_speed_rpm - engine.idle_speed_rpm;
   if (ts.type == TransmissionType::automatic || ts.type == TransmissionType::dct) {
-    set_generic_shift_speeds(gearbox, rpm_per_mps_per_ratio, engine.idle_speed_rpm + kUpshiftSpeedShare * speed_range_rpm,
+    set_generic_shift_speeds(gearbox, rpm_per_mps_per_ratio, engine.idle_speed_rpm + (ts.type == TransmissionType::dct ? kDctUpshiftSpeedShare : kUpshiftSpeedShare) * speed_range_rpm,
                              engine.idle_speed_rpm + 0.04 * speed_range_rpm);
   }
   if (cvt) {
