@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests mirror src/: tests/src/X_test.cpp tests src/X.cpp.
+add_executable(model_tests
+  src/environment_test.cpp
+  src/road_load_test.cpp
+  src/wheels_test.cpp
+  src/engine_test.cpp
+  src/fuel_test.cpp
+  src/drivetrain_test.cpp
+  src/gearbox_test.cpp
+  src/thermal_test.cpp
+  src/electrics_test.cpp
+  src/effects_test.cpp
+  src/generic_calibration_test.cpp
+  src/io/vehicle_json_test.cpp
+  src/io/trip_csv_test.cpp
+  src/io/cycles_test.cpp
+  src/io/atomic_file_test.cpp
+  src/vehicle_model_test.cpp
+  src/simulation_test.cpp
+)
+target_link_libraries(model_tests PRIVATE lab2road_model GTest::gtest_main)
+target_compile_definitions(model_tests PRIVATE
+  LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
+  LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
+
+# Tests of the command-line tool run the built executable, as a user does.
+add_executable(cli_tests plugin/cli_cycle_test.cpp)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(cli_tests lab2road)
+target_compile_definitions(cli_tests PRIVATE
+  LAB2ROAD_BINARY="$<TARGET_FILE:lab2road>"
+  LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
+  LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,78 @@
+// The model's per-step cost: one vehicle-step through the single call and through the batch form,
+// over the inputs of a real cycle (WLTC 3b at 1 s), for a manual, a DCT and an automatic car.
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "io/cycles.hpp"
+#include "io/vehicle_json.hpp"
+#include "simulation.hpp"
+
+namespace lab2road {
+namespace {
+
+const char* const kVehicles[] = {"paper_vehicle_3.vehicle.json", "paper_vehicle_7.vehicle.json",
+                                 "camry_2018_xle.vehicle.json"};
+
+VehicleParams vehicle(int index) {
+  return load_vehicle(std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/" + kVehicles[index]).params;
+}
+
+// The step inputs of WLTC 3b, as the simulation feeds them.
+std::vector<StepInput> wltc_inputs() {
+  const TestProcedure procedure = load_procedure("wltc3b", std::string(LAB2ROAD_SHARED_DATA_DIR) + "/cycles");
+  SimulationOptions options;
+  options.record_history = true;
+  const VehicleParams params = vehicle(0);
+  const ProcedureResult result = simulate_procedure(params, procedure, options);
+  std::vector<StepInput> inputs;
+  for (const StepRecord& record : result.segments[0].history) inputs.push_back(record.input);
+  return inputs;
+}
+
+void BM_Step(benchmark::State& bench) {
+  const VehicleParams params = vehicle(static_cast<int>(bench.range(0)));
+  const std::vector<StepInput> inputs = wltc_inputs();
+  VehicleState state = initial_state(params, 23.0);
+  std::size_t i = 0;
+  for (auto _ : bench) {
+    benchmark::DoNotOptimize(step(params, state, inputs[i], 1.0));
+    if (++i == inputs.size()) {
+      i = 0;
+      state = initial_state(params, 23.0);
+    }
+  }
+  bench.SetItemsProcessed(bench.iterations());
+  bench.SetLabel(kVehicles[bench.range(0)]);
+}
+BENCHMARK(BM_Step)->DenseRange(0, 2);
+
+// 1000 vehicles of the three models, each at its own point of the cycle, advanced together.
+void BM_StepBatch(benchmark::State& bench) {
+  constexpr std::size_t kFleet = 1000;
+  const std::vector<VehicleParams> models{vehicle(0), vehicle(1), vehicle(2)};
+  const std::vector<StepInput> cycle = wltc_inputs();
+  std::vector<const VehicleParams*> params(kFleet);
+  std::vector<VehicleState> states(kFleet);
+  std::vector<StepInput> inputs(kFleet);
+  std::vector<StepOutput> outputs(kFleet);
+  for (std::size_t v = 0; v < kFleet; ++v) {
+    params[v] = &models[v % models.size()];
+    states[v] = initial_state(*params[v], 23.0);
+  }
+  std::size_t t = 0;
+  for (auto _ : bench) {
+    for (std::size_t v = 0; v < kFleet; ++v) inputs[v] = cycle[(t + 7 * v) % cycle.size()];
+    step_batch(params, states, inputs, 1.0, outputs);
+    benchmark::DoNotOptimize(outputs.data());
+    ++t;
+  }
+  bench.SetItemsProcessed(static_cast<std::int64_t>(bench.iterations() * kFleet));
+}
+BENCHMARK(BM_StepBatch);
+
+}  // namespace
+}  // namespace lab2road
+
+BENCHMARK_MAIN();

@@ -1,0 +1,135 @@
+// `lab2road cycle` as a user runs it: the real executable, real files, exit codes and messages.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun run(const std::string& arguments, bool with_stderr = true) {
+  const std::string command = std::string(LAB2ROAD_BINARY) + " " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buffer{};
+  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string calibration(const std::string& file) { return std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/" + file; }
+
+std::filesystem::path temp_file(const std::string& name, const std::string& content) {
+  const auto path = std::filesystem::temp_directory_path() / ("lab2road_cli_test_" + name);
+  std::ofstream(path) << content;
+  return path;
+}
+
+const std::string kVehicle = calibration("paper_vehicle_4.vehicle.json");
+
+TEST(CliCycle, JsonHasTheDocumentedFields) {
+  const CliRun r = run("cycle --vehicle " + kVehicle + " --cycle wltc3b --json", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto json = nlohmann::json::parse(r.out);
+  for (const char* key : {"co2_gkm", "fuel_l_per_100km", "distance_km", "phases"}) EXPECT_TRUE(json.contains(key)) << key;
+  ASSERT_EQ(json["phases"].size(), 4u);
+  EXPECT_EQ(json["phases"][0]["name"], "low");
+  EXPECT_TRUE(json["phases"][0].contains("co2_gkm"));
+  EXPECT_NEAR(json["distance_km"].get<double>(), 23.27, 0.05);
+  // CO2 and fuel agree through the fuel's constants: 3.17 g CO2 per g gasoline at 745 g/L.
+  const double co2_from_fuel_gkm = json["fuel_l_per_100km"].get<double>() / 100.0 * 745.0 * 3.17;
+  EXPECT_NEAR(co2_from_fuel_gkm / json["co2_gkm"].get<double>(), 1.0, 1e-6);
+}
+
+TEST(CliCycle, EveryNamedCycleRuns) {
+  for (const char* name : {"wltc3b", "wltc3a", "wltc2", "wltc1", "nedc", "udds", "hwfet", "us06", "ftp75"}) {
+    const CliRun r = run("cycle --vehicle " + kVehicle + " --cycle " + name + " --json", false);
+    ASSERT_EQ(r.status, 0) << name << ": " << r.out;
+    EXPECT_GT(nlohmann::json::parse(r.out)["co2_gkm"].get<double>(), 50.0) << name;
+  }
+}
+
+TEST(CliCycle, ReadsATripByPathAndWritesTheTimeseries) {
+  const std::string trip = std::string(LAB2ROAD_SHARED_DATA_DIR) + "/real/anl_d3_2018_toyota_camry/61811013_hwfet_x2.trip.csv";
+  const auto timeseries = std::filesystem::temp_directory_path() / "lab2road_cli_test_timeseries.csv";
+  std::filesystem::remove(timeseries);
+  const CliRun r = run("cycle --vehicle " + calibration("camry_2018_xle.vehicle.json") + " --cycle " + trip +
+                    " --timeseries " + timeseries.string() + " --json", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["start_coolant_c"].get<double>(), 88.0);  // the trip's first-row start temperature
+  std::ifstream in(timeseries);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_NE(header.find("co2_gps"), std::string::npos);
+  EXPECT_NE(header.find("engine_speed_rpm"), std::string::npos);
+  std::size_t rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 1574u);  // one row per sample interval of the 1575-sample trip
+}
+
+TEST(CliCycle, OptionsChangeTheResultTheExpectedWay) {
+  const auto gkm = [](const std::string& extra) {
+    const CliRun r = run("cycle --vehicle " + kVehicle + " --cycle wltc3b --json " + extra, false);
+    EXPECT_EQ(r.status, 0) << r.out;
+    return nlohmann::json::parse(r.out)["co2_gkm"].get<double>();
+  };
+  const double base = gkm("");
+  EXPECT_GT(gkm("--effect payload_mass=200"), base);
+  EXPECT_GT(gkm("--ambient-c -7"), base);
+  EXPECT_LT(gkm("--start-coolant-c 85"), base);
+  EXPECT_NEAR(gkm("--step-s 0.1") / base, 1.0, 0.01);
+}
+
+TEST(CliCycle, HelpListsTheOptions) {
+  const CliRun r = run("cycle --help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* option : {"--vehicle", "--cycle", "--ambient-c", "--start-coolant-c", "--timeseries", "--json", "--effect"}) {
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  }
+  EXPECT_EQ(run("--help").status, 0);
+}
+
+TEST(CliCycle, BadInputFailsWithAMessageNamingTheProblem) {
+  const struct {
+    std::string arguments, expected;
+  } cases[] = {
+      {"cycle --cycle wltc3b", "--vehicle"},
+      {"cycle --vehicle /nonexistent.vehicle.json --cycle wltc3b", "/nonexistent.vehicle.json"},
+      {"cycle --vehicle " + kVehicle + " --cycle wltc9", "wltc9"},
+      {"cycle --vehicle " + kVehicle + " --cycle wltc3b --effect bogus=1", "payload_mass"},
+      {"cycle --vehicle " + kVehicle + " --cycle wltc3b --step-s -1", "--step-s"},
+      {"frobnicate", "unknown subcommand"},
+      {"cycle --vehicle " + temp_file("no_capacity.vehicle.json",
+                                      R"({"id":"x","fuel":"gasoline","engine":{"rated_power_kw":70},
+                                          "transmission":{"type":"manual"},"vehicle":{"mass_kg":1200}})").string() +
+           " --cycle wltc3b",
+       "engine.capacity_cc"},
+      {"cycle --vehicle " + kVehicle + " --cycle " +
+           temp_file("backwards.trip.csv", "time_s,speed_kmh\n0,0\n1,5\n1,6\n").string(),
+       "line 4"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run(c.arguments);
+    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.expected), std::string::npos) << c.arguments << "\n" << r.out;
+  }
+}
+
+TEST(CliCycle, ImplausibleAccelerationIsReported) {
+  const auto trip = temp_file("jumpy.trip.csv", "time_s,speed_kmh\n0,0\n1,0\n2,30\n3,30\n4,0\n");
+  const CliRun r = run("cycle --vehicle " + kVehicle + " --cycle " + trip.string());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("line 4: acceleration"), std::string::npos) << r.out;
+}
+
+}  // namespace

@@ -1,0 +1,125 @@
+#include "effects.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace lab2road {
+namespace {
+
+// The message of the std::invalid_argument that the assignment throws ("" when it does not throw).
+std::string assignment_error(const std::string& assignment) {
+  Effects effects;
+  try {
+    set_effect_from_assignment(effects, assignment);
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(Effects, DefaultIsNoEffect) {
+  const Effects effects;
+  for (const EffectInfo& info : effect_catalogue()) EXPECT_EQ(effects.*(info.strength), 0.0) << info.name;
+}
+
+TEST(Effects, FindsEveryCatalogueId) {
+  for (const char* name : {"payload_mass", "rolling_resistance", "aero_drag", "auxiliary_load_ambient",
+                           "auxiliary_load_constant", "altitude_engine", "cold_start"}) {
+    const EffectInfo* info = find_effect(name);
+    ASSERT_NE(info, nullptr) << name;
+    EXPECT_EQ(info->name, name);
+    EXPECT_FALSE(info->unit.empty()) << name;
+    EXPECT_FALSE(info->meaning.empty()) << name;
+  }
+  EXPECT_EQ(find_effect("bogus"), nullptr);
+  EXPECT_EQ(find_effect(""), nullptr);
+  EXPECT_EQ(find_effect("Payload_Mass"), nullptr);
+}
+
+TEST(Effects, EachIdSetsItsOwnField) {
+  const struct {
+    const char* name;
+    double Effects::*field;
+  } expected[] = {
+      {"payload_mass", &Effects::payload_mass_kg},
+      {"rolling_resistance", &Effects::rolling_resistance_factor},
+      {"aero_drag", &Effects::aero_drag_factor},
+      {"auxiliary_load_ambient", &Effects::auxiliary_load_ambient_kw_per_k},
+      {"auxiliary_load_constant", &Effects::auxiliary_load_constant_kw},
+      {"altitude_engine", &Effects::altitude_engine_per_km},
+      {"cold_start", &Effects::cold_start_factor},
+  };
+  for (const auto& [name, field] : expected) {
+    Effects effects;
+    set_effect(effects, name, 2.5);
+    EXPECT_EQ(effects.*field, 2.5) << name;
+    int changed = 0;
+    for (const EffectInfo& info : effect_catalogue()) changed += effects.*(info.strength) != 0.0 ? 1 : 0;
+    EXPECT_EQ(changed, 1) << name;
+  }
+}
+
+TEST(Effects, CatalogueIdsAreUniqueAndListed) {
+  std::set<std::string_view> names;
+  for (const EffectInfo& info : effect_catalogue()) {
+    EXPECT_TRUE(names.insert(info.name).second) << info.name;
+    EXPECT_NE(effect_names().find(info.name), std::string::npos) << info.name;
+  }
+  EXPECT_EQ(names.size(), 7u);
+}
+
+TEST(Effects, ParsesAnAssignment) {
+  Effects effects;
+  set_effect_from_assignment(effects, "payload_mass=150");
+  EXPECT_DOUBLE_EQ(effects.payload_mass_kg, 150.0);
+  set_effect_from_assignment(effects, "aero_drag=-0.1");
+  EXPECT_DOUBLE_EQ(effects.aero_drag_factor, -0.1);
+  set_effect_from_assignment(effects, "cold_start=0.25");
+  EXPECT_DOUBLE_EQ(effects.cold_start_factor, 0.25);
+  EXPECT_DOUBLE_EQ(effects.payload_mass_kg, 150.0) << "other effects are kept";
+}
+
+TEST(Effects, RejectsAnUnknownIdNamingTheValidOnes) {
+  Effects effects;
+  EXPECT_THROW(set_effect_from_assignment(effects, "bogus=1"), std::invalid_argument);
+  const std::string message = assignment_error("bogus=1");
+  EXPECT_NE(message.find("bogus"), std::string::npos) << message;
+  EXPECT_NE(message.find("payload_mass"), std::string::npos) << message;
+  EXPECT_NE(message.find("cold_start"), std::string::npos) << message;
+}
+
+TEST(Effects, RejectsAnAssignmentWithoutValueNamingTheForm) {
+  Effects effects;
+  EXPECT_THROW(set_effect_from_assignment(effects, "payload_mass"), std::invalid_argument);
+  const std::string message = assignment_error("payload_mass");
+  EXPECT_NE(message.find("NAME=STRENGTH"), std::string::npos) << message;
+}
+
+TEST(Effects, RejectsANonNumericStrengthSayingANumberIsExpected) {
+  Effects effects;
+  EXPECT_THROW(set_effect_from_assignment(effects, "payload_mass=abc"), std::invalid_argument);
+  const std::string message = assignment_error("payload_mass=abc");
+  EXPECT_NE(message.find("abc"), std::string::npos) << message;
+  EXPECT_NE(message.find("number"), std::string::npos) << message;
+  EXPECT_NE(assignment_error("payload_mass=150kg").find("number"), std::string::npos);
+  EXPECT_NE(assignment_error("payload_mass=").find("number"), std::string::npos);
+}
+
+TEST(Effects, RejectsNonFiniteStrengths) {
+  EXPECT_NE(assignment_error("payload_mass=nan").find("finite"), std::string::npos);
+  EXPECT_NE(assignment_error("payload_mass=inf").find("finite"), std::string::npos);
+}
+
+TEST(Effects, FailedAssignmentLeavesEffectsUnchanged) {
+  Effects effects;
+  effects.payload_mass_kg = 75.0;
+  EXPECT_THROW(set_effect_from_assignment(effects, "payload_mass=abc"), std::invalid_argument);
+  EXPECT_THROW(set_effect(effects, "bogus", 1.0), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(effects.payload_mass_kg, 75.0);
+}
+
+}  // namespace
+}  // namespace lab2road

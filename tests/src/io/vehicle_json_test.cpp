@@ -1,0 +1,330 @@
+#include "io/vehicle_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "io/input_error.hpp"
+
+namespace lab2road {
+namespace {
+
+using nlohmann::json;
+
+const char* const kSource = "car.vehicle.json";
+
+json minimal_json() {
+  return json::parse(R"({
+    "id": "minimal",
+    "fuel": "gasoline",
+    "engine": {"capacity_cc": 1598, "rated_power_kw": 85},
+    "transmission": {"type": "manual"},
+    "vehicle": {"mass_kg": 1300}
+  })");
+}
+
+// The InputError message for a spec ("" when it parses).
+std::string error_of_text(const std::string& text) {
+  try {
+    parse_vehicle_spec(text, kSource);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+std::string error_of(const json& spec) { return error_of_text(spec.dump(2)); }
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::vector<std::filesystem::path> calibration_files() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations")) {
+    if (entry.path().string().ends_with(".vehicle.json")) files.push_back(entry.path());
+  }
+  return files;
+}
+
+TEST(VehicleJson, CalibrationFilesParse) {
+  const auto files = calibration_files();
+  ASSERT_GE(files.size(), 7u);
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    VehicleSpecFile spec;
+    EXPECT_NO_THROW(spec = read_vehicle_spec(file));
+    EXPECT_FALSE(spec.spec.id.empty());
+    EXPECT_GT(spec.spec.engine.capacity_cc, 500.0);
+    EXPECT_GT(spec.spec.engine.rated_power_kw, 20.0);
+    EXPECT_TRUE(spec.spec.vehicle.mass_kg || spec.spec.vehicle.test_mass_kg);
+  }
+}
+
+TEST(VehicleJson, SharedDataVehicleFileParses) {
+  const VehicleSpecFile file = read_vehicle_spec(std::string(LAB2ROAD_SHARED_DATA_DIR) +
+                                                 "/real/anl_d3_2018_toyota_camry/camry_2018_xle.vehicle.json");
+  EXPECT_EQ(file.spec.fuel, FuelType::gasoline);
+  EXPECT_EQ(file.spec.transmission.type, TransmissionType::automatic);
+}
+
+TEST(VehicleJson, CalibrationFileValuesAreRead) {
+  const VehicleSpecFile file =
+      read_vehicle_spec(std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/paper_vehicle_1.vehicle.json");
+  const VehicleSpec& spec = file.spec;
+  EXPECT_EQ(spec.id, "paper_vehicle_1");
+  EXPECT_EQ(spec.fuel, FuelType::diesel);
+  EXPECT_DOUBLE_EQ(spec.engine.capacity_cc, 1968.0);
+  EXPECT_DOUBLE_EQ(spec.engine.rated_power_kw, 103.0);
+  EXPECT_EQ(spec.engine.rated_speed_rpm, 4200.0);
+  EXPECT_EQ(spec.engine.peak_torque_nm, 320.0);
+  EXPECT_EQ(spec.engine.turbo, true);
+  EXPECT_EQ(spec.transmission.type, TransmissionType::dct);
+  EXPECT_EQ(spec.transmission.gears, 6);
+  EXPECT_EQ(spec.vehicle.mass_kg, 1599.0);
+  EXPECT_EQ(spec.vehicle.tyre, "205/50 R17");
+  EXPECT_EQ(spec.vehicle.driven_axles, DrivenAxles::front);
+  EXPECT_FALSE(spec.vehicle.road_load.has_value());
+}
+
+TEST(VehicleJson, FullExampleOfTheFormatParses) {
+  // The example of the format description.
+  const VehicleSpecFile file = parse_vehicle_spec(R"({
+    "id": "example_diesel_hatchback",
+    "fuel": "diesel",
+    "engine": {
+      "capacity_cc": 1968, "rated_power_kw": 110, "rated_speed_rpm": 3500,
+      "peak_torque_nm": 340, "idle_speed_rpm": 800, "stroke_mm": 95.5,
+      "cylinders": 4, "turbo": true
+    },
+    "transmission": {
+      "type": "dct", "gears": 6, "ratios": [3.56, 2.53, 1.68, 1.14, 0.86, 0.69],
+      "final_drive": 3.45, "torque_converter": false
+    },
+    "vehicle": {
+      "mass_kg": 1413, "test_mass_kg": 1520, "max_mass_kg": 1880, "driven_axles": "front", "tyre": "225/40 R18",
+      "dynamic_radius_mm": 304, "start_stop": true, "max_speed_kmh": 216,
+      "f0_n": 110.0, "f1_n_per_kmh": 0.35, "f2_n_per_kmh2": 0.031,
+      "cd": 0.29, "frontal_area_m2": 2.2, "n_v_ratio_rpm_per_kmh": 22.1
+    }
+  })",
+                                                  kSource);
+  const VehicleSpec& spec = file.spec;
+  EXPECT_TRUE(file.warnings.empty());
+  EXPECT_EQ(spec.transmission.ratios, (std::vector<double>{3.56, 2.53, 1.68, 1.14, 0.86, 0.69}));
+  EXPECT_EQ(spec.transmission.final_drive, 3.45);
+  EXPECT_EQ(spec.transmission.torque_converter, false);
+  ASSERT_TRUE(spec.vehicle.road_load.has_value());
+  EXPECT_DOUBLE_EQ(spec.vehicle.road_load->f0_n, 110.0);
+  EXPECT_DOUBLE_EQ(spec.vehicle.road_load->f1_n_per_kmh, 0.35);
+  EXPECT_DOUBLE_EQ(spec.vehicle.road_load->f2_n_per_kmh2, 0.031);
+  EXPECT_EQ(spec.vehicle.test_mass_kg, 1520.0);
+  EXPECT_EQ(spec.vehicle.max_mass_kg, 1880.0);
+  EXPECT_EQ(spec.vehicle.dynamic_radius_mm, 304.0);
+  EXPECT_EQ(spec.vehicle.start_stop, true);
+  EXPECT_EQ(spec.vehicle.n_v_ratio_rpm_per_kmh, 22.1);
+  EXPECT_EQ(spec.engine.stroke_mm, 95.5);
+  EXPECT_EQ(spec.engine.cylinders, 4);
+  EXPECT_EQ(spec.engine.idle_speed_rpm, 800.0);
+}
+
+TEST(VehicleJson, MinimalSpecLeavesOptionalValuesEmpty) {
+  const VehicleSpecFile file = parse_vehicle_spec(minimal_json().dump(), kSource);
+  EXPECT_TRUE(file.warnings.empty());
+  EXPECT_FALSE(file.spec.engine.rated_speed_rpm.has_value());
+  EXPECT_FALSE(file.spec.engine.turbo.has_value());
+  EXPECT_FALSE(file.spec.transmission.gears.has_value());
+  EXPECT_TRUE(file.spec.transmission.ratios.empty());
+  EXPECT_FALSE(file.spec.vehicle.test_mass_kg.has_value());
+  EXPECT_FALSE(file.spec.vehicle.road_load.has_value());
+}
+
+TEST(VehicleJson, TestMassAloneIsEnough) {
+  json spec = minimal_json();
+  spec["vehicle"] = {{"test_mass_kg", 1450}};
+  EXPECT_EQ(error_of(spec), "");
+}
+
+TEST(VehicleJson, MissingRequiredKeyIsNamed) {
+  json spec = minimal_json();
+  spec["engine"].erase("capacity_cc");
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "engine.capacity_cc")) << message;
+  EXPECT_TRUE(contains(message, kSource)) << message;
+  EXPECT_TRUE(contains(message, "missing")) << message;
+}
+
+TEST(VehicleJson, EveryRequiredKeyIsChecked) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> required{
+      {{"id"}, "id"},
+      {{"fuel"}, "fuel"},
+      {{"engine"}, "engine"},
+      {{"engine", "rated_power_kw"}, "engine.rated_power_kw"},
+      {{"transmission"}, "transmission"},
+      {{"transmission", "type"}, "transmission.type"},
+      {{"vehicle"}, "vehicle"},
+      {{"vehicle", "mass_kg"}, "vehicle.mass_kg"},
+  };
+  for (const auto& [path, key] : required) {
+    json spec = minimal_json();
+    if (path.size() == 1) {
+      spec.erase(path[0]);
+    } else {
+      spec[path[0]].erase(path[1]);
+    }
+    const std::string message = error_of(spec);
+    EXPECT_TRUE(contains(message, "'" + key + "'")) << key << ": " << message;
+  }
+}
+
+TEST(VehicleJson, WrongTypeIsReported) {
+  json spec = minimal_json();
+  spec["engine"]["capacity_cc"] = "1598";
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "engine.capacity_cc")) << message;
+  EXPECT_TRUE(contains(message, "expected a number")) << message;
+
+  json flag = minimal_json();
+  flag["vehicle"]["start_stop"] = "yes";
+  EXPECT_TRUE(contains(error_of(flag), "vehicle.start_stop"));
+  json section = minimal_json();
+  section["engine"] = 1598;
+  EXPECT_TRUE(contains(error_of(section), "expected an object"));
+  json count = minimal_json();
+  count["engine"]["cylinders"] = 4.5;
+  EXPECT_TRUE(contains(error_of(count), "expected an integer"));
+}
+
+TEST(VehicleJson, UnknownFuelListsTheAllowedValues) {
+  json spec = minimal_json();
+  spec["fuel"] = "petrol";
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "petrol")) << message;
+  EXPECT_TRUE(contains(message, "gasoline")) << message;
+  EXPECT_TRUE(contains(message, "diesel")) << message;
+}
+
+TEST(VehicleJson, UnknownGearboxTypeListsTheAllowedValues) {
+  json spec = minimal_json();
+  spec["transmission"]["type"] = "sequential";
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "transmission.type")) << message;
+  for (const char* type : {"manual", "automatic", "dct"}) EXPECT_TRUE(contains(message, type)) << message;
+}
+
+TEST(VehicleJson, NegativeMassIsRejected) {
+  json spec = minimal_json();
+  spec["vehicle"]["mass_kg"] = -1300;
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "vehicle.mass_kg")) << message;
+  EXPECT_TRUE(contains(message, "kg")) << message;
+}
+
+TEST(VehicleJson, CapacityInLitresIsRejectedAskingForCubicCentimetres) {
+  json spec = minimal_json();
+  spec["engine"]["capacity_cc"] = 1.6;
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "engine.capacity_cc")) << message;
+  EXPECT_TRUE(contains(message, "cm³")) << message;
+  EXPECT_TRUE(contains(message, "litres")) << message;
+}
+
+TEST(VehicleJson, OutOfRangeValuesAreRejected) {
+  const std::vector<std::pair<std::string, json>> cases{
+      {"rated_power_kw", 0}, {"rated_speed_rpm", 200}, {"idle_speed_rpm", 3000}, {"stroke_mm", 8.5}};
+  for (const auto& [key, value] : cases) {
+    json spec = minimal_json();
+    spec["engine"][key] = value;
+    EXPECT_TRUE(contains(error_of(spec), "engine." + key)) << key;
+  }
+  json f2 = minimal_json();
+  f2["vehicle"].update({{"f0_n", 120}, {"f1_n_per_kmh", 0.5}, {"f2_n_per_kmh2", 0.4}});
+  EXPECT_TRUE(contains(error_of(f2), "12.96")) << "F2 in N/(m/s)² is spotted";
+}
+
+TEST(VehicleJson, IdleAboveRatedSpeedIsRejected) {
+  json spec = minimal_json();
+  spec["engine"]["rated_speed_rpm"] = 1200;
+  spec["engine"]["idle_speed_rpm"] = 1300;
+  EXPECT_TRUE(contains(error_of(spec), "engine.idle_speed_rpm"));
+}
+
+TEST(VehicleJson, PartialRoadLoadIsRejected) {
+  json spec = minimal_json();
+  spec["vehicle"]["f0_n"] = 120.0;
+  spec["vehicle"]["f2_n_per_kmh2"] = 0.03;
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "vehicle.f1_n_per_kmh")) << message;
+  EXPECT_TRUE(contains(message, "f0_n")) << message;
+}
+
+TEST(VehicleJson, RatiosMustDecreaseAndMatchTheGearCount) {
+  json rising = minimal_json();
+  rising["transmission"]["ratios"] = {3.5, 2.0, 2.4, 1.0};
+  EXPECT_TRUE(contains(error_of(rising), "transmission.ratios[2]"));
+  json mismatch = minimal_json();
+  mismatch["transmission"]["gears"] = 6;
+  mismatch["transmission"]["ratios"] = {3.5, 2.0, 1.4, 1.0, 0.8};
+  EXPECT_TRUE(contains(error_of(mismatch), "transmission.ratios"));
+  json empty = minimal_json();
+  empty["transmission"]["ratios"] = json::array();
+  EXPECT_TRUE(contains(error_of(empty), "transmission.ratios"));
+}
+
+TEST(VehicleJson, TestMassFarBelowRunningOrderMassIsRejected) {
+  json spec = minimal_json();
+  spec["vehicle"]["test_mass_kg"] = 1000;
+  EXPECT_TRUE(contains(error_of(spec), "vehicle.test_mass_kg"));
+}
+
+TEST(VehicleJson, JsonSyntaxErrorNamesTheLine) {
+  const std::string text =
+      "{\n"
+      "  \"id\": \"broken\",\n"
+      "  \"fuel\": \"gasoline\"\n"
+      "  \"engine\": {\"capacity_cc\": 1598, \"rated_power_kw\": 85}\n"
+      "}\n";
+  const std::string message = error_of_text(text);
+  EXPECT_TRUE(contains(message, kSource)) << message;
+  EXPECT_TRUE(contains(message, "line 4")) << message;
+  EXPECT_TRUE(contains(message, "JSON")) << message;
+}
+
+TEST(VehicleJson, TopLevelMustBeAnObject) {
+  EXPECT_TRUE(contains(error_of_text("[1, 2]"), "object"));
+}
+
+TEST(VehicleJson, UnknownKeysAreWarningsNotErrors) {
+  json spec = minimal_json();
+  spec["engine"]["horsepower"] = 115;
+  spec["vehicle"]["colour"] = "red";
+  VehicleSpecFile file;
+  ASSERT_NO_THROW(file = parse_vehicle_spec(spec.dump(), kSource));
+  ASSERT_EQ(file.warnings.size(), 2u);
+  const std::string all = file.warnings[0] + "\n" + file.warnings[1];
+  EXPECT_TRUE(contains(all, "engine.horsepower")) << all;
+  EXPECT_TRUE(contains(all, "vehicle.colour")) << all;
+  EXPECT_DOUBLE_EQ(file.spec.engine.capacity_cc, 1598.0);
+}
+
+TEST(VehicleJson, MissingFileIsAnInputErrorNamingThePath) {
+  const std::string path = "/nonexistent/dir/car.vehicle.json";
+  try {
+    read_vehicle_spec(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& error) {
+    EXPECT_TRUE(contains(error.what(), path)) << error.what();
+  }
+}
+
+TEST(VehicleJson, LoadVehicleCompletesTheModel) {
+  const LoadedVehicle vehicle =
+      load_vehicle(std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/paper_vehicle_1.vehicle.json");
+  EXPECT_EQ(vehicle.params.id, "paper_vehicle_1");
+  EXPECT_EQ(vehicle.params.gearbox.gear_count, 6);
+  EXPECT_GT(vehicle.params.road_load.mass_kg, 1599.0);
+  EXPECT_FALSE(vehicle.derived.empty());
+}
+
+}  // namespace
+}  // namespace lab2road

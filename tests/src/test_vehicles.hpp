@@ -1,0 +1,38 @@
+// Vehicles and cycles the tests share: built from specifications (as a user would), never from the
+// model's output.
+#pragma once
+
+#include <string>
+
+#include "generic_calibration.hpp"
+#include "io/cycles.hpp"
+#include "io/vehicle_json.hpp"
+
+namespace lab2road::test {
+
+inline std::string shared_data(const std::string& relative) { return std::string(LAB2ROAD_SHARED_DATA_DIR) + "/" + relative; }
+inline std::string source_file(const std::string& relative) { return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative; }
+
+inline TestProcedure cycle(const std::string& name) { return load_procedure(name, shared_data("cycles")); }
+
+inline VehicleParams calibration(const std::string& file) {
+  return load_vehicle(source_file("calibrations/" + file)).params;
+}
+
+// The reference car: a 1.4 L gasoline of 1300 kg, 5-speed manual, nothing else known.
+inline VehicleSpec small_gasoline_spec() {
+  VehicleSpec spec;
+  spec.id = "gasoline_1.4_1300kg";
+  spec.fuel = FuelType::gasoline;
+  spec.engine.capacity_cc = 1398;
+  spec.engine.rated_power_kw = 74;
+  spec.transmission.type = TransmissionType::manual;
+  spec.transmission.gears = 5;
+  spec.vehicle.test_mass_kg = 1300;
+  spec.vehicle.tyre = "195/65 R15";
+  return spec;
+}
+
+inline VehicleParams small_gasoline() { return generic_calibration(small_gasoline_spec()).params; }
+
+}  // namespace lab2road::test
