@@ -38,9 +38,9 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
   StepOutput out;
 
   const double density_ratio = cached_air_density_ratio(state, input.altitude_m, input.ambient_c);
-  const double wheel_force_n_ =
+  const double force_n =
       wheel_force_n(params.road_load, effects, speed_mps, input.accel_mps2, input.grade_pct, density_ratio);
-  const double wheel_power_kw = wheel_force_n_ * speed_mps / 1000.0;
+  const double wheel_power_kw = force_n * speed_mps / 1000.0;
   out.wheel_power_kw = wheel_power_kw;
 
   const double electric_load_w = params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw;
@@ -61,7 +61,7 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
   double engine_speed_rpm = engine.idle_speed_rpm;
   double drive_kw = 0.0;
   if (choice.gear > 0) {
-    const double wheel_torque_nm = wheel_force_n_ * params.dynamic_radius_m;
+    const double wheel_torque_nm = force_n * params.dynamic_radius_m;
     const double overall_ratio = choice.gearbox_speed_rpm / (speed_mps * rpm_per_mps_per_ratio) *
                                  params.drivetrain.final_drive_ratio;
     const double fd_efficiency = params.drivetrain.final_drive_efficiency;

@@ -37,6 +37,12 @@ std::string timeseries_csv(const ProcedureResult& result) {
   return csv.str();
 }
 
+std::size_t power_limited_steps(const ProcedureResult& result) {
+  std::size_t steps = 0;
+  for (const TripResult& segment : result.segments) steps += segment.power_limited_steps;
+  return steps;
+}
+
 nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& result, const LoadedVehicle& vehicle,
                            const std::vector<std::string>& warnings, double step_s) {
   const double density = params.fuel_constants.density_g_per_l;
@@ -50,8 +56,6 @@ nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& r
                       {"co2_gkm", phase.co2_gkm()},
                       {"fuel_l_per_100km", phase.distance_km > 0 ? phase.fuel_g / density / phase.distance_km * 100 : 0.0}});
   }
-  std::size_t power_limited_steps = 0;
-  for (const TripResult& segment : result.segments) power_limited_steps += segment.power_limited_steps;
   return {{"vehicle_id", params.id},
           {"cycle", result.name},
           {"weighting", result.weighting == Weighting::epa_ftp75 ? "epa_ftp75" : "distance"},
@@ -65,7 +69,7 @@ nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& r
           {"ambient_c", result.ambient_c},
           {"start_coolant_c", result.start_coolant_c},
           {"step_s", step_s},
-          {"power_limited_steps", power_limited_steps},
+          {"power_limited_steps", power_limited_steps(result)},
           {"phases", phases},
           {"derived", vehicle.derived},
           {"warnings", warnings}};
@@ -129,10 +133,8 @@ int cycle_command(int argc, const char* const* argv) {
 
   std::vector<std::string> warnings = vehicle.warnings;
   for (const auto& segment : procedure.segments) warnings.insert(warnings.end(), segment.trip.warnings.begin(), segment.trip.warnings.end());
-  std::size_t power_limited_steps = 0;
-  for (const TripResult& segment : result.segments) power_limited_steps += segment.power_limited_steps;
-  if (power_limited_steps > 0) {
-    warnings.push_back(std::to_string(power_limited_steps) +
+  if (const std::size_t limited = power_limited_steps(result); limited > 0) {
+    warnings.push_back(std::to_string(limited) +
                        " steps asked for more than the engine's full-load power; the power was capped");
   }
   for (const std::string& warning : warnings) std::cerr << "lab2road cycle: warning: " << warning << "\n";

@@ -281,10 +281,6 @@ VehicleSpecFile read_vehicle_spec(const std::filesystem::path& path) {
   return parse_vehicle_spec(text.str(), path.string());
 }
 
-}  // namespace lab2road
-
-namespace lab2road {
-
 LoadedVehicle load_vehicle(const std::filesystem::path& path) {
   VehicleSpecFile file = read_vehicle_spec(path);
   GenericCalibration calibration = generic_calibration(file.spec);

@@ -1,10 +1,12 @@
-// Reads the vehicle-spec JSON (`*.vehicle.json`, ../shared/formats/README.md) into a VehicleSpec.
+// Reads the vehicle-spec JSON (`*.vehicle.json`, ../shared/formats/README.md) into a VehicleSpec, and
+// loads a vehicle model from a file the user names.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "generic_calibration.hpp"
 #include "vehicle_spec.hpp"
 
 namespace lab2road {
@@ -18,19 +20,13 @@ struct VehicleSpecFile {
 VehicleSpecFile read_vehicle_spec(const std::filesystem::path& path);
 VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& source_name);
 
-}  // namespace lab2road
-
-#include "generic_calibration.hpp"
-
-namespace lab2road {
-
 struct LoadedVehicle {
   VehicleParams params;
   std::vector<std::string> derived;   // what the generic calibration supplied
   std::vector<std::string> warnings;
 };
 
-// A vehicle model from a file the user names: a vehicle spec, completed by the generic calibration.
+// A vehicle model from a vehicle spec, completed by the generic calibration.
 LoadedVehicle load_vehicle(const std::filesystem::path& path);
 
 }  // namespace lab2road

@@ -11,8 +11,12 @@
 #include "road_load.hpp"
 #include "units.hpp"
 
+#include "test_vehicles.hpp"
+
 namespace lab2road {
 namespace {
+
+using test::calibration_files;
 
 VehicleSpec compact_spec(TransmissionType type, int gears) {
   VehicleSpec spec;
@@ -48,14 +52,6 @@ GearChoice choose(const VehicleParams& p, GearState& state, double speed_mps, do
 int steady_gear(const VehicleParams& p, double speed_kmh) {
   GearState fresh;
   return choose(p, fresh, kmh_to_mps(speed_kmh), 0.0).gear;
-}
-
-std::vector<std::filesystem::path> calibration_files() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations")) {
-    if (entry.path().string().ends_with(".vehicle.json")) files.push_back(entry.path());
-  }
-  return files;
 }
 
 TEST(Gearbox, GenericRatiosDecreaseToTheTopRatio) {

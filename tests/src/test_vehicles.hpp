@@ -2,7 +2,10 @@
 // model's output.
 #pragma once
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "generic_calibration.hpp"
 #include "io/cycles.hpp"
@@ -12,6 +15,16 @@ namespace lab2road::test {
 
 inline std::string shared_data(const std::string& relative) { return std::string(LAB2ROAD_SHARED_DATA_DIR) + "/" + relative; }
 inline std::string source_file(const std::string& relative) { return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative; }
+
+// Every vehicle spec in calibrations/, sorted.
+inline std::vector<std::filesystem::path> calibration_files() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(source_file("calibrations"))) {
+    if (entry.path().string().ends_with(".vehicle.json")) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 inline TestProcedure cycle(const std::string& name) { return load_procedure(name, shared_data("cycles")); }
 

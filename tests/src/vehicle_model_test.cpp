@@ -29,15 +29,10 @@ double warm_fuel_gps(const VehicleParams& params, const StepInput& input) {
   return step(params, state, input, 1.0).fuel_gps;
 }
 
-const char* const kCalibrations[] = {
-    "paper_vehicle_1.vehicle.json", "paper_vehicle_2.vehicle.json", "paper_vehicle_3.vehicle.json",
-    "paper_vehicle_4.vehicle.json", "paper_vehicle_5.vehicle.json", "paper_vehicle_6.vehicle.json",
-    "paper_vehicle_7.vehicle.json", "co2mpas_demo_wltp_h.vehicle.json", "co2mpas_demo_wltp_l.vehicle.json",
-    "camry_2018_xle.vehicle.json"};
 
 TEST(VehicleModel, IdleFuelOfPassengerCarsIsPlausible) {
-  for (const char* file : kCalibrations) {
-    const VehicleParams params = calibration(file);
+  for (const auto& file : test::calibration_files()) {
+    const VehicleParams params = load_vehicle(file).params;
     const double idle_gps = warm_fuel_gps(params, at_speed(0.0));
     EXPECT_GE(idle_gps, 0.08) << file;
     EXPECT_LE(idle_gps, 0.30) << file;
@@ -93,8 +88,8 @@ TEST(VehicleModel, StartStopTurnsTheWarmEngineOffAtStandstill) {
 
 TEST(VehicleModel, OutputsAreFiniteAndFuelNeverNegative) {
   const char* const cycles[] = {"wltc3b", "wltc1", "nedc", "udds", "hwfet", "us06"};
-  for (const char* file : kCalibrations) {
-    const VehicleParams params = calibration(file);
+  for (const auto& file : test::calibration_files()) {
+    const VehicleParams params = load_vehicle(file).params;
     for (const char* name : cycles) {
       SimulationOptions options;
       options.record_history = true;

@@ -9,8 +9,12 @@
 
 #include "io/input_error.hpp"
 
+#include "../test_vehicles.hpp"
+
 namespace lab2road {
 namespace {
+
+using test::calibration_files;
 
 using nlohmann::json;
 
@@ -38,14 +42,6 @@ std::string error_of_text(const std::string& text) {
 std::string error_of(const json& spec) { return error_of_text(spec.dump(2)); }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-std::vector<std::filesystem::path> calibration_files() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations")) {
-    if (entry.path().string().ends_with(".vehicle.json")) files.push_back(entry.path());
-  }
-  return files;
-}
 
 TEST(VehicleJson, CalibrationFilesParse) {
   const auto files = calibration_files();
