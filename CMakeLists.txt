@@ -4,6 +4,7 @@ project(lab2road VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the libraries go into the SUMO controller module too
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -23,6 +24,8 @@ set(LAB2ROAD_SHARED_DATA_DIR "${LAB2ROAD_SHARED_DATA_DIR}" CACHE PATH "Directory
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(pugixml REQUIRED)
+find_package(SUMO REQUIRED)  # no version argument: Debian's package has no SUMOConfigVersion.cmake
 
 # The model library: no SUMO inside.
 add_library(lab2road_model
@@ -49,13 +52,32 @@ target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json)
 target_compile_definitions(lab2road_model PRIVATE
   LAB2ROAD_DEFAULT_CYCLES_DIR="${LAB2ROAD_SHARED_DATA_DIR}/cycles")
 
+# The SUMO coupling: accounting, fleet and outputs are SUMO-free; the controller runs libsumo.
+add_library(lab2road_coupling
+  plugin/accounting.cpp
+  plugin/fleet.cpp
+  plugin/network_geometry.cpp
+  plugin/run_outputs.cpp
+)
+target_include_directories(lab2road_coupling PUBLIC plugin)
+target_link_libraries(lab2road_coupling PUBLIC lab2road_model pugixml::pugixml)
+
+# libsumocpp pulls in SUMO's GUI stack (~220 shared libraries, ~0.1 s to load): the controller is a
+# module that `lab2road run` loads on demand, so `lab2road cycle` starts in milliseconds.
+add_library(lab2road_sumo MODULE plugin/sumo/controller.cpp)
+target_link_libraries(lab2road_sumo PRIVATE lab2road_coupling SUMO::libsumocpp)
+
 # The command-line tool.
 add_executable(lab2road
   plugin/cli/main.cpp
   plugin/cli/cycle_command.cpp
+  plugin/cli/run_command.cpp
 )
-target_link_libraries(lab2road PRIVATE lab2road_model Boost::program_options)
-target_compile_definitions(lab2road PRIVATE LAB2ROAD_VERSION="${PROJECT_VERSION}")
+target_include_directories(lab2road PRIVATE plugin)
+target_link_libraries(lab2road PRIVATE lab2road_model Boost::program_options ${CMAKE_DL_LIBS})
+add_dependencies(lab2road lab2road_sumo)
+set(LAB2ROAD_SUMO_HOME "/usr/share/sumo" CACHE PATH "SUMO_HOME when the environment has none")
+target_compile_definitions(lab2road PRIVATE LAB2ROAD_VERSION="${PROJECT_VERSION}" LAB2ROAD_SUMO_HOME="${LAB2ROAD_SUMO_HOME}")
 
 if(LAB2ROAD_BUILD_TESTS)
   enable_testing()

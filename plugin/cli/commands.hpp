@@ -9,5 +9,6 @@ inline constexpr int kExitFailure = 1;     // the run itself failed
 inline constexpr int kExitBadInput = 2;    // bad arguments or input files
 
 int cycle_command(int argc, const char* const* argv);
+int run_command(int argc, const char* const* argv);
 
 }  // namespace lab2road::cli

@@ -22,6 +22,7 @@ struct Subcommand {
 
 constexpr Subcommand kSubcommands[] = {
     {"cycle", lab2road::cli::cycle_command, "drive one vehicle over a driving cycle or a recorded trip"},
+    {"run", lab2road::cli::run_command, "step a SUMO scenario, every vehicle with its own model"},
 };
 
 void print_usage(std::ostream& out) {
@@ -55,6 +56,9 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& error) {
       std::cerr << "lab2road " << sub.name << ": " << error.what() << "\n";
       return kExitBadInput;
+    } catch (const std::runtime_error& error) {
+      std::cerr << "lab2road " << sub.name << ": error: " << error.what() << "\n";
+      return kExitFailure;
     } catch (const std::exception& error) {
       std::cerr << "lab2road " << sub.name << ": error: " << error.what() << "\n";
       return kExitFailure;

@@ -1,38 +1,21 @@
 // `lab2road cycle` as a user runs it: the real executable, real files, exit codes and messages.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
+#include "cli_support.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out;  // stdout and stderr together
-};
+using lab2road::test::CliRun;
+using lab2road::test::temp_file;
 
-CliRun run(const std::string& arguments, bool with_stderr = true) {
-  const std::string command = std::string(LAB2ROAD_BINARY) + " " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buffer{};
-  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CliRun run(const std::string& arguments, bool with_stderr = true) { return lab2road::test::run_cli(arguments, with_stderr); }
 
 std::string calibration(const std::string& file) { return std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/" + file; }
-
-std::filesystem::path temp_file(const std::string& name, const std::string& content) {
-  const auto path = std::filesystem::temp_directory_path() / ("lab2road_cli_test_" + name);
-  std::ofstream(path) << content;
-  return path;
-}
 
 const std::string kVehicle = calibration("paper_vehicle_4.vehicle.json");
 

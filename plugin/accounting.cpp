@@ -1,0 +1,34 @@
+#include "accounting.hpp"
+
+#include <cmath>
+
+namespace lab2road {
+
+std::size_t Accounting::edge_index(const std::string& edge_id) {
+  const auto [it, inserted] = edge_lookup_.try_emplace(edge_id, edge_ids_.size());
+  if (inserted) edge_ids_.push_back(edge_id);
+  return it->second;
+}
+
+void Accounting::add(std::size_t edge, double time_s, double co2_g, double fuel_g, double distance_km, double vehicle_s,
+                     bool cold_engine, TripRecord& trip) {
+  const auto interval = static_cast<std::size_t>(std::max(0.0, std::floor(time_s / interval_s_)));
+  if (interval >= network_.size()) {
+    network_.resize(interval + 1);
+    edges_.resize(interval + 1);
+  }
+  std::vector<Totals>& edges = edges_[interval];
+  if (edge >= edges.size()) edges.resize(edge_ids_.size());
+  edges[edge].add(co2_g, fuel_g, distance_km, vehicle_s);
+  network_[interval].add(co2_g, fuel_g, distance_km, vehicle_s);
+  trip.totals.add(co2_g, fuel_g, distance_km, vehicle_s);
+  if (cold_engine) trip.cold_co2_g += co2_g;
+}
+
+const Totals& Accounting::edge(std::size_t interval, std::size_t edge) const {
+  static const Totals kNothing;
+  const std::vector<Totals>& edges = edges_[interval];
+  return edge < edges.size() ? edges[edge] : kNothing;
+}
+
+}  // namespace lab2road

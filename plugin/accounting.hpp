@@ -1,0 +1,64 @@
+// Adds emissions up over the network: per edge and interval, per vehicle trip, and per interval for the
+// whole network. Every increment goes to all three at once, so their sums agree (conservation).
+// SUMO-free: the controller feeds it, the tests check it alone.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace lab2road {
+
+struct Totals {
+  double co2_g = 0.0, fuel_g = 0.0, distance_km = 0.0, vehicle_s = 0.0;
+  void add(double co2, double fuel, double distance, double seconds) {
+    co2_g += co2;
+    fuel_g += fuel;
+    distance_km += distance;
+    vehicle_s += seconds;
+  }
+};
+
+enum class TripStatus { running, arrived };
+
+struct TripRecord {
+  std::string vehicle_id, vtype, model_file;
+  double depart_s = 0.0, arrival_s = -1.0;
+  Totals totals;
+  double cold_co2_g = 0.0;  // emitted with the coolant below 70 °C
+  int teleports = 0;
+  TripStatus status = TripStatus::running;
+};
+
+class Accounting {
+ public:
+  explicit Accounting(double interval_s) : interval_s_(interval_s) {}
+
+  // Index of an edge id, interned on first sight.
+  std::size_t edge_index(const std::string& edge_id);
+  const std::vector<std::string>& edge_ids() const { return edge_ids_; }
+
+  // One vehicle-step on an edge at a simulation time.
+  void add(std::size_t edge, double time_s, double co2_g, double fuel_g, double distance_km, double vehicle_s,
+           bool cold_engine, TripRecord& trip);
+
+  void finish_trip(TripRecord trip) { trips_.push_back(std::move(trip)); }
+
+  double interval_s() const { return interval_s_; }
+  std::size_t interval_count() const { return network_.size(); }
+  const Totals& network(std::size_t interval) const { return network_[interval]; }
+  // Totals of an edge in an interval (zero when nothing drove there).
+  const Totals& edge(std::size_t interval, std::size_t edge) const;
+  const std::vector<TripRecord>& trips() const { return trips_; }
+
+ private:
+  double interval_s_;
+  std::vector<std::string> edge_ids_;
+  std::unordered_map<std::string, std::size_t> edge_lookup_;
+  std::vector<std::vector<Totals>> edges_;  // [interval][edge]
+  std::vector<Totals> network_;             // [interval]
+  std::vector<TripRecord> trips_;
+};
+
+}  // namespace lab2road

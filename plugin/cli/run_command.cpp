@@ -1,0 +1,97 @@
+// `lab2road run`: a SUMO scenario end to end, embedded (libsumo), every vehicle with its own model.
+#include <boost/program_options.hpp>
+#include <csignal>
+#include <cstdlib>
+#include <dlfcn.h>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "sumo/controller.hpp"
+
+namespace lab2road::cli {
+
+namespace po = boost::program_options;
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void request_stop(int) { g_stop.store(true); }
+
+// The SUMO controller module, beside the executable (build tree) or in LAB2ROAD_MODULE_DIR.
+RunScenarioFunction load_controller() {
+  std::filesystem::path dir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
+  if (const char* override_dir = std::getenv("LAB2ROAD_MODULE_DIR")) dir = override_dir;
+  const std::filesystem::path module = dir / "liblab2road_sumo.so";
+  void* handle = dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) throw std::runtime_error("cannot load the SUMO coupling " + module.string() + ": " + dlerror());
+  void* symbol = dlsym(handle, kRunScenarioSymbol);
+  if (symbol == nullptr) throw std::runtime_error(module.string() + " has no " + kRunScenarioSymbol);
+  return reinterpret_cast<RunScenarioFunction>(symbol);
+}
+}  // namespace
+
+int run_command(int argc, const char* const* argv) {
+  po::options_description options(
+      "lab2road run: step a SUMO scenario with a calibrated CO2 model per vehicle\n\n"
+      "usage: lab2road run SCENARIO.sumocfg --out DIR [options]\n\noptions");
+  RunOptions run;
+  std::string sumocfg, out_dir, fleet_file, on_missing = "error", config_file;
+  std::vector<std::string> effects;
+  options.add_options()
+      ("help,h", "show this help")
+      ("scenario", po::value(&sumocfg)->required(), "the SUMO configuration (*.sumocfg); also the first positional argument")
+      ("out", po::value(&out_dir)->required(), "output directory (created): edges.csv, vehicles.csv, network.csv, edgedata.xml, summary.json")
+      ("step-length", po::value<double>(), "SUMO step length, s (default: the scenario's)")
+      ("interval", po::value(&run.interval_s)->default_value(300.0), "aggregation interval of edges.csv and network.csv, s")
+      ("ambient-c", po::value(&run.ambient_c)->default_value(20.0), "ambient temperature, °C")
+      ("altitude-offset-m", po::value(&run.altitude_offset_m)->default_value(0.0), "added to the network's heights, m (a town at altitude)")
+      ("start-coolant-c", po::value<double>(), "coolant temperature at departure, °C (default: ambient, a cold start)")
+      ("effect", po::value(&effects)->composing(), ("an effect for the whole fleet, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())
+      ("end", po::value<double>(), "stop at this simulation time, s (default: the scenario's end, or when all vehicles arrived)")
+      ("seed", po::value<int>(), "SUMO's random seed")
+      ("fleet", po::value(&fleet_file), "fleet mapping CSV: VTYPE,MODEL_FILE per line (vType or vTypeDistribution id)")
+      ("on-missing", po::value(&on_missing)->default_value("error"), "a vehicle without a model: error, or generic (a generic passenger car, counted)")
+      ("config", po::value(&config_file), "read options from this file (KEY = VALUE per line, the long option names)")
+      ("quiet", "no progress line, no SUMO warnings");
+  po::positional_options_description positional;
+  positional.add("scenario", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
+  if (vm.count("help")) {
+    std::cout << options << "\nCtrl-C stops the run and writes the outputs of what was simulated, with \"partial\": true.\n";
+    return kExitOk;
+  }
+  if (vm.count("config")) {
+    std::ifstream in(vm["config"].as<std::string>());
+    if (!in) throw std::invalid_argument("--config: cannot open " + vm["config"].as<std::string>());
+    po::store(po::parse_config_file(in, options), vm);  // the command line wins: stored first
+  }
+  po::notify(vm);
+
+  run.sumocfg = sumocfg;
+  run.out_dir = out_dir;
+  run.fleet_file = fleet_file;
+  if (!std::filesystem::exists(run.sumocfg)) throw std::invalid_argument(sumocfg + ": no such SUMO configuration");
+  if (vm.count("step-length")) run.step_length_s = vm["step-length"].as<double>();
+  if (vm.count("start-coolant-c")) run.start_coolant_c = vm["start-coolant-c"].as<double>();
+  if (vm.count("end")) run.end_s = vm["end"].as<double>();
+  if (vm.count("seed")) run.seed = vm["seed"].as<int>();
+  if (on_missing != "error" && on_missing != "generic") throw std::invalid_argument("--on-missing: expected error or generic, got '" + on_missing + "'");
+  run.on_missing = on_missing == "generic" ? OnMissingModel::generic : OnMissingModel::error;
+  if (run.interval_s <= 0.0) throw std::invalid_argument("--interval: expected a positive number of seconds");
+  for (const std::string& effect : effects) set_effect_from_assignment(run.effects, effect);
+  run.effect_assignments = effects;
+  run.quiet = vm.count("quiet") > 0;
+
+  // SUMO looks for its data (XML schemas) under SUMO_HOME; Debian installs it here.
+  setenv("SUMO_HOME", LAB2ROAD_SUMO_HOME, 0);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  const RunReport report = load_controller()(run, g_stop);
+  std::cerr << "lab2road run: " << (report.partial ? "stopped early; partial " : "") << "outputs in " << out_dir
+            << " (" << report.vehicle_steps << " vehicle-steps, " << report.simulated_s << " s simulated, "
+            << report.wall_s << " s wall)\n";
+  return report.partial ? kExitFailure : kExitOk;
+}
+
+}  // namespace lab2road::cli

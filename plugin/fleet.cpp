@@ -1,0 +1,160 @@
+#include "fleet.hpp"
+
+#include <fstream>
+#include <pugixml.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "generic_calibration.hpp"
+#include "io/input_error.hpp"
+#include "io/vehicle_json.hpp"
+
+namespace lab2road {
+
+namespace {
+
+std::filesystem::path resolve(const std::filesystem::path& base_file, const std::string& value) {
+  const std::filesystem::path path(value);
+  return (path.is_absolute() ? path : base_file.parent_path() / path).lexically_normal();
+}
+
+std::string param_value(const pugi::xml_node& element) {
+  for (const pugi::xml_node param : element.children("param")) {
+    if (std::string(param.attribute("key").value()) == kVehicleParamKey) return param.attribute("value").value();
+  }
+  return "";
+}
+
+// The generic cars by vClass: what is known of a typical one.
+VehicleSpec generic_spec(const std::string& vclass) {
+  VehicleSpec spec;
+  spec.id = "generic_" + vclass;
+  spec.fuel = FuelType::gasoline;
+  spec.engine.capacity_cc = 1498;
+  spec.engine.rated_power_kw = 96;
+  spec.transmission.type = TransmissionType::manual;
+  spec.transmission.gears = 6;
+  spec.vehicle.mass_kg = 1350;
+  spec.vehicle.tyre = "205/55 R16";
+  return spec;
+}
+
+bool is_passenger_class(const std::string& vclass) {
+  return vclass.empty() || vclass == "passenger" || vclass == "private" || vclass == "taxi" || vclass == "evehicle" ||
+         vclass == "custom1" || vclass == "custom2";
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> sumocfg_inputs(const std::filesystem::path& sumocfg, const char* key) {
+  std::vector<std::filesystem::path> files;
+  pugi::xml_document doc;
+  if (!doc.load_file(sumocfg.c_str())) return files;  // SUMO reports a malformed configuration itself
+  const pugi::xml_node input = doc.child("configuration").child("input");
+  const std::string value = input.child(key).attribute("value").value();
+  std::istringstream list(value);
+  for (std::string item; std::getline(list, item, ',');) {
+    std::istringstream words(item);
+    for (std::string word; words >> word;) files.push_back(resolve(sumocfg, word));
+  }
+  return files;
+}
+
+Fleet::Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& fleet_file, OnMissingModel on_missing,
+             const Effects& effects)
+    : sumocfg_(sumocfg.string()), on_missing_(on_missing), effects_(effects) {
+  std::vector<std::filesystem::path> files = sumocfg_inputs(sumocfg, "additional-files");
+  const auto routes = sumocfg_inputs(sumocfg, "route-files");
+  files.insert(files.end(), routes.begin(), routes.end());
+  for (const auto& file : files) {
+    pugi::xml_document doc;
+    if (!doc.load_file(file.c_str())) continue;  // SUMO itself reports unreadable inputs
+    for (const pugi::xpath_node found : doc.select_nodes("//vType")) {
+      const pugi::xml_node vtype = found.node();
+      const std::string value = param_value(vtype);
+      if (!value.empty()) vtype_files_[vtype.attribute("id").value()] = resolve(file, value).string();
+      const pugi::xml_node parent = vtype.parent();
+      if (std::string(parent.name()) == "vTypeDistribution") {
+        distributions_[parent.attribute("id").value()].push_back(vtype.attribute("id").value());
+      }
+    }
+    for (const char* tag : {"vehicle", "trip", "flow"}) {
+      for (const pugi::xml_node vehicle : doc.child("routes").children(tag)) {
+        const std::string value = param_value(vehicle);
+        if (!value.empty()) vehicle_files_[vehicle.attribute("id").value()] = resolve(file, value).string();
+      }
+    }
+  }
+  if (!fleet_file.empty()) {
+    std::ifstream in(fleet_file);
+    if (!in) throw InputError(fleet_file.string(), "", "cannot open the fleet mapping file");
+    std::string line;
+    int line_number = 0;
+    while (std::getline(in, line)) {
+      ++line_number;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (line.empty() || line[0] == '#' || (line_number == 1 && line.rfind("vtype,", 0) == 0)) continue;
+      const auto comma = line.find(',');
+      if (comma == std::string::npos || comma == 0 || comma + 1 == line.size()) {
+        throw InputError(fleet_file.string(), "line " + std::to_string(line_number),
+                         "expected VTYPE,MODEL_FILE (a vType or vTypeDistribution id and a model file)");
+      }
+      const std::string file = resolve(fleet_file, line.substr(comma + 1)).string();
+      const std::string id = line.substr(0, comma);
+      mapped_files_[id] = file;
+      if (const auto members = distributions_.find(id); members != distributions_.end()) {
+        for (const std::string& member : members->second) mapped_files_.try_emplace(member, file);
+      }
+    }
+  }
+}
+
+void Fleet::load_all_named() {
+  for (const auto* files : {&vtype_files_, &vehicle_files_, &mapped_files_}) {
+    for (const auto& [id, file] : *files) load(file);
+  }
+}
+
+const VehicleParams& Fleet::load(const std::string& file) {
+  auto& slot = models_[file];
+  if (!slot) {
+    VehicleParams params = load_vehicle(file).params;
+    params.effects = effects_;
+    slot = std::make_unique<VehicleParams>(std::move(params));
+  }
+  return *slot;
+}
+
+const VehicleParams& Fleet::generic_for(const std::string& vclass) {
+  const std::string key = "generic:" + vclass;
+  auto& slot = models_[key];
+  if (!slot) {
+    VehicleParams params = generic_calibration(generic_spec(vclass)).params;
+    params.effects = effects_;
+    slot = std::make_unique<VehicleParams>(std::move(params));
+  }
+  return *slot;
+}
+
+FleetModel Fleet::model_for(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass) {
+  if (const auto it = vehicle_files_.find(vehicle_id); it != vehicle_files_.end()) return {&load(it->second), it->second};
+  // A flow's vehicles are FLOW.N.
+  if (const auto dot = vehicle_id.rfind('.'); dot != std::string::npos) {
+    if (const auto it = vehicle_files_.find(vehicle_id.substr(0, dot)); it != vehicle_files_.end()) {
+      return {&load(it->second), it->second};
+    }
+  }
+  for (const auto* files : {&vtype_files_, &mapped_files_}) {
+    if (const auto it = files->find(vtype); it != files->end()) return {&load(it->second), it->second};
+  }
+  if (on_missing_ == OnMissingModel::generic && is_passenger_class(vclass)) {
+    ++generic_vehicles_;
+    return {&generic_for("passenger"), "generic:passenger"};
+  }
+  throw InputError(sumocfg_, "vType '" + vtype + "'", "vehicle '" + vehicle_id + "' of vType '" + vtype + "' (vClass " + vclass +
+                           ") has no model: give the vType <param key=\"lab2road.vehicle\" value=\"FILE\"/>, map it "
+                           "in --fleet, or use --on-missing generic" +
+                           (is_passenger_class(vclass) ? "" : " (generic models exist for passenger cars only)"));
+}
+
+}  // namespace lab2road

@@ -1,0 +1,109 @@
+#include "run_outputs.hpp"
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "io/atomic_file.hpp"
+
+namespace lab2road {
+
+namespace {
+
+// Enough digits that sums read back agree to 1e-12.
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", value);
+  return text;
+}
+
+std::string xml_escape(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    switch (c) {
+      case '&': escaped += "&amp;"; break;
+      case '<': escaped += "&lt;"; break;
+      case '>': escaped += "&gt;"; break;
+      case '"': escaped += "&quot;"; break;
+      default: escaped += c;
+    }
+  }
+  return escaped;
+}
+
+double gkm(const Totals& totals) { return totals.distance_km > 0.0 ? totals.co2_g / totals.distance_km : 0.0; }
+
+const char* status_text(const TripRecord& trip) { return trip.status == TripStatus::arrived ? "arrived" : "running_at_end"; }
+
+}  // namespace
+
+void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
+                       bool partial) {
+  std::filesystem::create_directories(out_dir);
+  const double interval_s = accounting.interval_s();
+  std::ostringstream edges, network, edgedata;
+  edges << "interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm\n";
+  network << "interval_begin_s,interval_end_s,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm\n";
+  edgedata << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+           << "<!-- lab2road per-edge CO2: CO2_abs and fuel_abs in mg (as SUMO's emission meandata), co2_g in g,\n"
+           << "     co2_gkm in g per vehicle-km, distance_km, sampledSeconds in vehicle-seconds. -->\n"
+           << "<meandata>\n";
+  Totals total;
+  for (std::size_t interval = 0; interval < accounting.interval_count(); ++interval) {
+    const std::string begin = number(static_cast<double>(interval) * interval_s);
+    const std::string end = number(static_cast<double>(interval + 1) * interval_s);
+    const Totals& net = accounting.network(interval);
+    network << begin << ',' << end << ',' << number(net.co2_g) << ',' << number(net.fuel_g) << ','
+            << number(net.distance_km) << ',' << number(net.vehicle_s) << ',' << number(gkm(net)) << '\n';
+    total.add(net.co2_g, net.fuel_g, net.distance_km, net.vehicle_s);
+    edgedata << "    <interval begin=\"" << begin << "\" end=\"" << end << "\" id=\"lab2road\">\n";
+    for (std::size_t edge = 0; edge < accounting.edge_ids().size(); ++edge) {
+      const Totals& e = accounting.edge(interval, edge);
+      if (e.vehicle_s <= 0.0) continue;
+      const std::string& id = accounting.edge_ids()[edge];
+      edges << begin << ',' << end << ',' << id << ',' << number(e.co2_g) << ',' << number(e.fuel_g) << ','
+            << number(e.distance_km) << ',' << number(e.vehicle_s) << ',' << number(gkm(e)) << '\n';
+      edgedata << "        <edge id=\"" << xml_escape(id) << "\" sampledSeconds=\"" << number(e.vehicle_s)
+               << "\" CO2_abs=\"" << number(e.co2_g * 1000.0) << "\" fuel_abs=\"" << number(e.fuel_g * 1000.0)
+               << "\" co2_g=\"" << number(e.co2_g) << "\" co2_gkm=\"" << number(gkm(e)) << "\" distance_km=\""
+               << number(e.distance_km) << "\"/>\n";
+    }
+    edgedata << "    </interval>\n";
+  }
+  edgedata << "</meandata>\n";
+
+  std::ostringstream vehicles;
+  vehicles << "vehicle,vtype,model,depart_s,arrival_s,distance_km,co2_g,co2_gkm,fuel_g,cold_co2_share,status,teleports\n";
+  std::size_t arrived = 0, running = 0, teleports = 0;
+  for (const TripRecord& trip : accounting.trips()) {
+    const Totals& t = trip.totals;
+    vehicles << trip.vehicle_id << ',' << trip.vtype << ',' << trip.model_file << ',' << number(trip.depart_s) << ','
+             << (trip.status == TripStatus::arrived ? number(trip.arrival_s) : "") << ',' << number(t.distance_km)
+             << ',' << number(t.co2_g) << ',' << number(gkm(t)) << ',' << number(t.fuel_g) << ','
+             << number(t.co2_g > 0.0 ? trip.cold_co2_g / t.co2_g : 0.0) << ',' << status_text(trip) << ','
+             << trip.teleports << '\n';
+    (trip.status == TripStatus::arrived ? arrived : running) += 1;
+    teleports += static_cast<std::size_t>(trip.teleports);
+  }
+
+  summary["partial"] = partial;
+  summary["totals"] = {{"co2_g", total.co2_g},
+                       {"fuel_g", total.fuel_g},
+                       {"distance_km", total.distance_km},
+                       {"vehicle_s", total.vehicle_s},
+                       {"co2_gkm", gkm(total)}};
+  summary["counts"]["vehicles"] = accounting.trips().size();
+  summary["counts"]["arrived"] = arrived;
+  summary["counts"]["running_at_end"] = running;
+  summary["counts"]["teleports"] = teleports;
+  summary["counts"]["edges"] = accounting.edge_ids().size();
+
+  write_file_atomically(out_dir / "edges.csv", edges.str());
+  write_file_atomically(out_dir / "network.csv", network.str());
+  write_file_atomically(out_dir / "vehicles.csv", vehicles.str());
+  write_file_atomically(out_dir / "edgedata.xml", edgedata.str());
+  // Last: a complete summary.json says the other files are complete.
+  write_file_atomically(out_dir / "summary.json", summary.dump(2) + "\n");
+}
+
+}  // namespace lab2road

@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Generates the hilly_town scenario: a 8 x 8 town grid (250 m blocks, traffic lights) on a hill, and
+an hour of random demand drawn from the calibrated cars of calibrations/.
+
+The hill: node heights z = 40 m * exp(-r^2 / (2 * 600 m)^2) around the grid centre, plus a ridge
+along x, so edges climb and fall with grades of about 2-8 %. Deterministic (fixed seeds); needs SUMO's
+netgenerate, netconvert and tools/randomTrips.py (SUMO_HOME, default /usr/share/sumo).
+
+Usage: scenarios/hilly_town/generate.py [--period 0.6] [--end 3600]
+"""
+import argparse, math, os, subprocess, sys, tempfile
+import xml.etree.ElementTree as ET
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SUMO_HOME = os.environ.get("SUMO_HOME", "/usr/share/sumo")
+GRID, BLOCK_M = 8, 250.0
+
+# The fleet: vType id -> (calibration file relative to this directory, share, vClass).
+FLEET = {
+    "petrol_small": ("../../calibrations/paper_vehicle_6.vehicle.json", 0.25),
+    "petrol_turbo": ("../../calibrations/paper_vehicle_4.vehicle.json", 0.20),
+    "diesel_dct": ("../../calibrations/paper_vehicle_7.vehicle.json", 0.20),
+    "diesel_wagon": ("../../calibrations/paper_vehicle_3.vehicle.json", 0.15),
+    "suv_automatic": ("../../calibrations/paper_vehicle_5.vehicle.json", 0.10),
+    "camry": ("../../calibrations/camry_2018_xle.vehicle.json", 0.10),
+}
+
+
+def run(*cmd):
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+
+
+def height_m(x, y):
+    cx = cy = (GRID - 1) * BLOCK_M / 2
+    r2 = (x - cx) ** 2 + (y - cy) ** 2
+    return 40.0 * math.exp(-r2 / (2 * 600.0 ** 2)) + 12.0 * math.sin(x / 350.0)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--period", type=float, default=0.35, help="seconds between departures (randomTrips -p)")
+    ap.add_argument("--end", type=float, default=3600, help="last departure, s")
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        flat = os.path.join(tmp, "flat.net.xml")
+        run("netgenerate", "--grid", "--grid.number", str(GRID), "--grid.length", str(BLOCK_M), "-L", "2",
+            "-j", "traffic_light", "--tls.guess", "true", "--no-turnarounds", "true", "--seed", "1", "-o", flat)
+        plain = os.path.join(tmp, "plain")
+        run("netconvert", "-s", flat, "--plain-output-prefix", plain)
+        nodes = ET.parse(plain + ".nod.xml")
+        for node in nodes.getroot().iter("node"):
+            node.set("z", "%.2f" % height_m(float(node.get("x")), float(node.get("y"))))
+        nodes.write(plain + ".nod.xml")
+        run("netconvert", "-n", plain + ".nod.xml", "-e", plain + ".edg.xml", "-x", plain + ".con.xml",
+            "-i", plain + ".tll.xml", "-o", os.path.join(HERE, "hilly_town.net.xml"), "--no-warnings", "true")
+    net = os.path.join(HERE, "hilly_town.net.xml")
+    with open(os.path.join(HERE, "fleet.add.xml"), "w") as f:
+        f.write("<!-- The fleet: each vType names its calibrated model (paths relative to this file). -->\n")
+        f.write('<additional>\n    <vTypeDistribution id="town_fleet">\n')
+        for vtype, (model, share) in FLEET.items():
+            f.write(f'        <vType id="{vtype}" probability="{share}" vClass="passenger">\n')
+            f.write(f'            <param key="lab2road.vehicle" value="{model}"/>\n        </vType>\n')
+        f.write("    </vTypeDistribution>\n</additional>\n")
+    run(sys.executable, os.path.join(SUMO_HOME, "tools", "randomTrips.py"), "-n", net,
+        "-r", os.path.join(HERE, "hilly_town.rou.xml"), "-o", os.path.join(tempfile.gettempdir(), "hilly_town.trips.xml"),
+        "-b", "0", "-e", str(a.end), "-p", str(a.period), "--seed", "1", "--min-distance", "600",
+        "--fringe-factor", "5", "--validate", "--trip-attributes", 'type="town_fleet" departSpeed="max"',
+        "--additional-file", os.path.join(HERE, "fleet.add.xml"))
+    # duarouter copies the fleet into the routes: keep it in fleet.add.xml only, and drop the generator's
+    # comment (it carries a date and absolute paths), so the files are reproducible.
+    routes_path = os.path.join(HERE, "hilly_town.rou.xml")
+    routes = ET.parse(routes_path)
+    root = routes.getroot()
+    for element in list(root):
+        if element.tag in ("vType", "vTypeDistribution"):
+            root.remove(element)
+    ET.indent(routes, "    ")
+    routes.write(routes_path, encoding="UTF-8", xml_declaration=True)
+    alt = os.path.join(HERE, "hilly_town.rou.alt.xml")
+    if os.path.exists(alt):
+        os.remove(alt)
+    print("wrote", net, "and hilly_town.rou.xml, fleet.add.xml")
+
+
+if __name__ == "__main__":
+    main()

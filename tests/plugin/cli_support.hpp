@@ -1,0 +1,68 @@
+// Running the built lab2road as a user does, for the tests of plugin/.
+#pragma once
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+namespace lab2road::test {
+
+struct CliRun {
+  int status;
+  std::string out;  // stdout (and stderr, when asked)
+};
+
+// Any command line, through the shell.
+inline CliRun run_cli_command(const std::string& command_line, bool with_stderr = true) {
+  const std::string command = command_line + (with_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buffer{};
+  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+inline CliRun run_cli(const std::string& arguments, bool with_stderr = true) {
+  return run_cli_command(std::string(LAB2ROAD_BINARY) + " " + arguments, with_stderr);
+}
+
+inline std::string source_path(const std::string& relative) { return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative; }
+
+inline std::filesystem::path temp_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("lab2road_test_" + name);
+}
+
+inline std::filesystem::path temp_file(const std::string& name, const std::string& content) {
+  const auto path = temp_path(name);
+  std::ofstream(path) << content;
+  return path;
+}
+
+inline std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A CSV with a header as rows of cells, the header first.
+inline std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream cellstream(line);
+    for (std::string cell; std::getline(cellstream, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+}  // namespace lab2road::test

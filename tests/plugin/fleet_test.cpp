@@ -1,0 +1,63 @@
+#include "fleet.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "io/input_error.hpp"
+
+namespace lab2road {
+namespace {
+
+const std::filesystem::path kHill = std::filesystem::path(LAB2ROAD_SOURCE_DIR) / "tests/plugin/scenarios/hill_road/hill.sumocfg";
+const std::filesystem::path kUnmapped = std::filesystem::path(LAB2ROAD_SOURCE_DIR) / "tests/plugin/scenarios/hill_road/unmapped.sumocfg";
+
+TEST(Fleet, ReadsTheVTypeParamRelativeToItsFile) {
+  Fleet fleet(kHill, {}, OnMissingModel::error, {});
+  const FleetModel model = fleet.model_for("east.0", "small_petrol", "passenger");
+  EXPECT_EQ(std::filesystem::path(model.file).filename(), "paper_vehicle_6.vehicle.json");
+  EXPECT_TRUE(std::filesystem::exists(model.file));
+  EXPECT_EQ(model.params->id, "paper_vehicle_6");
+}
+
+TEST(Fleet, SameFileSameModelInstance) {
+  Fleet fleet(kHill, {}, OnMissingModel::error, {});
+  EXPECT_EQ(fleet.model_for("east.0", "small_petrol", "passenger").params,
+            fleet.model_for("west.3", "small_petrol", "passenger").params);
+}
+
+TEST(Fleet, MappingFileAndGenericFallback) {
+  const auto mapping = std::filesystem::temp_directory_path() / "lab2road_fleet_test.csv";
+  std::ofstream(mapping) << "vtype,model\nunmapped," << LAB2ROAD_SOURCE_DIR << "/calibrations/paper_vehicle_4.vehicle.json\n";
+  Fleet mapped(kUnmapped, mapping, OnMissingModel::error, {});
+  EXPECT_EQ(mapped.model_for("east.0", "unmapped", "passenger").params->id, "paper_vehicle_4");
+
+  Fleet strict(kUnmapped, {}, OnMissingModel::error, {});
+  EXPECT_THROW(strict.model_for("east.0", "unmapped", "passenger"), InputError);
+  Fleet lenient(kUnmapped, {}, OnMissingModel::generic, {});
+  EXPECT_EQ(lenient.model_for("east.0", "unmapped", "passenger").file, "generic:passenger");
+  EXPECT_EQ(lenient.generic_vehicle_count(), 1u);
+  EXPECT_THROW(lenient.model_for("truck.0", "unmapped", "truck"), InputError) << "no generic truck";
+}
+
+TEST(Fleet, EffectsApplyToEveryModel) {
+  Effects effects;
+  effects.payload_mass_kg = 250.0;
+  Fleet fleet(kHill, {}, OnMissingModel::generic, effects);
+  EXPECT_EQ(fleet.model_for("east.0", "small_petrol", "passenger").params->effects.payload_mass_kg, 250.0);
+  EXPECT_EQ(fleet.model_for("x", "other", "passenger").params->effects.payload_mass_kg, 250.0);
+}
+
+TEST(Fleet, MalformedMappingLineIsNamed) {
+  const auto mapping = std::filesystem::temp_directory_path() / "lab2road_fleet_bad.csv";
+  std::ofstream(mapping) << "vtype,model\njust_a_vtype\n";
+  try {
+    Fleet fleet(kUnmapped, mapping, OnMissingModel::error, {});
+    FAIL() << "expected an error";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("line 2"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace lab2road

@@ -1,0 +1,196 @@
+// `lab2road run` on real SUMO (libsumo, embedded) and small real scenarios: nothing is mocked.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <unistd.h>
+
+#include "cli_support.hpp"
+
+namespace lab2road::test {
+namespace {
+
+const std::string kHill = source_path("tests/plugin/scenarios/hill_road/hill.sumocfg");
+const std::string kUnmapped = source_path("tests/plugin/scenarios/hill_road/unmapped.sumocfg");
+const std::string kTown = source_path("scenarios/hilly_town/hilly_town.sumocfg");
+
+// Runs a scenario into a fresh directory; returns the directory.
+std::filesystem::path run_scenario(const std::string& name, const std::string& arguments) {
+  const auto out = temp_path("run_" + name);
+  std::filesystem::remove_all(out);
+  const CliRun r = run_cli("run " + arguments + " --out " + out.string() + " --quiet");
+  EXPECT_EQ(r.status, 0) << r.out;
+  return out;
+}
+
+nlohmann::json summary(const std::filesystem::path& out) { return nlohmann::json::parse(read_file(out / "summary.json")); }
+
+// Column sums of a CSV by column name.
+std::map<std::string, double> column_sums(const std::filesystem::path& file) {
+  const auto rows = read_csv(file);
+  std::map<std::string, double> sums;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    for (std::size_t c = 0; c < rows[0].size() && c < rows[r].size(); ++c) {
+      char* end = nullptr;
+      const double value = std::strtod(rows[r][c].c_str(), &end);
+      if (end != rows[r][c].c_str() && *end == '\0') sums[rows[0][c]] += value;
+    }
+  }
+  return sums;
+}
+
+double co2_gkm_of_edge(const std::filesystem::path& out, const std::string& edge) {
+  double co2_g = 0, distance_km = 0;
+  for (const auto& row : read_csv(out / "edges.csv")) {
+    if (row.size() > 5 && row[2] == edge) {
+      co2_g += std::stod(row[3]);
+      distance_km += std::stod(row[5]);
+    }
+  }
+  return co2_g / distance_km;
+}
+
+void expect_conserved(const std::filesystem::path& out) {
+  const auto edges = column_sums(out / "edges.csv");
+  const auto vehicles = column_sums(out / "vehicles.csv");
+  const auto network = column_sums(out / "network.csv");
+  const auto totals = summary(out)["totals"];
+  for (const char* column : {"co2_g", "fuel_g", "distance_km"}) {
+    const double total = totals[column].get<double>();
+    ASSERT_GT(total, 0.0) << column;
+    EXPECT_NEAR(edges.at(column) / total, 1.0, 1e-9) << column << ": edges.csv";
+    EXPECT_NEAR(vehicles.at(column) / total, 1.0, 1e-9) << column << ": vehicles.csv";
+    EXPECT_NEAR(network.at(column) / total, 1.0, 1e-9) << column << ": network.csv";
+  }
+}
+
+TEST(Run, EdgesVehiclesAndNetworkAddUpToTheSameTotals) {
+  expect_conserved(run_scenario("hill", kHill));
+  expect_conserved(run_scenario("town", kTown + " --end 400 --interval 120"));
+}
+
+TEST(Run, UphillEmitsMoreThanTheSameRoadDownhill) {
+  const auto out = run_scenario("hill", kHill);
+  // AB climbs 50 m over 1 km, BA is the same road the other way; likewise CB and BC.
+  EXPECT_GT(co2_gkm_of_edge(out, "AB"), 2.0 * co2_gkm_of_edge(out, "BA"));
+  EXPECT_GT(co2_gkm_of_edge(out, "CB"), 2.0 * co2_gkm_of_edge(out, "BC"));
+}
+
+TEST(Run, AHeavierCalibrationEmitsMore) {
+  // The same car 500 kg heavier, mapped to the scenario's vType through --fleet.
+  auto spec = nlohmann::json::parse(read_file(source_path("calibrations/paper_vehicle_6.vehicle.json")));
+  spec["vehicle"]["mass_kg"] = spec["vehicle"]["mass_kg"].get<double>() + 500.0;
+  spec["vehicle"]["max_mass_kg"] = spec["vehicle"]["max_mass_kg"].get<double>() + 500.0;
+  const auto heavy = temp_file("heavy.vehicle.json", spec.dump());
+  const auto light_fleet = temp_file("light_fleet.csv", "vtype,model\nunmapped," + source_path("calibrations/paper_vehicle_6.vehicle.json") + "\n");
+  const auto heavy_fleet = temp_file("heavy_fleet.csv", "vtype,model\nunmapped," + heavy.string() + "\n");
+  const double light_g = summary(run_scenario("light", kUnmapped + " --fleet " + light_fleet.string()))["totals"]["co2_g"];
+  const double heavy_g = summary(run_scenario("heavy", kUnmapped + " --fleet " + heavy_fleet.string()))["totals"]["co2_g"];
+  EXPECT_GT(heavy_g, 1.05 * light_g);
+}
+
+TEST(Run, FleetEffectsChangeTheTotalsTheExpectedWay) {
+  const double base = summary(run_scenario("base", kHill))["totals"]["co2_g"];
+  EXPECT_GT(summary(run_scenario("payload", kHill + " --effect payload_mass=300"))["totals"]["co2_g"].get<double>(), base);
+  EXPECT_GT(summary(run_scenario("ac", kHill + " --ambient-c 35 --effect auxiliary_load_ambient=0.1"))["totals"]["co2_g"].get<double>(),
+            summary(run_scenario("hot", kHill + " --ambient-c 35"))["totals"]["co2_g"].get<double>());
+  EXPECT_LT(summary(run_scenario("warm", kHill + " --start-coolant-c 85"))["totals"]["co2_g"].get<double>(), base);
+}
+
+TEST(Run, ArrivalsMatchSumosOwnCount) {
+  const auto out = run_scenario("hill", kHill);
+  const auto tripinfo = temp_path("tripinfo.xml");
+  const CliRun sumo = run_cli_command("sumo -c " + kHill + " --tripinfo-output " + tripinfo.string() + " --no-step-log true");
+  ASSERT_EQ(sumo.status, 0) << sumo.out;
+  const std::string trips = read_file(tripinfo);
+  std::size_t sumo_arrivals = 0;
+  for (std::size_t at = trips.find("<tripinfo "); at != std::string::npos; at = trips.find("<tripinfo ", at + 1)) ++sumo_arrivals;
+  EXPECT_EQ(summary(out)["counts"]["arrived"].get<std::size_t>(), sumo_arrivals);
+  EXPECT_EQ(sumo_arrivals, 80u);
+}
+
+TEST(Run, TwoRunsGiveIdenticalOutputs) {
+  const auto first = run_scenario("first", kTown + " --end 300");
+  const auto second = run_scenario("second", kTown + " --end 300");
+  for (const char* file : {"edges.csv", "vehicles.csv", "network.csv", "edgedata.xml"}) {
+    EXPECT_EQ(read_file(first / file), read_file(second / file)) << file;
+  }
+  EXPECT_EQ(summary(first)["totals"], summary(second)["totals"]);
+}
+
+TEST(Run, EdgedataIsSumoMeandataInMilligrams) {
+  const auto out = run_scenario("hill", kHill);
+  const std::string xml = read_file(out / "edgedata.xml");
+  EXPECT_NE(xml.find("<meandata>"), std::string::npos);
+  EXPECT_NE(xml.find("<interval begin=\"0\" end=\"300\" id=\"lab2road\">"), std::string::npos);
+  // One edge: CO2_abs (mg) is 1000 × co2_g.
+  const auto at = xml.find("<edge id=\"AB\"");
+  ASSERT_NE(at, std::string::npos);
+  const auto attribute = [&](const std::string& name) {
+    const auto start = xml.find(name + "=\"", at) + name.size() + 2;
+    return std::stod(xml.substr(start, xml.find('"', start) - start));
+  };
+  EXPECT_NEAR(attribute("CO2_abs"), 1000.0 * attribute("co2_g"), 1e-6 * attribute("CO2_abs"));
+}
+
+TEST(Run, ModelsComeFromParamsFleetOrGeneric) {
+  const auto out = run_scenario("generic", kUnmapped + " --on-missing generic");
+  EXPECT_EQ(summary(out)["counts"]["generic_model_vehicles"].get<int>(), 5);
+  const auto rows = read_csv(out / "vehicles.csv");
+  ASSERT_GT(rows.size(), 1u);
+  EXPECT_EQ(rows[1][2], "generic:passenger");
+  const auto hill = run_scenario("hill", kHill);
+  EXPECT_NE(read_csv(hill / "vehicles.csv")[1][2].find("paper_vehicle_6.vehicle.json"), std::string::npos);
+}
+
+TEST(Run, BadInputFailsClearly) {
+  const auto out = temp_path("run_bad").string();
+  const struct {
+    std::string arguments, expected;
+  } cases[] = {
+      {"run /nonexistent.sumocfg --out " + out, "/nonexistent.sumocfg"},
+      {"run " + temp_file("broken.sumocfg", "<configuration><input>").string() + " --out " + out, "broken.sumocfg"},
+      {"run " + kUnmapped + " --out " + out, "vType 'unmapped'"},
+      {"run " + kUnmapped + " --out " + out + " --fleet " +
+           temp_file("missing_model.csv", "unmapped,/nonexistent/car.vehicle.json\n").string(),
+       "/nonexistent/car.vehicle.json"},
+      {"run " + kHill + " --out " + out + " --effect warp_drive=1", "warp_drive"},
+      {"run " + kHill + " --out " + out + " --on-missing maybe", "--on-missing"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run_cli(c.arguments);
+    EXPECT_NE(r.status, 0) << c.arguments;
+    EXPECT_NE(r.out.find(c.expected), std::string::npos) << c.arguments << "\n" << r.out;
+  }
+  // SUMO's own message is passed on.
+  const CliRun broken = run_cli("run " + temp_path("broken.sumocfg").string() + " --out " + out);
+  EXPECT_NE(broken.out.find("Error"), std::string::npos) << broken.out;
+}
+
+TEST(Run, InterruptLeavesCompletePartialOutputs) {
+  const auto out = temp_path("run_interrupted");
+  std::filesystem::remove_all(out);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string out_arg = out.string();
+    execl(LAB2ROAD_BINARY, LAB2ROAD_BINARY, "run", kTown.c_str(), "--out", out_arg.c_str(), "--quiet", nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << "a stopped run is not a success";
+  const auto s = summary(out);
+  EXPECT_TRUE(s["partial"].get<bool>());
+  EXPECT_LT(s["simulated_s"].get<double>(), 4000.0);
+  expect_conserved(out);
+}
+
+}  // namespace
+}  // namespace lab2road::test
