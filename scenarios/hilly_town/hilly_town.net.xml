@@ -1,25 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 10:06:59 by Eclipse SUMO netconvert Version 1.15.0
-<configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
-
-    <input>
-        <node-files value="/tmp/tmpejkduds4/plain.nod.xml"/>
-        <edge-files value="/tmp/tmpejkduds4/plain.edg.xml"/>
-        <connection-files value="/tmp/tmpejkduds4/plain.con.xml"/>
-        <tllogic-files value="/tmp/tmpejkduds4/plain.tll.xml"/>
-    </input>
-
-    <output>
-        <output-file value="/work/main/scenarios/hilly_town/hilly_town.net.xml"/>
-    </output>
-
-    <report>
-        <no-warnings value="true"/>
-    </report>
-
-</configuration>
--->
 
 <net version="1.9" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
