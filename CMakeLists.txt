@@ -56,7 +56,9 @@ target_compile_definitions(lab2road_model PRIVATE
 add_library(lab2road_coupling
   plugin/accounting.cpp
   plugin/fleet.cpp
+  plugin/fleet_run.cpp
   plugin/network_geometry.cpp
+  plugin/replay.cpp
   plugin/run_outputs.cpp
 )
 target_include_directories(lab2road_coupling PUBLIC plugin)
@@ -66,16 +68,21 @@ target_link_libraries(lab2road_coupling PUBLIC lab2road_model pugixml::pugixml)
 # module that `lab2road run` loads on demand, so `lab2road cycle` starts in milliseconds.
 add_library(lab2road_sumo MODULE plugin/sumo/controller.cpp)
 target_link_libraries(lab2road_sumo PRIVATE lab2road_coupling SUMO::libsumocpp)
+# The same controller as a TraCI client, for `lab2road gui` (sumo-gui in its own process).
+add_library(lab2road_traci MODULE plugin/sumo/controller.cpp)
+target_compile_definitions(lab2road_traci PRIVATE LAB2ROAD_TRACI)
+target_link_libraries(lab2road_traci PRIVATE lab2road_coupling SUMO::libtracicpp)
 
 # The command-line tool.
 add_executable(lab2road
   plugin/cli/main.cpp
   plugin/cli/cycle_command.cpp
   plugin/cli/run_command.cpp
+  plugin/cli/replay_command.cpp
 )
 target_include_directories(lab2road PRIVATE plugin)
-target_link_libraries(lab2road PRIVATE lab2road_model Boost::program_options ${CMAKE_DL_LIBS})
-add_dependencies(lab2road lab2road_sumo)
+target_link_libraries(lab2road PRIVATE lab2road_coupling Boost::program_options ${CMAKE_DL_LIBS})
+add_dependencies(lab2road lab2road_sumo lab2road_traci)
 set(LAB2ROAD_SUMO_HOME "/usr/share/sumo" CACHE PATH "SUMO_HOME when the environment has none")
 target_compile_definitions(lab2road PRIVATE LAB2ROAD_VERSION="${PROJECT_VERSION}" LAB2ROAD_SUMO_HOME="${LAB2ROAD_SUMO_HOME}")
 
@@ -86,6 +93,8 @@ endif()
 
 if(LAB2ROAD_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
+  add_executable(bare_sumo tests/bench/bare_sumo.cpp)  # the baseline of scripts/bench-sumo
+  target_link_libraries(bare_sumo PRIVATE SUMO::libsumocpp)
   add_executable(model_bench tests/bench/step_bench.cpp)
   target_link_libraries(model_bench PRIVATE lab2road_model benchmark::benchmark)
   target_compile_definitions(model_bench PRIVATE

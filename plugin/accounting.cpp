@@ -10,8 +10,7 @@ std::size_t Accounting::edge_index(const std::string& edge_id) {
   return it->second;
 }
 
-void Accounting::add(std::size_t edge, double time_s, double co2_g, double fuel_g, double distance_km, double vehicle_s,
-                     bool cold_engine, TripRecord& trip) {
+void Accounting::add(std::size_t edge, double time_s, const Totals& step, bool cold_engine, TripRecord& trip) {
   const auto interval = static_cast<std::size_t>(std::max(0.0, std::floor(time_s / interval_s_)));
   if (interval >= network_.size()) {
     network_.resize(interval + 1);
@@ -19,10 +18,10 @@ void Accounting::add(std::size_t edge, double time_s, double co2_g, double fuel_
   }
   std::vector<Totals>& edges = edges_[interval];
   if (edge >= edges.size()) edges.resize(edge_ids_.size());
-  edges[edge].add(co2_g, fuel_g, distance_km, vehicle_s);
-  network_[interval].add(co2_g, fuel_g, distance_km, vehicle_s);
-  trip.totals.add(co2_g, fuel_g, distance_km, vehicle_s);
-  if (cold_engine) trip.cold_co2_g += co2_g;
+  edges[edge].add(step);
+  network_[interval].add(step);
+  trip.totals.add(step);
+  if (cold_engine) trip.cold_co2_g += step.co2_g;
 }
 
 const Totals& Accounting::edge(std::size_t interval, std::size_t edge) const {

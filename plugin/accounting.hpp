@@ -12,12 +12,15 @@ namespace lab2road {
 
 struct Totals {
   double co2_g = 0.0, fuel_g = 0.0, distance_km = 0.0, vehicle_s = 0.0;
-  void add(double co2, double fuel, double distance, double seconds) {
+  double sumo_co2_g = 0.0;  // SUMO's own model beside ours (--compare-sumo)
+  void add(double co2, double fuel, double distance, double seconds, double sumo_co2 = 0.0) {
     co2_g += co2;
     fuel_g += fuel;
     distance_km += distance;
     vehicle_s += seconds;
+    sumo_co2_g += sumo_co2;
   }
+  void add(const Totals& other) { add(other.co2_g, other.fuel_g, other.distance_km, other.vehicle_s, other.sumo_co2_g); }
 };
 
 enum class TripStatus { running, arrived };
@@ -40,8 +43,7 @@ class Accounting {
   const std::vector<std::string>& edge_ids() const { return edge_ids_; }
 
   // One vehicle-step on an edge at a simulation time.
-  void add(std::size_t edge, double time_s, double co2_g, double fuel_g, double distance_km, double vehicle_s,
-           bool cold_engine, TripRecord& trip);
+  void add(std::size_t edge, double time_s, const Totals& step, bool cold_engine, TripRecord& trip);
 
   void finish_trip(TripRecord trip) { trips_.push_back(std::move(trip)); }
 

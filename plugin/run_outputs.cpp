@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "io/atomic_file.hpp"
 
@@ -32,48 +33,80 @@ std::string xml_escape(const std::string& text) {
 }
 
 double gkm(const Totals& totals) { return totals.distance_km > 0.0 ? totals.co2_g / totals.distance_km : 0.0; }
+double sumo_gkm(const Totals& totals) { return totals.distance_km > 0.0 ? totals.sumo_co2_g / totals.distance_km : 0.0; }
+
+std::string meandata_edge(const std::string& id, const Totals& e) {
+  return "        <edge id=\"" + xml_escape(id) + "\" sampledSeconds=\"" + number(e.vehicle_s) + "\" CO2_abs=\"" +
+         number(e.co2_g * 1000.0) + "\" fuel_abs=\"" + number(e.fuel_g * 1000.0) + "\" co2_g=\"" + number(e.co2_g) +
+         "\" co2_gkm=\"" + number(gkm(e)) + "\" distance_km=\"" + number(e.distance_km) + "\"/>\n";
+}
 
 const char* status_text(const TripRecord& trip) { return trip.status == TripStatus::arrived ? "arrived" : "running_at_end"; }
 
 }  // namespace
 
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
-                       bool partial) {
+                       bool partial, bool with_sumo_co2) {
+  // SUMO's CO2 beside ours, when compared: two more columns or attributes.
+  const std::string sumo_header = with_sumo_co2 ? ",sumo_co2_g,sumo_co2_gkm" : "";
+  const auto sumo_cells = [with_sumo_co2](const Totals& t) {
+    std::string cells;
+    if (with_sumo_co2) cells.append(",").append(number(t.sumo_co2_g)).append(",").append(number(sumo_gkm(t)));
+    return cells;
+  };
+  const auto edge_xml = [with_sumo_co2](const std::string& id, const Totals& t) {
+    std::string xml = meandata_edge(id, t);
+    if (with_sumo_co2) {
+      xml.insert(xml.size() - 3, " sumo_CO2_abs=\"" + number(t.sumo_co2_g * 1000.0) + "\" sumo_co2_gkm=\"" +
+                                     number(sumo_gkm(t)) + "\"");
+    }
+    return xml;
+  };
   std::filesystem::create_directories(out_dir);
   const double interval_s = accounting.interval_s();
-  std::ostringstream edges, network, edgedata;
-  edges << "interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm\n";
-  network << "interval_begin_s,interval_end_s,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm\n";
-  edgedata << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-           << "<!-- lab2road per-edge CO2: CO2_abs and fuel_abs in mg (as SUMO's emission meandata), co2_g in g,\n"
-           << "     co2_gkm in g per vehicle-km, distance_km, sampledSeconds in vehicle-seconds. -->\n"
-           << "<meandata>\n";
+  std::ostringstream edges, network, edgedata, edgedata_total;
+  std::vector<Totals> edge_totals(accounting.edge_ids().size());
+  edges << "interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm" << sumo_header << "\n";
+  network << "interval_begin_s,interval_end_s,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm" << sumo_header << "\n";
+  const char* header =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<!-- lab2road per-edge CO2: CO2_abs and fuel_abs in mg (as SUMO's emission meandata), co2_g in g,\n"
+      "     co2_gkm in g per vehicle-km, distance_km, sampledSeconds in vehicle-seconds. -->\n"
+      "<meandata>\n";
+  edgedata << header;
+  edgedata_total << header;
   Totals total;
   for (std::size_t interval = 0; interval < accounting.interval_count(); ++interval) {
     const std::string begin = number(static_cast<double>(interval) * interval_s);
     const std::string end = number(static_cast<double>(interval + 1) * interval_s);
     const Totals& net = accounting.network(interval);
     network << begin << ',' << end << ',' << number(net.co2_g) << ',' << number(net.fuel_g) << ','
-            << number(net.distance_km) << ',' << number(net.vehicle_s) << ',' << number(gkm(net)) << '\n';
-    total.add(net.co2_g, net.fuel_g, net.distance_km, net.vehicle_s);
+            << number(net.distance_km) << ',' << number(net.vehicle_s) << ',' << number(gkm(net)) << sumo_cells(net)
+            << '\n';
+    total.add(net);
     edgedata << "    <interval begin=\"" << begin << "\" end=\"" << end << "\" id=\"lab2road\">\n";
     for (std::size_t edge = 0; edge < accounting.edge_ids().size(); ++edge) {
       const Totals& e = accounting.edge(interval, edge);
       if (e.vehicle_s <= 0.0) continue;
       const std::string& id = accounting.edge_ids()[edge];
       edges << begin << ',' << end << ',' << id << ',' << number(e.co2_g) << ',' << number(e.fuel_g) << ','
-            << number(e.distance_km) << ',' << number(e.vehicle_s) << ',' << number(gkm(e)) << '\n';
-      edgedata << "        <edge id=\"" << xml_escape(id) << "\" sampledSeconds=\"" << number(e.vehicle_s)
-               << "\" CO2_abs=\"" << number(e.co2_g * 1000.0) << "\" fuel_abs=\"" << number(e.fuel_g * 1000.0)
-               << "\" co2_g=\"" << number(e.co2_g) << "\" co2_gkm=\"" << number(gkm(e)) << "\" distance_km=\""
-               << number(e.distance_km) << "\"/>\n";
+            << number(e.distance_km) << ',' << number(e.vehicle_s) << ',' << number(gkm(e)) << sumo_cells(e) << '\n';
+      edgedata << edge_xml(id, e);
+      edge_totals[edge].add(e);
     }
     edgedata << "    </interval>\n";
   }
   edgedata << "</meandata>\n";
+  edgedata_total << "    <interval begin=\"0\" end=\"" << number(static_cast<double>(accounting.interval_count()) * interval_s)
+                 << "\" id=\"lab2road_total\">\n";
+  for (std::size_t edge = 0; edge < edge_totals.size(); ++edge) {
+    if (edge_totals[edge].vehicle_s > 0.0) edgedata_total << edge_xml(accounting.edge_ids()[edge], edge_totals[edge]);
+  }
+  edgedata_total << "    </interval>\n</meandata>\n";
 
   std::ostringstream vehicles;
-  vehicles << "vehicle,vtype,model,depart_s,arrival_s,distance_km,co2_g,co2_gkm,fuel_g,cold_co2_share,status,teleports\n";
+  vehicles << "vehicle,vtype,model,depart_s,arrival_s,distance_km,co2_g,co2_gkm,fuel_g,cold_co2_share,status,teleports"
+           << sumo_header << "\n";
   std::size_t arrived = 0, running = 0, teleports = 0;
   for (const TripRecord& trip : accounting.trips()) {
     const Totals& t = trip.totals;
@@ -81,7 +114,7 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
              << (trip.status == TripStatus::arrived ? number(trip.arrival_s) : "") << ',' << number(t.distance_km)
              << ',' << number(t.co2_g) << ',' << number(gkm(t)) << ',' << number(t.fuel_g) << ','
              << number(t.co2_g > 0.0 ? trip.cold_co2_g / t.co2_g : 0.0) << ',' << status_text(trip) << ','
-             << trip.teleports << '\n';
+             << trip.teleports << sumo_cells(t) << '\n';
     (trip.status == TripStatus::arrived ? arrived : running) += 1;
     teleports += static_cast<std::size_t>(trip.teleports);
   }
@@ -92,6 +125,10 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
                        {"distance_km", total.distance_km},
                        {"vehicle_s", total.vehicle_s},
                        {"co2_gkm", gkm(total)}};
+  if (with_sumo_co2) {
+    summary["totals"]["sumo_co2_g"] = total.sumo_co2_g;
+    summary["totals"]["sumo_co2_gkm"] = sumo_gkm(total);
+  }
   summary["counts"]["vehicles"] = accounting.trips().size();
   summary["counts"]["arrived"] = arrived;
   summary["counts"]["running_at_end"] = running;
@@ -102,6 +139,7 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
   write_file_atomically(out_dir / "network.csv", network.str());
   write_file_atomically(out_dir / "vehicles.csv", vehicles.str());
   write_file_atomically(out_dir / "edgedata.xml", edgedata.str());
+  write_file_atomically(out_dir / "edgedata_total.xml", edgedata_total.str());
   // Last: a complete summary.json says the other files are complete.
   write_file_atomically(out_dir / "summary.json", summary.dump(2) + "\n");
 }

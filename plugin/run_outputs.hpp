@@ -1,5 +1,6 @@
 // What `lab2road run` writes into its output directory, each file atomically:
-// edges.csv, vehicles.csv, network.csv, edgedata.xml (SUMO meandata) and summary.json.
+// edges.csv, vehicles.csv, network.csv, edgedata.xml (SUMO meandata per interval), edgedata_total.xml
+// (one interval: the whole run) and summary.json.
 #pragma once
 
 #include <filesystem>
@@ -9,8 +10,9 @@
 
 namespace lab2road {
 
-// `summary` carries the run's parameters and counts; totals and `partial` are added here.
+// `summary` carries the run's parameters and counts; totals and `partial` are added here. With
+// `with_sumo_co2`, each file has SUMO's own CO2 beside ours (sumo_co2_g, sumo_co2_gkm).
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
-                       bool partial);
+                       bool partial, bool with_sumo_co2);
 
 }  // namespace lab2road

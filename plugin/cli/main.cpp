@@ -1,5 +1,6 @@
 // lab2road: per-vehicle calibrated CO2 models for SUMO. `lab2road SUBCOMMAND --help` for each.
 #include <boost/program_options/errors.hpp>
+#include <csignal>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -13,6 +14,21 @@
 #endif
 
 namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void request_stop(int) { g_stop.store(true); }
+}  // namespace
+
+const std::atomic<bool>& lab2road::cli::stop_on_interrupt() {
+  static const bool installed = [] {
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+    return true;
+  }();
+  (void)installed;
+  return g_stop;
+}
+
+namespace {
 
 struct Subcommand {
   std::string_view name;
@@ -23,6 +39,8 @@ struct Subcommand {
 constexpr Subcommand kSubcommands[] = {
     {"cycle", lab2road::cli::cycle_command, "drive one vehicle over a driving cycle or a recorded trip"},
     {"run", lab2road::cli::run_command, "step a SUMO scenario, every vehicle with its own model"},
+    {"gui", lab2road::cli::gui_command, "the same in sumo-gui (TraCI), vehicles coloured by CO2 rate"},
+    {"replay", lab2road::cli::replay_command, "the same models and outputs from a SUMO fcd-output (offline)"},
 };
 
 void print_usage(std::ostream& out) {

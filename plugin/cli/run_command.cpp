@@ -1,6 +1,5 @@
 // `lab2road run`: a SUMO scenario end to end, embedded (libsumo), every vehicle with its own model.
 #include <boost/program_options.hpp>
-#include <csignal>
 #include <cstdlib>
 #include <dlfcn.h>
 #include <fstream>
@@ -14,26 +13,27 @@ namespace lab2road::cli {
 namespace po = boost::program_options;
 
 namespace {
-std::atomic<bool> g_stop{false};
-extern "C" void request_stop(int) { g_stop.store(true); }
 
-// The SUMO controller module, beside the executable (build tree) or in LAB2ROAD_MODULE_DIR.
-RunScenarioFunction load_controller() {
+// A SUMO controller module, beside the executable (build tree) or in LAB2ROAD_MODULE_DIR: embedded
+// libsumo for `run`, the TraCI client for `gui`.
+RunScenarioFunction load_controller(bool gui) {
   std::filesystem::path dir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
   if (const char* override_dir = std::getenv("LAB2ROAD_MODULE_DIR")) dir = override_dir;
-  const std::filesystem::path module = dir / "liblab2road_sumo.so";
+  const std::filesystem::path module = dir / (gui ? "liblab2road_traci.so" : "liblab2road_sumo.so");
+  const char* entry = gui ? kRunScenarioTraciSymbol : kRunScenarioSymbol;
   void* handle = dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) throw std::runtime_error("cannot load the SUMO coupling " + module.string() + ": " + dlerror());
-  void* symbol = dlsym(handle, kRunScenarioSymbol);
-  if (symbol == nullptr) throw std::runtime_error(module.string() + " has no " + kRunScenarioSymbol);
+  void* symbol = dlsym(handle, entry);
+  if (symbol == nullptr) throw std::runtime_error(module.string() + " has no " + entry);
   return reinterpret_cast<RunScenarioFunction>(symbol);
 }
-}  // namespace
 
-int run_command(int argc, const char* const* argv) {
+int run_or_gui(int argc, const char* const* argv, bool gui) {
   po::options_description options(
-      "lab2road run: step a SUMO scenario with a calibrated CO2 model per vehicle\n\n"
-      "usage: lab2road run SCENARIO.sumocfg --out DIR [options]\n\noptions");
+      gui ? "lab2road gui: the same as run, in sumo-gui (over TraCI), vehicles coloured by their CO2 rate\n\n"
+            "usage: lab2road gui SCENARIO.sumocfg --out DIR [options]\n\noptions"
+          : "lab2road run: step a SUMO scenario with a calibrated CO2 model per vehicle\n\n"
+            "usage: lab2road run SCENARIO.sumocfg --out DIR [options]\n\noptions");
   RunOptions run;
   std::string sumocfg, out_dir, fleet_file, on_missing = "error", config_file;
   std::vector<std::string> effects;
@@ -52,7 +52,9 @@ int run_command(int argc, const char* const* argv) {
       ("fleet", po::value(&fleet_file), "fleet mapping CSV: VTYPE,MODEL_FILE per line (vType or vTypeDistribution id)")
       ("on-missing", po::value(&on_missing)->default_value("error"), "a vehicle without a model: error, or generic (a generic passenger car, counted)")
       ("config", po::value(&config_file), "read options from this file (KEY = VALUE per line, the long option names)")
+      ("compare-sumo", po::value(&run.compare_sumo_class), "also evaluate SUMO's own model of this emission class (e.g. HBEFA4/PC_petrol_Euro-4) for every vehicle: sumo_co2_g beside co2_g in every output")
       ("quiet", "no progress line, no SUMO warnings");
+  if (gui) options.add_options()("screenshot", po::value<std::string>(), "save the view as this PNG at the end");
   po::positional_options_description positional;
   positional.add("scenario", 1);
   po::variables_map vm;
@@ -82,16 +84,20 @@ int run_command(int argc, const char* const* argv) {
   for (const std::string& effect : effects) set_effect_from_assignment(run.effects, effect);
   run.effect_assignments = effects;
   run.quiet = vm.count("quiet") > 0;
+  if (gui && vm.count("screenshot")) run.screenshot = std::filesystem::absolute(vm["screenshot"].as<std::string>());
 
   // SUMO looks for its data (XML schemas) under SUMO_HOME; Debian installs it here.
   setenv("SUMO_HOME", LAB2ROAD_SUMO_HOME, 0);
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  const RunReport report = load_controller()(run, g_stop);
-  std::cerr << "lab2road run: " << (report.partial ? "stopped early; partial " : "") << "outputs in " << out_dir
+  const RunReport report = load_controller(gui)(run, stop_on_interrupt());
+  std::cerr << (gui ? "lab2road gui: " : "lab2road run: ") << (report.partial ? "stopped early; partial " : "") << "outputs in " << out_dir
             << " (" << report.vehicle_steps << " vehicle-steps, " << report.simulated_s << " s simulated, "
             << report.wall_s << " s wall)\n";
   return report.partial ? kExitFailure : kExitOk;
 }
+
+}  // namespace
+
+int run_command(int argc, const char* const* argv) { return run_or_gui(argc, argv, false); }
+int gui_command(int argc, const char* const* argv) { return run_or_gui(argc, argv, true); }
 
 }  // namespace lab2road::cli

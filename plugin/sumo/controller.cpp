@@ -1,17 +1,24 @@
+// Compiled twice: embedded (libsumo) for `run`, and as a TraCI client (libtraci, LAB2ROAD_TRACI) for
+// `gui`, which drives sumo-gui. The same code; over TraCI a getter is a round trip (~34 µs), so the
+// vehicles' values come from subscriptions there instead.
 #include "controller.hpp"
 
+#ifdef LAB2ROAD_TRACI
+#include <libsumo/libtraci.h>
+#else
 #include <libsumo/libsumo.h>
+#endif
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <nlohmann/json.hpp>
-#include <map>
-#include <unordered_map>
 
 #include "accounting.hpp"
+#include "fleet_run.hpp"
 #include "io/input_error.hpp"
 #include "network_geometry.hpp"
 #include "run_outputs.hpp"
@@ -27,77 +34,36 @@ namespace {
 // A steeper mean grade over an edge is a network error, not a road: hold grades to ±20 %.
 constexpr double kMaxGrade_pct = 20.0;
 constexpr double kProgressPeriod_s = 2.0;
-constexpr std::size_t kNoEdge = static_cast<std::size_t>(-1);
 
-// Where a vehicle is, kept here so that each step needs only two getters (speed, route index): the
-// route index changes when the vehicle enters its next edge; grade and height come from the network.
-struct Track {
-  int route_index = -1;           // -1: not known yet (just departed, or back from a teleport)
-  double previous_speed_mps = 0.0;
-  double edge_position_m = 0.0;   // distance driven on the current edge
-  const EdgeGeometry* geometry = nullptr;
-};
+#ifdef LAB2ROAD_TRACI
+constexpr bool kOverTraci = true;
+#else
+constexpr bool kOverTraci = false;
+#endif
 
-// The running vehicles, as parallel arrays: the model's batch form takes the middle four as spans.
-struct Running {
-  std::vector<std::string> ids;
-  std::vector<const VehicleParams*> params;
-  std::vector<VehicleState> states;
-  std::vector<StepInput> inputs;
-  std::vector<StepOutput> outputs;
-  std::vector<std::size_t> edges;  // accounting index of the current (last normal) edge
-  std::vector<Track> tracks;
-  std::vector<TripRecord> trips;
-  std::unordered_map<std::string, std::size_t> index;
+// The colour of a vehicle by its CO2 rate, on a fixed scale (docs/sumo.md): green below 1 g/s,
+// through yellow (3 g/s) to red (6 g/s and more). Bins, so that a colour is sent only on a change.
+constexpr std::array<double, 6> kColourBins_gps{1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
+int colour_bin(double co2_gps) {
+  return static_cast<int>(std::upper_bound(kColourBins_gps.begin(), kColourBins_gps.end(), co2_gps) -
+                          kColourBins_gps.begin());
+}
+libsumo::TraCIColor bin_colour(int bin) {
+  static const std::array<libsumo::TraCIColor, 7> colours{
+      libsumo::TraCIColor(0, 170, 0), libsumo::TraCIColor(110, 200, 0), libsumo::TraCIColor(200, 220, 0),
+      libsumo::TraCIColor(255, 200, 0), libsumo::TraCIColor(255, 140, 0), libsumo::TraCIColor(240, 70, 0),
+      libsumo::TraCIColor(200, 0, 0)};
+  return colours[static_cast<std::size_t>(bin)];
+}
 
-  void add(std::string id, const VehicleParams* model, VehicleState state, TripRecord trip) {
-    index[id] = ids.size();
-    ids.push_back(std::move(id));
-    params.push_back(model);
-    states.push_back(state);
-    inputs.emplace_back();
-    outputs.emplace_back();
-    edges.push_back(kNoEdge);
-    tracks.emplace_back();
-    trips.push_back(std::move(trip));
-  }
-
-  // Swap-remove; returns the vehicle's trip and state.
-  std::pair<TripRecord, VehicleState> remove(std::size_t i) {
-    std::pair<TripRecord, VehicleState> removed{std::move(trips[i]), states[i]};
-    const std::size_t last = ids.size() - 1;
-    index.erase(ids[i]);
-    if (i != last) {
-      ids[i] = std::move(ids[last]);
-      params[i] = params[last];
-      states[i] = states[last];
-      edges[i] = edges[last];
-      tracks[i] = tracks[last];
-      trips[i] = std::move(trips[last]);
-      index[ids[i]] = i;
-    }
-    ids.pop_back();
-    params.pop_back();
-    states.pop_back();
-    inputs.pop_back();
-    outputs.pop_back();
-    edges.pop_back();
-    tracks.pop_back();
-    trips.pop_back();
-    return removed;
-  }
-};
-
-struct Teleporting {
-  const VehicleParams* params;
-  VehicleState state;
-  TripRecord trip;
-  std::size_t edge;
-};
+double result_double(const libsumo::TraCIResults& results, int variable) {
+  return static_cast<const libsumo::TraCIDouble*>(results.at(variable).get())->value;
+}
 
 std::vector<std::string> sumo_command(const RunOptions& options) {
-  std::vector<std::string> command{"sumo", "-c", options.sumocfg.string(), "--no-step-log", "true",
-                                   "--duration-log.disable", "true"};
+  std::vector<std::string> command{kOverTraci ? "sumo-gui" : "sumo", "-c", options.sumocfg.string(), "--no-step-log",
+                                   "true", "--duration-log.disable", "true"};
+  if (kOverTraci) command.insert(command.end(), {"--start", "true", "--quit-on-end", "true", "--window-size", "1200,800"});
   if (options.step_length_s) command.insert(command.end(), {"--step-length", std::to_string(*options.step_length_s)});
   if (options.seed) command.insert(command.end(), {"--seed", std::to_string(*options.seed)});
   if (options.quiet) command.insert(command.end(), {"--no-warnings", "true"});
@@ -126,8 +92,9 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   const std::string sumo_version = S::Simulation::getVersion().second;
 
   Accounting accounting(options.interval_s);
-  Running running;
-  std::map<std::string, Teleporting> teleporting;  // ordered: outputs are reproducible
+  const bool comparing = !options.compare_sumo_class.empty();
+  FleetRun running(fleet, accounting, options.start_coolant_c.value_or(options.ambient_c));
+  std::vector<double> sumo_co2_g;
   RunReport report;
   auto last_progress = wall_start;
   const auto progress = [&](bool final) {
@@ -139,7 +106,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
     const double t = report.simulated_s;
     const double eta = end_s > 0 && t > 0 ? wall * (end_s - t) / t : 0.0;
     std::fprintf(stderr, "\rlab2road run: t %.0f of %.0f s, %zu running, wall %.0f s, ETA %.0f s   %s", t, end_s,
-                 running.ids.size(), wall, std::max(0.0, eta), final ? "\n" : "");
+                 running.size(), wall, std::max(0.0, eta), final ? "\n" : "");
     std::fflush(stderr);
   };
 
@@ -156,66 +123,47 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
 
       for (const std::string& id : S::Simulation::getDepartedIDList()) {
         const std::string vtype = S::Vehicle::getTypeID(id);
-        const FleetModel model = fleet.model_for(id, vtype, S::VehicleType::getVehicleClass(vtype));
-        TripRecord trip;
-        trip.vehicle_id = id;
-        trip.vtype = vtype;
-        trip.model_file = model.file;
-        trip.depart_s = step_start_s;
-        running.add(id, model.params, initial_state(*model.params, options.start_coolant_c.value_or(options.ambient_c)),
-                    std::move(trip));
-      }
-      // A teleport moves a vehicle without driving: no emissions, no distance, counted.
-      for (const std::string& id : S::Simulation::getStartingTeleportIDList()) {
-        const auto it = running.index.find(id);
-        if (it == running.index.end()) continue;
-        const std::size_t edge = running.edges[it->second];
-        const VehicleParams* params = running.params[it->second];
-        auto [trip, state] = running.remove(it->second);
-        ++trip.teleports;
-        teleporting[id] = {params, state, std::move(trip), edge};
-      }
-      for (const std::string& id : S::Simulation::getEndingTeleportIDList()) {
-        const auto it = teleporting.find(id);
-        if (it == teleporting.end()) continue;
-        running.add(id, it->second.params, it->second.state, std::move(it->second.trip));
-        running.edges.back() = it->second.edge;  // until it reaches its next edge
-        teleporting.erase(it);
-      }
-      for (const std::string& id : S::Simulation::getArrivedIDList()) {
-        auto finish = [&](TripRecord trip) {
-          trip.status = TripStatus::arrived;
-          trip.arrival_s = time_s;
-          accounting.finish_trip(std::move(trip));
-        };
-        if (const auto it = running.index.find(id); it != running.index.end()) {
-          finish(running.remove(it->second).first);
-        } else if (const auto t = teleporting.find(id); t != teleporting.end()) {
-          finish(std::move(t->second.trip));  // removed while teleporting
-          teleporting.erase(t);
+        running.depart(id, vtype, S::VehicleType::getVehicleClass(vtype), step_start_s);
+        if (comparing) S::Vehicle::setEmissionClass(id, options.compare_sumo_class);
+        if (kOverTraci) {
+          S::Vehicle::subscribe(id, {libsumo::VAR_SPEED, libsumo::VAR_ROUTE_INDEX, libsumo::VAR_ROAD_ID,
+                                     libsumo::VAR_LANEPOSITION, libsumo::VAR_ACCELERATION});
         }
       }
+      for (const std::string& id : S::Simulation::getStartingTeleportIDList()) running.start_teleport(id);
+      for (const std::string& id : S::Simulation::getEndingTeleportIDList()) running.end_teleport(id);
+      for (const std::string& id : S::Simulation::getArrivedIDList()) running.arrive(id, time_s);
 
-      const std::size_t n = running.ids.size();
+      const std::size_t n = running.size();
+      const libsumo::SubscriptionResults subscribed =
+          kOverTraci ? S::Vehicle::getAllSubscriptionResults() : libsumo::SubscriptionResults();
       for (std::size_t i = 0; i < n; ++i) {
-        const std::string& id = running.ids[i];
-        StepInput& input = running.inputs[i];
-        Track& track = running.tracks[i];
-        const double speed_mps = S::Vehicle::getSpeed(id);
-        if (track.route_index < 0) track.previous_speed_mps = speed_mps - S::Vehicle::getAcceleration(id) * dt_s;
+        const std::string& id = running.id(i);
+        StepInput& input = running.input(i);
+        VehicleTrack& track = running.track(i);
+        // Over TraCI: the subscription's values (a new subscription answers from the next step on).
+        const auto values = kOverTraci ? subscribed.find(id) : subscribed.end();
+        const bool have = values != subscribed.end() && !values->second.empty();
+        const auto get = [&](int variable, auto getter) { return have ? result_double(values->second, variable) : getter(id); };
+        const double speed_mps = get(libsumo::VAR_SPEED, S::Vehicle::getSpeed);
+        if (track.route_index < 0) {
+          track.previous_speed_mps = speed_mps - get(libsumo::VAR_ACCELERATION, S::Vehicle::getAcceleration) * dt_s;
+        }
         input.accel_mps2 = (speed_mps - track.previous_speed_mps) / dt_s;
         // Euler (SUMO's default) moves a vehicle by its new speed; ballistic by the mean.
         input.speed_mps = ballistic ? 0.5 * (speed_mps + track.previous_speed_mps) : speed_mps;
         track.previous_speed_mps = speed_mps;
-        const int route_index = S::Vehicle::getRouteIndex(id);
+        const int route_index =
+            have ? static_cast<const libsumo::TraCIInt*>(values->second.at(libsumo::VAR_ROUTE_INDEX).get())->value
+                 : S::Vehicle::getRouteIndex(id);
         if (route_index != track.route_index) {
           track.route_index = route_index;
-          const std::string road = S::Vehicle::getRoadID(id);
+          const std::string road = have ? values->second.at(libsumo::VAR_ROAD_ID)->getString() : S::Vehicle::getRoadID(id);
           // Junction-internal edges (":…") count to the edge the vehicle came from.
-          if (!road.empty() && (road[0] != ':' || running.edges[i] == kNoEdge)) {
-            running.edges[i] = accounting.edge_index(road);
+          if (!road.empty() && (road[0] != ':' || running.edge(i) == kNoEdge)) {
+            running.edge(i) = accounting.edge_index(road);
             track.geometry = &geometry.edge(road);
-            track.edge_position_m = S::Vehicle::getLanePosition(id);
+            track.edge_position_m = get(libsumo::VAR_LANEPOSITION, S::Vehicle::getLanePosition);
           }
         } else {
           track.edge_position_m += input.speed_mps * dt_s;
@@ -227,15 +175,33 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
                            options.altitude_offset_m;
         input.ambient_c = options.ambient_c;
       }
-      step_batch(running.params, running.states, running.inputs, dt_s, running.outputs);
-      for (std::size_t i = 0; i < n; ++i) {
-        const StepOutput& out = running.outputs[i];
-        const bool cold = out.coolant_c < kColdEngineCoolant_c;
-        accounting.add(running.edges[i], step_start_s, out.co2_gps * dt_s, out.fuel_gps * dt_s,
-                       running.inputs[i].speed_mps * dt_s / 1000.0, dt_s, cold, running.trips[i]);
+      if (comparing) {
+        // SUMO's model: mg/s, evaluated on every call (so only when asked for).
+        sumo_co2_g.resize(n);
+        for (std::size_t i = 0; i < n; ++i) sumo_co2_g[i] = S::Vehicle::getCO2Emission(running.id(i)) * dt_s / 1000.0;
       }
-      report.vehicle_steps += n;
+      running.advance(dt_s, step_start_s, comparing ? &sumo_co2_g : nullptr);
+      if (kOverTraci) {
+        for (std::size_t i = 0; i < n; ++i) {
+          const int bin = colour_bin(running.output(i).co2_gps);
+          if (bin != running.track(i).colour_bin) {
+            running.track(i).colour_bin = bin;
+            S::Vehicle::setColor(running.id(i), bin_colour(bin));
+          }
+        }
+      }
       progress(false);
+    }
+    if (kOverTraci && !options.screenshot.empty()) {
+      // Close on the traffic (around the first vehicle still driving), taken when the view is next
+      // drawn: after one more step.
+      if (running.size() > 0) {
+        const libsumo::TraCIPosition at = S::Vehicle::getPosition(running.id(0));
+        S::GUI::setOffset("View #0", at.x, at.y);
+        S::GUI::setZoom("View #0", 1200.0);
+      }
+      S::GUI::screenshot("View #0", options.screenshot.string());
+      S::Simulation::step();
     }
   } catch (...) {
     S::Simulation::close();
@@ -244,8 +210,8 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   S::Simulation::close();
   progress(true);
 
-  for (TripRecord& trip : running.trips) accounting.finish_trip(std::move(trip));
-  for (auto& [id, parked] : teleporting) accounting.finish_trip(std::move(parked.trip));
+  running.finish();
+  report.vehicle_steps = running.vehicle_steps();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   nlohmann::json summary;
@@ -260,18 +226,26 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
                            {"end_s", end_s},
                            {"seed", options.seed ? nlohmann::json(*options.seed) : nlohmann::json(nullptr)},
                            {"fleet", options.fleet_file.string()},
-                           {"on_missing", options.on_missing == OnMissingModel::generic ? "generic" : "error"}};
+                           {"on_missing", options.on_missing == OnMissingModel::generic ? "generic" : "error"},
+                           {"compare_sumo", options.compare_sumo_class}};
   summary["simulated_s"] = report.simulated_s;
   summary["wall_s"] = report.wall_s;
   summary["vehicle_steps"] = report.vehicle_steps;
   summary["counts"]["generic_model_vehicles"] = fleet.generic_vehicle_count();
-  write_run_outputs(options.out_dir, accounting, summary, report.partial);
+  write_run_outputs(options.out_dir, accounting, summary, report.partial, comparing);
   return report;
 }
 
 }  // namespace lab2road
 
+#ifdef LAB2ROAD_TRACI
+extern "C" lab2road::RunReport lab2road_run_scenario_traci(const lab2road::RunOptions& options,
+                                                          const std::atomic<bool>& stop) {
+  return lab2road::run_scenario(options, stop);
+}
+#else
 extern "C" lab2road::RunReport lab2road_run_scenario(const lab2road::RunOptions& options,
                                                     const std::atomic<bool>& stop) {
   return lab2road::run_scenario(options, stop);
 }
+#endif

@@ -9,9 +9,9 @@ TEST(Accounting, EveryIncrementReachesEdgeTripAndNetwork) {
   Accounting accounting(60.0);
   TripRecord a, b;
   const std::size_t e1 = accounting.edge_index("e1"), e2 = accounting.edge_index("e2");
-  accounting.add(e1, 10.0, 2.0, 0.6, 0.01, 1.0, true, a);
-  accounting.add(e2, 70.0, 3.0, 0.9, 0.02, 1.0, false, a);
-  accounting.add(e2, 75.0, 5.0, 1.6, 0.03, 1.0, false, b);
+  accounting.add(e1, 10.0, {2.0, 0.6, 0.01, 1.0}, true, a);
+  accounting.add(e2, 70.0, {3.0, 0.9, 0.02, 1.0}, false, a);
+  accounting.add(e2, 75.0, {5.0, 1.6, 0.03, 1.0}, false, b);
   ASSERT_EQ(accounting.interval_count(), 2u);
   EXPECT_DOUBLE_EQ(accounting.edge(0, e1).co2_g, 2.0);
   EXPECT_DOUBLE_EQ(accounting.edge(0, e2).co2_g, 0.0);

@@ -103,7 +103,7 @@ TEST(Run, FleetEffectsChangeTheTotalsTheExpectedWay) {
 TEST(Run, ArrivalsMatchSumosOwnCount) {
   const auto out = run_scenario("hill", kHill);
   const auto tripinfo = temp_path("tripinfo.xml");
-  const CliRun sumo = run_cli_command("sumo -c " + kHill + " --tripinfo-output " + tripinfo.string() + " --no-step-log true");
+  const CliRun sumo = run_cli_command("SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} sumo -c " + kHill + " --tripinfo-output " + tripinfo.string() + " --no-step-log true");
   ASSERT_EQ(sumo.status, 0) << sumo.out;
   const std::string trips = read_file(tripinfo);
   std::size_t sumo_arrivals = 0;
@@ -134,6 +134,85 @@ TEST(Run, EdgedataIsSumoMeandataInMilligrams) {
     return std::stod(xml.substr(start, xml.find('"', start) - start));
   };
   EXPECT_NEAR(attribute("CO2_abs"), 1000.0 * attribute("co2_g"), 1e-6 * attribute("CO2_abs"));
+}
+
+TEST(Run, ComparesWithSumosOwnModel) {
+  const auto out = run_scenario("compare", kHill + " --compare-sumo HBEFA4/PC_petrol_Euro-4");
+  const auto totals = summary(out)["totals"];
+  EXPECT_GT(totals["sumo_co2_g"].get<double>(), 0.0);
+  const auto header = read_csv(out / "vehicles.csv")[0];
+  EXPECT_EQ(header.back(), "sumo_co2_gkm");
+  // HBEFA takes the slope and ignores it: our uphill/downhill contrast is far stronger than SUMO's.
+  const auto sumo_gkm = [&](const std::string& edge) {
+    double co2 = 0, km = 0;
+    for (const auto& row : read_csv(out / "edges.csv")) {
+      if (row.size() > 8 && row[2] == edge) {
+        co2 += std::stod(row[8]);
+        km += std::stod(row[5]);
+      }
+    }
+    return co2 / km;
+  };
+  EXPECT_GT(co2_gkm_of_edge(out, "AB") / co2_gkm_of_edge(out, "BA"), 1.5 * sumo_gkm("AB") / sumo_gkm("BA"));
+  expect_conserved(out);
+}
+
+// SUMO's trajectory of a scenario, for the offline coupling.
+std::filesystem::path write_fcd(const std::string& scenario, const std::string& name, const std::string& attributes) {
+  const auto fcd = temp_path(name);
+  const CliRun sumo = run_cli_command("SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} sumo -c " + scenario + " --fcd-output " + fcd.string() +
+                                      " --fcd-output.attributes " + attributes + " --no-step-log true");
+  EXPECT_EQ(sumo.status, 0) << sumo.out;
+  return fcd;
+}
+
+TEST(Replay, GivesTheLiveRunsTotalsFromSumosTrajectory) {
+  for (const std::string& scenario : {kHill, kTown + " --end 300"}) {
+    const std::string cfg = scenario.substr(0, scenario.find(' '));
+    const std::string end = scenario.size() > cfg.size() ? scenario.substr(cfg.size()) : "";
+    const auto live = run_scenario("live", scenario);
+    const auto fcd = write_fcd(cfg + (end.empty() ? "" : " --end 300"), "trajectory.xml",
+                               "speed,acceleration,slope,z,type,lane");
+    const auto replayed = temp_path("run_replayed");
+    std::filesystem::remove_all(replayed);
+    const CliRun r = run_cli("replay --fcd " + fcd.string() + " --scenario " + cfg + " --out " + replayed.string());
+    ASSERT_EQ(r.status, 0) << r.out;
+    const auto live_totals = summary(live)["totals"], replay_totals = summary(replayed)["totals"];
+    for (const char* key : {"co2_g", "fuel_g", "distance_km"}) {
+      EXPECT_NEAR(replay_totals[key].get<double>() / live_totals[key].get<double>(), 1.0, 0.01) << cfg << " " << key;
+    }
+    EXPECT_EQ(summary(replayed)["counts"]["arrived"], summary(live)["counts"]["arrived"]) << cfg;
+    expect_conserved(replayed);
+  }
+}
+
+TEST(Replay, SaysWhichFcdAttributesAreMissing) {
+  const auto fcd = write_fcd(kHill, "thin_trajectory.xml", "speed,type,lane");
+  const CliRun r = run_cli("replay --fcd " + fcd.string() + " --scenario " + kHill + " --out " + temp_path("run_thin").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("acceleration"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--fcd-output.attributes"), std::string::npos) << r.out;
+}
+
+TEST(Gui, DrivesSumoGuiOverTraciWithTheSameResults) {
+  // sumo-gui without a display: xvfb-run (package xvfb).
+  const auto out = temp_path("run_gui");
+  const auto screenshot = temp_path("gui_view.png");
+  std::filesystem::remove_all(out);
+  std::filesystem::remove(screenshot);
+  const CliRun gui = run_cli_command("SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} xvfb-run -a -s '-screen 0 1600x1200x24' " +
+                                     std::string(LAB2ROAD_BINARY) + " gui " + kHill + " --end 120 --quiet --out " +
+                                     out.string() + " --screenshot " + screenshot.string());
+  ASSERT_EQ(gui.status, 0) << gui.out;
+  const std::string png = read_file(screenshot);
+  ASSERT_GT(png.size(), 500u) << "no screenshot";
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  const auto embedded = run_scenario("embedded", kHill + " --end 120");
+  for (const char* key : {"co2_g", "fuel_g", "distance_km"}) {
+    EXPECT_NEAR(summary(out)["totals"][key].get<double>() / summary(embedded)["totals"][key].get<double>(), 1.0, 1e-9)
+        << key;
+  }
+  expect_conserved(out);
 }
 
 TEST(Run, ModelsComeFromParamsFleetOrGeneric) {
