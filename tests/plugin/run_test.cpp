@@ -100,6 +100,32 @@ TEST(Run, FleetEffectsChangeTheTotalsTheExpectedWay) {
   EXPECT_LT(summary(run_scenario("warm", kHill + " --start-coolant-c 85"))["totals"]["co2_g"].get<double>(), base);
 }
 
+TEST(Run, OptionsFromAConfigFileEqualTheCommandLine) {
+  const auto config = temp_file("hot_day.cfg", "ambient-c = 35\neffect = auxiliary_load_ambient=0.1\neffect = payload_mass=100\n");
+  const auto from_file = run_scenario("config_file", kHill + " --config " + config.string());
+  const auto from_line = run_scenario("config_line", kHill + " --ambient-c 35 --effect auxiliary_load_ambient=0.1 --effect payload_mass=100");
+  EXPECT_EQ(read_file(from_file / "edges.csv"), read_file(from_line / "edges.csv"));
+  EXPECT_EQ(summary(from_file)["parameters"]["ambient_c"].get<double>(), 35.0);
+}
+
+TEST(Run, ATeleportEmitsNothingForTheJumpAndIsCounted) {
+  // A car stopped on the one-lane climb; the ten behind it teleport past after 30 s.
+  const auto out = run_scenario("teleport", source_path("tests/plugin/scenarios/hill_road/teleport.sumocfg"));
+  EXPECT_EQ(summary(out)["counts"]["teleports"].get<int>(), 10);
+  const auto rows = read_csv(out / "vehicles.csv");
+  int teleported = 0;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    if (rows[r][11] != "1") continue;
+    ++teleported;
+    const double distance_km = std::stod(rows[r][5]), co2_gkm = std::stod(rows[r][7]);
+    EXPECT_LT(distance_km, 1.95) << rows[r][0] << ": the jump is no distance";
+    EXPECT_GT(distance_km, 1.0) << rows[r][0];
+    EXPECT_LT(co2_gkm, 400.0) << rows[r][0] << ": no spike from the discontinuity";
+  }
+  EXPECT_EQ(teleported, 10);
+  expect_conserved(out);
+}
+
 TEST(Run, ArrivalsMatchSumosOwnCount) {
   const auto out = run_scenario("hill", kHill);
   const auto tripinfo = temp_path("tripinfo.xml");
