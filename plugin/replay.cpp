@@ -73,10 +73,11 @@ std::string edge_of_lane(const std::string& lane) {
 
 RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop) {
   const auto wall_start = std::chrono::steady_clock::now();
-  Fleet fleet(options.scenario, options.fleet_file, options.on_missing, options.effects);
+  const RunEnvironment& environment = options.environment;
+  Fleet fleet(options.scenario, environment.fleet_file, environment.on_missing, environment.effects);
   fleet.load_all_named();
-  Accounting accounting(options.interval_s);
-  FleetRun running(fleet, accounting, options.start_coolant_c.value_or(options.ambient_c));
+  Accounting accounting(environment.interval_s);
+  FleetRun running(fleet, accounting, environment.departure_coolant_c());
   TimestepReader reader(options.fcd);
   RunReport report;
 
@@ -111,8 +112,8 @@ RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop
       input.accel_mps2 = vehicle.attribute("acceleration").as_double();
       const double slope_rad = vehicle.attribute("slope").as_double() * std::numbers::pi / 180.0;
       input.grade_pct = std::clamp(100.0 * std::tan(slope_rad), -kMaxGrade_pct, kMaxGrade_pct);
-      input.altitude_m = vehicle.attribute("z").as_double() + options.altitude_offset_m;
-      input.ambient_c = options.ambient_c;
+      input.altitude_m = vehicle.attribute("z").as_double() + environment.altitude_offset_m;
+      input.ambient_c = environment.ambient_c;
       const std::string lane = vehicle.attribute("lane").value();
       // Junction-internal lanes (":…") count to the edge the vehicle came from.
       if (lane.empty() || lane[0] != ':' || running.edge(*i) == kNoEdge) {
@@ -157,14 +158,8 @@ RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop
 
   nlohmann::json summary;
   summary["source"] = {{"fcd", options.fcd.string()}, {"scenario", options.scenario.string()}};
-  summary["parameters"] = {{"step_length_s", dt_s},
-                           {"interval_s", options.interval_s},
-                           {"ambient_c", options.ambient_c},
-                           {"altitude_offset_m", options.altitude_offset_m},
-                           {"start_coolant_c", options.start_coolant_c.value_or(options.ambient_c)},
-                           {"effects", options.effect_assignments},
-                           {"fleet", options.fleet_file.string()},
-                           {"on_missing", options.on_missing == OnMissingModel::generic ? "generic" : "error"}};
+  summary["parameters"] = environment_json(environment);
+  summary["parameters"]["step_length_s"] = dt_s;
   summary["simulated_s"] = report.simulated_s;
   summary["wall_s"] = report.wall_s;
   summary["vehicle_steps"] = report.vehicle_steps;

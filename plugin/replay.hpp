@@ -8,8 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "effects.hpp"
-#include "fleet.hpp"
+#include "run_environment.hpp"
 #include "sumo/controller.hpp"
 
 namespace lab2road {
@@ -18,14 +17,7 @@ struct ReplayOptions {
   std::filesystem::path fcd;
   std::filesystem::path scenario;  // optional: a sumocfg whose files name the models (lab2road.vehicle)
   std::filesystem::path out_dir;
-  double interval_s = 300.0;
-  double ambient_c = 20.0;
-  double altitude_offset_m = 0.0;
-  std::optional<double> start_coolant_c;
-  Effects effects;
-  std::vector<std::string> effect_assignments;
-  std::filesystem::path fleet_file;
-  OnMissingModel on_missing = OnMissingModel::error;
+  RunEnvironment environment;
 };
 
 // Reads the fcd file timestep by timestep (it may be far larger than memory allows as one document);

@@ -45,6 +45,16 @@ const char* status_text(const TripRecord& trip) { return trip.status == TripStat
 
 }  // namespace
 
+nlohmann::json environment_json(const RunEnvironment& environment) {
+  return {{"interval_s", environment.interval_s},
+          {"ambient_c", environment.ambient_c},
+          {"altitude_offset_m", environment.altitude_offset_m},
+          {"start_coolant_c", environment.departure_coolant_c()},
+          {"effects", environment.effect_assignments},
+          {"fleet", environment.fleet_file.string()},
+          {"on_missing", environment.on_missing == OnMissingModel::generic ? "generic" : "error"}};
+}
+
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
                        bool partial, bool with_sumo_co2) {
   // SUMO's CO2 beside ours, when compared: two more columns or attributes.

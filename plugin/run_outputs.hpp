@@ -7,8 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include "accounting.hpp"
+#include "run_environment.hpp"
 
 namespace lab2road {
+
+// The run's environment for summary.json ("parameters").
+nlohmann::json environment_json(const RunEnvironment& environment);
 
 // `summary` carries the run's parameters and counts; totals and `partial` are added here. With
 // `with_sumo_co2`, each file has SUMO's own CO2 beside ours (sumo_co2_g, sumo_co2_gkm).

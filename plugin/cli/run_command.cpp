@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "environment_options.hpp"
 #include "sumo/controller.hpp"
 
 namespace lab2road::cli {
@@ -35,25 +36,19 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
           : "lab2road run: step a SUMO scenario with a calibrated CO2 model per vehicle\n\n"
             "usage: lab2road run SCENARIO.sumocfg --out DIR [options]\n\noptions");
   RunOptions run;
-  std::string sumocfg, out_dir, fleet_file, on_missing = "error", config_file;
-  std::vector<std::string> effects;
+  std::string sumocfg, out_dir, config_file;
+  EnvironmentArguments environment;
   options.add_options()
       ("help,h", "show this help")
       ("scenario", po::value(&sumocfg)->required(), "the SUMO configuration (*.sumocfg); also the first positional argument")
       ("out", po::value(&out_dir)->required(), "output directory (created): edges.csv, vehicles.csv, network.csv, edgedata.xml, summary.json")
       ("step-length", po::value<double>(), "SUMO step length, s (default: the scenario's)")
-      ("interval", po::value(&run.interval_s)->default_value(300.0), "aggregation interval of edges.csv and network.csv, s")
-      ("ambient-c", po::value(&run.ambient_c)->default_value(20.0), "ambient temperature, °C")
-      ("altitude-offset-m", po::value(&run.altitude_offset_m)->default_value(0.0), "added to the network's heights, m (a town at altitude)")
-      ("start-coolant-c", po::value<double>(), "coolant temperature at departure, °C (default: ambient, a cold start)")
-      ("effect", po::value(&effects)->composing(), ("an effect for the whole fleet, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())
       ("end", po::value<double>(), "stop at this simulation time, s (default: the scenario's end, or when all vehicles arrived)")
       ("seed", po::value<int>(), "SUMO's random seed")
-      ("fleet", po::value(&fleet_file), "fleet mapping CSV: VTYPE,MODEL_FILE per line (vType or vTypeDistribution id)")
-      ("on-missing", po::value(&on_missing)->default_value("error"), "a vehicle without a model: error, or generic (a generic passenger car, counted)")
       ("config", po::value(&config_file), "read options from this file (KEY = VALUE per line, the long option names)")
       ("compare-sumo", po::value(&run.compare_sumo_class), "also evaluate SUMO's own model of this emission class (e.g. HBEFA4/PC_petrol_Euro-4) for every vehicle: sumo_co2_g beside co2_g in every output")
       ("quiet", "no progress line, no SUMO warnings");
+  add_environment_options(options, run.environment, environment);
   if (gui) options.add_options()("screenshot", po::value<std::string>(), "save the view as this PNG at the end");
   po::positional_options_description positional;
   positional.add("scenario", 1);
@@ -72,17 +67,11 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
 
   run.sumocfg = sumocfg;
   run.out_dir = out_dir;
-  run.fleet_file = fleet_file;
   if (!std::filesystem::exists(run.sumocfg)) throw std::invalid_argument(sumocfg + ": no such SUMO configuration");
   if (vm.count("step-length")) run.step_length_s = vm["step-length"].as<double>();
-  if (vm.count("start-coolant-c")) run.start_coolant_c = vm["start-coolant-c"].as<double>();
   if (vm.count("end")) run.end_s = vm["end"].as<double>();
   if (vm.count("seed")) run.seed = vm["seed"].as<int>();
-  if (on_missing != "error" && on_missing != "generic") throw std::invalid_argument("--on-missing: expected error or generic, got '" + on_missing + "'");
-  run.on_missing = on_missing == "generic" ? OnMissingModel::generic : OnMissingModel::error;
-  if (run.interval_s <= 0.0) throw std::invalid_argument("--interval: expected a positive number of seconds");
-  for (const std::string& effect : effects) set_effect_from_assignment(run.effects, effect);
-  run.effect_assignments = effects;
+  apply_environment_options(vm, environment, run.environment);
   run.quiet = vm.count("quiet") > 0;
   if (gui && vm.count("screenshot")) run.screenshot = std::filesystem::absolute(vm["screenshot"].as<std::string>());
 

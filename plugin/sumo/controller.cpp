@@ -74,7 +74,8 @@ std::vector<std::string> sumo_command(const RunOptions& options) {
 
 RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop) {
   const auto wall_start = std::chrono::steady_clock::now();
-  Fleet fleet(options.sumocfg, options.fleet_file, options.on_missing, options.effects);
+  const RunEnvironment& environment = options.environment;
+  Fleet fleet(options.sumocfg, environment.fleet_file, environment.on_missing, environment.effects);
   fleet.load_all_named();  // a bad model file fails before SUMO starts
   const auto net_files = sumocfg_inputs(options.sumocfg, "net-file");
   const NetworkGeometry geometry = net_files.empty() ? NetworkGeometry() : NetworkGeometry(net_files.front());
@@ -91,9 +92,9 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   const double end_s = options.end_s.value_or(S::Simulation::getEndTime());
   const std::string sumo_version = S::Simulation::getVersion().second;
 
-  Accounting accounting(options.interval_s);
+  Accounting accounting(environment.interval_s);
   const bool comparing = !options.compare_sumo_class.empty();
-  FleetRun running(fleet, accounting, options.start_coolant_c.value_or(options.ambient_c));
+  FleetRun running(fleet, accounting, environment.departure_coolant_c());
   std::vector<double> sumo_co2_g;
   RunReport report;
   auto last_progress = wall_start;
@@ -172,8 +173,8 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
         const EdgeGeometry& edge = track.geometry != nullptr ? *track.geometry : kUnknownEdge;
         input.grade_pct = std::clamp(edge.grade_pct, -kMaxGrade_pct, kMaxGrade_pct);
         input.altitude_m = edge.start_z_m + edge.grade_pct / 100.0 * std::min(track.edge_position_m, edge.length_m) +
-                           options.altitude_offset_m;
-        input.ambient_c = options.ambient_c;
+                           environment.altitude_offset_m;
+        input.ambient_c = environment.ambient_c;
       }
       if (comparing) {
         // SUMO's model: mg/s, evaluated on every call (so only when asked for).
@@ -217,17 +218,11 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   nlohmann::json summary;
   summary["scenario"] = options.sumocfg.string();
   summary["sumo_version"] = sumo_version;
-  summary["parameters"] = {{"step_length_s", dt_s},
-                           {"interval_s", options.interval_s},
-                           {"ambient_c", options.ambient_c},
-                           {"altitude_offset_m", options.altitude_offset_m},
-                           {"start_coolant_c", options.start_coolant_c.value_or(options.ambient_c)},
-                           {"effects", options.effect_assignments},
-                           {"end_s", end_s},
-                           {"seed", options.seed ? nlohmann::json(*options.seed) : nlohmann::json(nullptr)},
-                           {"fleet", options.fleet_file.string()},
-                           {"on_missing", options.on_missing == OnMissingModel::generic ? "generic" : "error"},
-                           {"compare_sumo", options.compare_sumo_class}};
+  summary["parameters"] = environment_json(environment);
+  summary["parameters"]["step_length_s"] = dt_s;
+  summary["parameters"]["end_s"] = end_s;
+  summary["parameters"]["seed"] = options.seed ? nlohmann::json(*options.seed) : nlohmann::json(nullptr);
+  summary["parameters"]["compare_sumo"] = options.compare_sumo_class;
   summary["simulated_s"] = report.simulated_s;
   summary["wall_s"] = report.wall_s;
   summary["vehicle_steps"] = report.vehicle_steps;

@@ -9,8 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "effects.hpp"
-#include "fleet.hpp"
+#include "run_environment.hpp"
 
 namespace lab2road {
 
@@ -18,16 +17,9 @@ struct RunOptions {
   std::filesystem::path sumocfg;
   std::filesystem::path out_dir;
   std::optional<double> step_length_s;
-  double interval_s = 300.0;
-  double ambient_c = 20.0;
-  double altitude_offset_m = 0.0;
-  std::optional<double> start_coolant_c;  // default: the ambient (every trip a cold start)
-  Effects effects;
-  std::vector<std::string> effect_assignments;  // as given, for the summary
+  RunEnvironment environment;
   std::optional<double> end_s;
   std::optional<int> seed;
-  std::filesystem::path fleet_file;
-  OnMissingModel on_missing = OnMissingModel::error;
   bool quiet = false;
   std::string compare_sumo_class;  // e.g. HBEFA4/PC_petrol_Euro-4: SUMO's CO2 beside ours
   std::filesystem::path screenshot;  // gui only: a PNG of the view at the end

@@ -13,6 +13,8 @@ import argparse, math, os, shutil, subprocess, sys, tempfile
 import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from scenario_tools import strip_generator_comment, write_fleet  # noqa: E402
 SUMO_HOME = os.environ.get("SUMO_HOME", "/usr/share/sumo")
 BLOCK_M = 250.0
 
@@ -35,17 +37,6 @@ def height_m(x, y, grid):
     cx = cy = (grid - 1) * BLOCK_M / 2
     r2 = (x - cx) ** 2 + (y - cy) ** 2
     return 40.0 * math.exp(-r2 / (2 * 600.0 ** 2)) + 12.0 * math.sin(x / 350.0)
-
-
-def strip_generator_comment(path):
-    """Drops the tool's header comment (a date and temporary paths): the files stay reproducible."""
-    with open(path) as f:
-        text = f.read()
-    start = text.find("<!-- generated on")
-    if start >= 0:
-        text = text[:start] + text[text.find("-->", start) + 4:]
-    with open(path, "w") as f:
-        f.write(text)
 
 
 def main():
@@ -71,14 +62,7 @@ def main():
             "-i", plain + ".tll.xml", "-o", os.path.join(out, "hilly_town.net.xml"), "--no-warnings", "true")
     net = os.path.join(out, "hilly_town.net.xml")
     strip_generator_comment(net)
-    with open(os.path.join(out, "fleet.add.xml"), "w") as f:
-        f.write("<!-- The fleet: each vType names its calibrated model (paths relative to this file). -->\n")
-        f.write('<additional>\n    <vTypeDistribution id="town_fleet">\n')
-        for vtype, (model, share) in FLEET.items():
-            f.write(f'        <vType id="{vtype}" probability="{share}" vClass="passenger">\n')
-            model_path = os.path.relpath(os.path.join(HERE, model), out)
-            f.write(f'            <param key="lab2road.vehicle" value="{model_path}"/>\n        </vType>\n')
-        f.write("    </vTypeDistribution>\n</additional>\n")
+    write_fleet(os.path.join(out, "fleet.add.xml"), "town_fleet", FLEET, HERE)
     run(sys.executable, os.path.join(SUMO_HOME, "tools", "randomTrips.py"), "-n", net,
         "-r", os.path.join(out, "hilly_town.rou.xml"), "-o", os.path.join(tempfile.gettempdir(), "hilly_town.trips.xml"),
         "-b", "0", "-e", str(a.end), "-p", str(a.period), "--seed", "1", "--min-distance", "600",

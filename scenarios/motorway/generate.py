@@ -6,9 +6,11 @@ limit of all edges of type "motorway". Deterministic; needs netconvert.
 
 Usage: scenarios/motorway/generate.py
 """
-import os, subprocess, tempfile
+import os, subprocess, tempfile, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from scenario_tools import strip_generator_comment, write_fleet  # noqa: E402
 HEIGHTS_M = [0, 10, 30, 40, 30, 10, 0]  # at the mainline nodes M0..M6, 1 km apart
 FLEET = {  # vType -> (model relative to this directory, share)
     "diesel_dct": ("../../calibrations/paper_vehicle_7.vehicle.json", 0.25),
@@ -18,16 +20,6 @@ FLEET = {  # vType -> (model relative to this directory, share)
     "petrol_turbo": ("../../calibrations/paper_vehicle_4.vehicle.json", 0.10),
     "camry": ("../../calibrations/camry_2018_xle.vehicle.json", 0.15),
 }
-
-
-def strip_generator_comment(path):
-    with open(path) as f:
-        text = f.read()
-    start = text.find("<!-- generated on")
-    if start >= 0:
-        text = text[:start] + text[text.find("-->", start) + 4:]
-    with open(path, "w") as f:
-        f.write(text)
 
 
 def main():
@@ -61,13 +53,8 @@ def main():
                         "-t", os.path.join(tmp, "m.typ.xml"), "-o", net, "--no-turnarounds", "true",
                         "--no-warnings", "true"], check=True, stdout=subprocess.DEVNULL)
         strip_generator_comment(net)
-    with open(os.path.join(HERE, "fleet.add.xml"), "w") as f:
-        f.write("<!-- The fleet: each vType names its calibrated model (paths relative to this file). -->\n")
-        f.write('<additional>\n    <vTypeDistribution id="motorway_fleet">\n')
-        for vtype, (model, share) in FLEET.items():
-            f.write(f'        <vType id="{vtype}" probability="{share}" vClass="passenger" speedFactor="normc(1.05,0.1,0.8,1.3)">\n')
-            f.write(f'            <param key="lab2road.vehicle" value="{model}"/>\n        </vType>\n')
-        f.write("    </vTypeDistribution>\n</additional>\n")
+    write_fleet(os.path.join(HERE, "fleet.add.xml"), "motorway_fleet", FLEET, HERE,
+                ' speedFactor="normc(1.05,0.1,0.8,1.3)"')
     flows = [
         ("through", "M0M1", "M5M6", 2000), ("exit2", "M0M1", "M2OFF2", 300), ("exit4", "M0M1", "M4OFF4", 300),
         ("on1", "ON1M1", "M5M6", 500), ("on1exit4", "ON1M1", "M4OFF4", 100), ("on3", "ON3M3", "M5M6", 500),

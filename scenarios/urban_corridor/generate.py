@@ -6,10 +6,12 @@ crossing and turning. A gentle rise of 1 % to the east. Deterministic; needs net
 
 Usage: scenarios/urban_corridor/generate.py
 """
-import os, subprocess, tempfile
+import os, subprocess, tempfile, sys
 import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from scenario_tools import strip_generator_comment, write_fleet  # noqa: E402
 JUNCTIONS, SPACING_M, SIDE_M = 8, 250.0, 200.0
 WAVE_MPS = 12.5      # green-wave progression speed (45 km/h)
 CYCLE_S = 80         # signal cycle
@@ -23,16 +25,6 @@ FLEET = {  # vType -> (model relative to this directory, share)
 
 def run(*cmd):
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-
-
-def strip_generator_comment(path):
-    with open(path) as f:
-        text = f.read()
-    start = text.find("<!-- generated on")
-    if start >= 0:
-        text = text[:start] + text[text.find("-->", start) + 4:]
-    with open(path, "w") as f:
-        f.write(text)
 
 
 def main():
@@ -70,13 +62,7 @@ def main():
     tree.write(net, encoding="UTF-8", xml_declaration=True)
     strip_generator_comment(net)
 
-    with open(os.path.join(HERE, "fleet.add.xml"), "w") as f:
-        f.write("<!-- The fleet: each vType names its calibrated model (paths relative to this file). -->\n")
-        f.write('<additional>\n    <vTypeDistribution id="corridor_fleet">\n')
-        for vtype, (model, share) in FLEET.items():
-            f.write(f'        <vType id="{vtype}" probability="{share}" vClass="passenger">\n')
-            f.write(f'            <param key="lab2road.vehicle" value="{model}"/>\n        </vType>\n')
-        f.write("    </vTypeDistribution>\n</additional>\n")
+    write_fleet(os.path.join(HERE, "fleet.add.xml"), "corridor_fleet", FLEET, HERE)
     flows = ['    <flow id="east" type="corridor_fleet" begin="0" end="3600" vehsPerHour="700" from="WJ1" to="J8E" departSpeed="max" departLane="best"/>',
              '    <flow id="west" type="corridor_fleet" begin="0" end="3600" vehsPerHour="600" from="EJ8" to="J1W" departSpeed="max" departLane="best"/>']
     for j in range(1, JUNCTIONS + 1):

@@ -1,0 +1,44 @@
+// The command-line options of a run's environment, shared by run, gui and replay.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <string>
+#include <vector>
+
+#include "run_environment.hpp"
+
+namespace lab2road::cli {
+
+struct EnvironmentArguments {
+  std::string fleet_file, on_missing = "error";
+  std::vector<std::string> effects;
+};
+
+inline void add_environment_options(boost::program_options::options_description& options, RunEnvironment& environment,
+                                    EnvironmentArguments& arguments) {
+  namespace po = boost::program_options;
+  options.add_options()
+      ("interval", po::value(&environment.interval_s)->default_value(300.0), "aggregation interval of edges.csv and network.csv, s")
+      ("ambient-c", po::value(&environment.ambient_c)->default_value(20.0), "ambient temperature, °C")
+      ("altitude-offset-m", po::value(&environment.altitude_offset_m)->default_value(0.0), "added to the network's heights, m (a town at altitude)")
+      ("start-coolant-c", po::value<double>(), "coolant temperature at departure, °C (default: ambient, a cold start)")
+      ("effect", po::value(&arguments.effects)->composing(), ("an effect for the whole fleet, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())
+      ("fleet", po::value(&arguments.fleet_file), "fleet mapping CSV: VTYPE,MODEL_FILE per line (vType or vTypeDistribution id)")
+      ("on-missing", po::value(&arguments.on_missing)->default_value("error"), "a vehicle without a model: error, or generic (a generic passenger car, counted)");
+}
+
+// After notify(): checks and converts what the strings say. Throws std::invalid_argument.
+inline void apply_environment_options(const boost::program_options::variables_map& vm, const EnvironmentArguments& arguments,
+                                      RunEnvironment& environment) {
+  if (arguments.on_missing != "error" && arguments.on_missing != "generic") {
+    throw std::invalid_argument("--on-missing: expected error or generic, got '" + arguments.on_missing + "'");
+  }
+  environment.on_missing = arguments.on_missing == "generic" ? OnMissingModel::generic : OnMissingModel::error;
+  if (environment.interval_s <= 0.0) throw std::invalid_argument("--interval: expected a positive number of seconds");
+  if (vm.count("start-coolant-c")) environment.start_coolant_c = vm["start-coolant-c"].as<double>();
+  environment.fleet_file = arguments.fleet_file;
+  for (const std::string& effect : arguments.effects) set_effect_from_assignment(environment.effects, effect);
+  environment.effect_assignments = arguments.effects;
+}
+
+}  // namespace lab2road::cli

@@ -1,0 +1,28 @@
+// What a run sets for the whole fleet, the same for `run`, `gui` and `replay`: so what-if runs differ
+// only in these arguments.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "effects.hpp"
+#include "fleet.hpp"
+
+namespace lab2road {
+
+struct RunEnvironment {
+  double interval_s = 300.0;              // aggregation interval of the outputs
+  double ambient_c = 20.0;
+  double altitude_offset_m = 0.0;         // added to the network's heights
+  std::optional<double> start_coolant_c;  // default: the ambient (every trip a cold start)
+  Effects effects;
+  std::vector<std::string> effect_assignments;  // as given, for the summary
+  std::filesystem::path fleet_file;
+  OnMissingModel on_missing = OnMissingModel::error;
+
+  double departure_coolant_c() const { return start_coolant_c.value_or(ambient_c); }
+};
+
+}  // namespace lab2road
