@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "wheels.hpp"
 
 namespace lab2road {
 
@@ -243,6 +244,9 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
     body.driven_axles = axles == "awd" ? DrivenAxles::awd : axles == "rear" ? DrivenAxles::rear : DrivenAxles::front;
   }
   body.tyre = reader.string(vehicle, v, "tyre");
+  if (body.tyre && !parse_tyre_code(*body.tyre)) {
+    reader.fail("vehicle.tyre", "'" + *body.tyre + "' is not a tyre code; expected WIDTH/ASPECT RRIM, e.g. 225/40 R18");
+  }
   body.body = reader.string(vehicle, v, "body");
   body.dynamic_radius_mm = reader.number(vehicle, v, "dynamic_radius_mm", kRadius);
   body.start_stop = reader.boolean(vehicle, v, "start_stop");

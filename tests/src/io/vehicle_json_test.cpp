@@ -216,6 +216,14 @@ TEST(VehicleJson, NegativeMassIsRejected) {
   EXPECT_TRUE(contains(message, "kg")) << message;
 }
 
+TEST(VehicleJson, UnreadableTyreCodeIsNamed) {
+  json spec = minimal_json();
+  spec["vehicle"]["tyre"] = "big wheels";
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "vehicle.tyre")) << message;
+  EXPECT_TRUE(contains(message, "225/40 R18")) << message;
+}
+
 TEST(VehicleJson, CapacityInLitresIsRejectedAskingForCubicCentimetres) {
   json spec = minimal_json();
   spec["engine"]["capacity_cc"] = 1.6;
