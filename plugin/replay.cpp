@@ -160,11 +160,7 @@ RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop
   summary["source"] = {{"fcd", options.fcd.string()}, {"scenario", options.scenario.string()}};
   summary["parameters"] = environment_json(environment);
   summary["parameters"]["step_length_s"] = dt_s;
-  summary["simulated_s"] = report.simulated_s;
-  summary["wall_s"] = report.wall_s;
-  summary["vehicle_steps"] = report.vehicle_steps;
-  summary["counts"]["generic_model_vehicles"] = fleet.generic_vehicle_count();
-  write_run_outputs(options.out_dir, accounting, summary, report.partial, false);
+  write_run_outputs(options.out_dir, accounting, summary, report, fleet.generic_vehicle_count(), false);
   return report;
 }
 

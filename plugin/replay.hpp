@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "run_environment.hpp"
-#include "sumo/controller.hpp"
+#include "run_outputs.hpp"
 
 namespace lab2road {
 

@@ -56,7 +56,11 @@ nlohmann::json environment_json(const RunEnvironment& environment) {
 }
 
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
-                       bool partial, bool with_sumo_co2) {
+                       const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2) {
+  summary["simulated_s"] = report.simulated_s;
+  summary["wall_s"] = report.wall_s;
+  summary["vehicle_steps"] = report.vehicle_steps;
+  summary["counts"]["generic_model_vehicles"] = generic_model_vehicles;
   // SUMO's CO2 beside ours, when compared: two more columns or attributes.
   const std::string sumo_header = with_sumo_co2 ? ",sumo_co2_g,sumo_co2_gkm" : "";
   const auto sumo_cells = [with_sumo_co2](const Totals& t) {
@@ -129,7 +133,7 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
     teleports += static_cast<std::size_t>(trip.teleports);
   }
 
-  summary["partial"] = partial;
+  summary["partial"] = report.partial;
   summary["totals"] = {{"co2_g", total.co2_g},
                        {"fuel_g", total.fuel_g},
                        {"distance_km", total.distance_km},

@@ -11,12 +11,21 @@
 
 namespace lab2road {
 
+// How a run went: what summary.json reports beside the totals.
+struct RunReport {
+  bool partial = false;
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+  std::size_t vehicle_steps = 0;
+};
+
 // The run's environment for summary.json ("parameters").
 nlohmann::json environment_json(const RunEnvironment& environment);
 
-// `summary` carries the run's parameters and counts; totals and `partial` are added here. With
-// `with_sumo_co2`, each file has SUMO's own CO2 beside ours (sumo_co2_g, sumo_co2_gkm).
+// `summary` carries what only the caller knows (source, parameters); the report, the number of
+// generic models, the totals and the counts are added here. With `with_sumo_co2`, each file has
+// SUMO's own CO2 beside ours (sumo_co2_g, sumo_co2_gkm).
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
-                       bool partial, bool with_sumo_co2);
+                       const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2);
 
 }  // namespace lab2road

@@ -223,11 +223,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   summary["parameters"]["end_s"] = end_s;
   summary["parameters"]["seed"] = options.seed ? nlohmann::json(*options.seed) : nlohmann::json(nullptr);
   summary["parameters"]["compare_sumo"] = options.compare_sumo_class;
-  summary["simulated_s"] = report.simulated_s;
-  summary["wall_s"] = report.wall_s;
-  summary["vehicle_steps"] = report.vehicle_steps;
-  summary["counts"]["generic_model_vehicles"] = fleet.generic_vehicle_count();
-  write_run_outputs(options.out_dir, accounting, summary, report.partial, comparing);
+  write_run_outputs(options.out_dir, accounting, summary, report, fleet.generic_vehicle_count(), comparing);
   return report;
 }
 

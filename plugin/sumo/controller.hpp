@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "run_environment.hpp"
+#include "run_outputs.hpp"
 
 namespace lab2road {
 
@@ -23,13 +24,6 @@ struct RunOptions {
   bool quiet = false;
   std::string compare_sumo_class;  // e.g. HBEFA4/PC_petrol_Euro-4: SUMO's CO2 beside ours
   std::filesystem::path screenshot;  // gui only: a PNG of the view at the end
-};
-
-struct RunReport {
-  bool partial = false;
-  double simulated_s = 0.0;
-  double wall_s = 0.0;
-  std::size_t vehicle_steps = 0;
 };
 
 // Runs the scenario embedded (libsumo) and writes the outputs into options.out_dir. Stops early, with
