@@ -1,5 +1,11 @@
 """Pieces the scenario generators share: reproducible files and the fleet file."""
 import os
+import subprocess
+
+
+def run(*cmd):
+    """Runs a SUMO tool; its chatter is dropped, its errors stop the generator."""
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
 
 
 def strip_generator_comment(path):

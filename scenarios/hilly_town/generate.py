@@ -9,12 +9,12 @@ netgenerate, netconvert and tools/randomTrips.py (SUMO_HOME, default /usr/share/
 Usage: scenarios/hilly_town/generate.py [--period 0.35] [--end 3600] [--grid 8] [--out-dir DIR]
 (--grid and --out-dir make bigger variants for benchmarks; the committed scenario uses the defaults.)
 """
-import argparse, math, os, shutil, subprocess, sys, tempfile
+import argparse, math, os, shutil, sys, tempfile
 import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-from scenario_tools import strip_generator_comment, write_fleet  # noqa: E402
+from scenario_tools import run, strip_generator_comment, write_fleet  # noqa: E402
 SUMO_HOME = os.environ.get("SUMO_HOME", "/usr/share/sumo")
 BLOCK_M = 250.0
 
@@ -27,10 +27,6 @@ FLEET = {
     "suv_automatic": ("../../calibrations/paper_vehicle_5.vehicle.json", 0.10),
     "camry": ("../../calibrations/camry_2018_xle.vehicle.json", 0.10),
 }
-
-
-def run(*cmd):
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
 
 
 def height_m(x, y, grid):

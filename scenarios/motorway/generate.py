@@ -6,11 +6,11 @@ limit of all edges of type "motorway". Deterministic; needs netconvert.
 
 Usage: scenarios/motorway/generate.py
 """
-import os, subprocess, tempfile, sys
+import os, sys, tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-from scenario_tools import strip_generator_comment, write_fleet  # noqa: E402
+from scenario_tools import run, strip_generator_comment, write_fleet  # noqa: E402
 HEIGHTS_M = [0, 10, 30, 40, 30, 10, 0]  # at the mainline nodes M0..M6, 1 km apart
 FLEET = {  # vType -> (model relative to this directory, share)
     "diesel_dct": ("../../calibrations/paper_vehicle_7.vehicle.json", 0.25),
@@ -49,9 +49,8 @@ def main():
             f.write('<types>\n    <type id="motorway" priority="5" numLanes="3" speed="36.11"/>\n'
                     '    <type id="ramp" priority="2" numLanes="1" speed="22.22"/>\n</types>\n')
         net = os.path.join(HERE, "motorway.net.xml")
-        subprocess.run(["netconvert", "-n", os.path.join(tmp, "m.nod.xml"), "-e", os.path.join(tmp, "m.edg.xml"),
-                        "-t", os.path.join(tmp, "m.typ.xml"), "-o", net, "--no-turnarounds", "true",
-                        "--no-warnings", "true"], check=True, stdout=subprocess.DEVNULL)
+        run("netconvert", "-n", os.path.join(tmp, "m.nod.xml"), "-e", os.path.join(tmp, "m.edg.xml"),
+            "-t", os.path.join(tmp, "m.typ.xml"), "-o", net, "--no-turnarounds", "true", "--no-warnings", "true")
         strip_generator_comment(net)
     write_fleet(os.path.join(HERE, "fleet.add.xml"), "motorway_fleet", FLEET, HERE,
                 ' speedFactor="normc(1.05,0.1,0.8,1.3)"')

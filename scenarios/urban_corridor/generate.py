@@ -6,12 +6,12 @@ crossing and turning. A gentle rise of 1 % to the east. Deterministic; needs net
 
 Usage: scenarios/urban_corridor/generate.py
 """
-import os, subprocess, tempfile, sys
+import os, sys, tempfile
 import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-from scenario_tools import strip_generator_comment, write_fleet  # noqa: E402
+from scenario_tools import run, strip_generator_comment, write_fleet  # noqa: E402
 JUNCTIONS, SPACING_M, SIDE_M = 8, 250.0, 200.0
 WAVE_MPS = 12.5      # green-wave progression speed (45 km/h)
 CYCLE_S = 80         # signal cycle
@@ -21,10 +21,6 @@ FLEET = {  # vType -> (model relative to this directory, share)
     "diesel_dct": ("../../calibrations/paper_vehicle_7.vehicle.json", 0.25),
     "camry": ("../../calibrations/camry_2018_xle.vehicle.json", 0.15),
 }
-
-
-def run(*cmd):
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
 
 
 def main():
