@@ -42,9 +42,11 @@ add_library(lab2road_model
   src/generic_calibration.cpp
   src/vehicle_model.cpp
   src/simulation.cpp
+  src/signal_quality.cpp
   src/io/atomic_file.cpp
   src/io/cycles.cpp
   src/io/trip_csv.cpp
+  src/io/bags_csv.cpp
   src/io/vehicle_json.cpp
 )
 target_include_directories(lab2road_model PUBLIC src)

@@ -16,10 +16,12 @@ add_executable(model_tests
   src/generic_calibration_test.cpp
   src/io/vehicle_json_test.cpp
   src/io/trip_csv_test.cpp
+  src/io/bags_csv_test.cpp
   src/io/cycles_test.cpp
   src/io/atomic_file_test.cpp
   src/vehicle_model_test.cpp
   src/simulation_test.cpp
+  src/signal_quality_test.cpp
 )
 target_link_libraries(model_tests PRIVATE lab2road_model GTest::gtest_main)
 target_compile_definitions(model_tests PRIVATE

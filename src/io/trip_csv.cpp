@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "io/csv_line.hpp"
 #include "io/input_error.hpp"
 #include "units.hpp"
 
@@ -17,43 +18,66 @@ namespace {
 
 constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 
-std::vector<std::string_view> split_csv_line(std::string_view line) {
-  std::vector<std::string_view> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    cells.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  for (auto& cell : cells) {
-    while (!cell.empty() && (cell.front() == ' ' || cell.front() == '"')) cell.remove_prefix(1);
-    while (!cell.empty() && (cell.back() == ' ' || cell.back() == '"' || cell.back() == '\r')) cell.remove_suffix(1);
-  }
-  return cells;
-}
+// How a CO2MPAS column is converted to the trip format's unit or sign.
+enum class Conversion { none, angle_rad_to_grade_pct, negate };
 
 struct Column {
   const char* name;
   std::vector<double> Trip::*values;
   bool required;
+  // The name in CO2MPAS's time series (JRCSTU/CO2MPAS-TA input files, e.g. the demo's
+  // conventional_wltp_h.csv), read as this column; nullptr: none. Its obd_velocities_kmh is not an alias:
+  // the dyno's velocities_kmh is the speed (an unknown column, ignored).
+  const char* co2mpas_alias = nullptr;
+  Conversion alias_conversion = Conversion::none;
 };
 
+// Currents: the trip format counts a current that charges the battery negative. CO2MPAS's alternator
+// current already does (alternator_currents_A <= 0, negative while the alternator delivers), its
+// service_battery_currents_A does the opposite (positive while the battery is charged), so the battery
+// current is negated. Evidence, the demo's conventional_wltp_h.csv: for the first 494 s the alternator
+// is off (0 A) and the battery current is -6.72 A, the battery alone feeding the consumers (discharging
+// negative); alternator + battery current is -6.73 A +- 0.30 A over the whole test (the consumers'
+// load: the two are the two sources of one load, correlation -0.999); on overrun (decelerating above
+// 10 km/h) the alternator delivers more (mean -7.6 A against -4.4 A while accelerating) and the
+// battery current turns positive (mean +0.8 A against -2.3 A): brake-energy recuperation charges the
+// battery. CO2MPAS's own code agrees: identify_max_battery_charging_current takes the maximum of
+// service_battery_currents, and the state of charge grows with it.
 const Column kColumns[] = {
-    {"time_s", &Trip::time_s, true},
-    {"speed_kmh", &Trip::speed_kmh, true},
+    {"time_s", &Trip::time_s, true, "times_s"},
+    {"speed_kmh", &Trip::speed_kmh, true, "velocities_kmh"},
     {"altitude_m", &Trip::altitude_m, false},
-    {"grade_pct", &Trip::grade_pct, false},
+    {"grade_pct", &Trip::grade_pct, false, "angle_slopes_rad", Conversion::angle_rad_to_grade_pct},
     {"ambient_temp_c", &Trip::ambient_temp_c, false},
-    {"engine_speed_rpm", &Trip::engine_speed_rpm, false},
-    {"coolant_temp_c", &Trip::coolant_temp_c, false},
+    {"engine_speed_rpm", &Trip::engine_speed_rpm, false, "engine_speeds_out_rpm"},
+    {"coolant_temp_c", &Trip::coolant_temp_c, false, "engine_coolant_temperatures_degC"},
     {"gear", &Trip::gear, false},
     {"co2_gps", &Trip::co2_gps, false},
     {"fuel_gps", &Trip::fuel_gps, false},
     {"fuel_ccps", &Trip::fuel_ccps, false},
-    {"alternator_current_a", &Trip::alternator_current_a, false},
-    {"battery_current_a", &Trip::battery_current_a, false},
+    {"alternator_current_a", &Trip::alternator_current_a, false, "alternator_currents_A"},
+    {"battery_current_a", &Trip::battery_current_a, false, "service_battery_currents_A", Conversion::negate},
 };
+
+// A road slope steeper than this is not one: atan(0.5), a 50 % grade, beyond the steepest public streets
+// (about 35 %). A slope in degrees (2 for a 3.5 % grade) is caught by it.
+constexpr double kMaxSlopeAngle_rad = 0.4636;
+
+// A column of the file and what it fills.
+struct UsedColumn {
+  const Column* column;
+  std::string name_in_file;  // the canonical name or the CO2MPAS alias, for messages
+  Conversion conversion;
+};
+
+std::size_t find_header(const std::vector<std::string_view>& header, const char* name) {
+  std::size_t found = header.size();
+  if (name == nullptr) return found;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) found = i;
+  }
+  return found;
+}
 
 }  // namespace
 
@@ -71,21 +95,38 @@ Trip parse_trip_csv(const std::string& text, const std::string& source) {
   const auto header = split_csv_line(line);
 
   // Column index in the file → the trip's vector it fills.
-  std::map<std::size_t, const Column*> used;
+  std::map<std::size_t, UsedColumn> used;
+  const std::string header_where = "line " + std::to_string(line_number);
   for (const Column& column : kColumns) {
-    std::size_t found = header.size();
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == column.name) found = i;
+    const std::size_t canonical = find_header(header, column.name);
+    const std::size_t alias = find_header(header, column.co2mpas_alias);
+    if (canonical != header.size() && alias != header.size()) {
+      throw InputError(source, header_where,
+                       std::string("both '") + column.name + "' and its CO2MPAS name '" + column.co2mpas_alias +
+                           "' are columns; expected one of them");
     }
-    if (found == header.size()) {
+    if (canonical == header.size() && alias == header.size()) {
       if (column.required) {
-        throw InputError(source, "line " + std::to_string(line_number), std::string("missing column '") + column.name +
-                                               "'; expected a header with at least time_s,speed_kmh");
+        throw InputError(source, header_where,
+                         std::string("missing column '") + column.name + "' (CO2MPAS: '" + column.co2mpas_alias +
+                             "'); expected a header with at least time_s,speed_kmh");
       }
       continue;
     }
-    used[found] = &column;
+    if (canonical != header.size()) {
+      used[canonical] = UsedColumn{&column, column.name, Conversion::none};
+    } else {
+      used[alias] = UsedColumn{&column, column.co2mpas_alias, column.alias_conversion};
+    }
   }
+  const auto name_in_file = [&used](std::vector<double> Trip::*values) {
+    for (const auto& [index, use] : used) {
+      if (use.column->values == values) return use.name_in_file;
+    }
+    return std::string();
+  };
+  const std::string speed_name = name_in_file(&Trip::speed_kmh);
+  const std::string time_name = name_in_file(&Trip::time_s);
 
   std::vector<std::size_t> coolant_rows;
   while (std::getline(in, line)) {
@@ -97,31 +138,41 @@ Trip parse_trip_csv(const std::string& text, const std::string& source) {
       throw InputError(source, where, "expected " + std::to_string(header.size()) + " cells as in the header, got " +
                                           std::to_string(cells.size()));
     }
-    for (const auto& [index, column] : used) {
+    for (const auto& [index, use] : used) {
+      const Column& column = *use.column;
       const std::string_view cell = cells[index];
+      const std::string cell_where = where + ", column '" + use.name_in_file + "'";
       double value = kNotMeasured;
       if (cell.empty()) {
-        if (column->required) {
-          throw InputError(source, where + ", column '" + column->name + "'", "empty; a value is required in every row");
-        }
+        if (column.required) throw InputError(source, cell_where, "empty; a value is required in every row");
       } else {
         const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
         if (error != std::errc{} || end != cell.data() + cell.size() || !std::isfinite(value)) {
-          throw InputError(source, where + ", column '" + column->name + "'",
-                           "'" + std::string(cell) + "' is not a finite number ('.' as decimal point)");
+          throw InputError(source, cell_where, "'" + std::string(cell) + "' is not a finite number ('.' as decimal point)");
+        }
+        if (use.conversion == Conversion::angle_rad_to_grade_pct) {
+          if (std::abs(value) > kMaxSlopeAngle_rad) {
+            std::ostringstream what;
+            what << "slope angle " << value << " rad is not a road's (steeper than " << kMaxSlopeAngle_rad
+                 << " rad, a 50 % grade); expected radians, not degrees";
+            throw InputError(source, cell_where, what.str());
+          }
+          value = 100.0 * std::tan(value);
+        } else if (use.conversion == Conversion::negate) {
+          value = 0.0 - value;  // not -value: a 0 A stays +0, not -0 in outputs
         }
       }
-      (trip.*(column->values)).push_back(value);
+      (trip.*(column.values)).push_back(value);
     }
     const std::size_t row = trip.time_s.size() - 1;
     if (trip.speed_kmh[row] < 0.0) {
       std::ostringstream what;
       what << "negative speed " << trip.speed_kmh[row] << "; expected km/h >= 0";
-      throw InputError(source, where + ", column 'speed_kmh'", what.str());
+      throw InputError(source, where + ", column '" + speed_name + "'", what.str());
     }
     if (row > 0 && !(trip.time_s[row] > trip.time_s[row - 1])) {
       std::ostringstream what;
-      what << "time_s " << trip.time_s[row] << " does not increase (previous row " << trip.time_s[row - 1]
+      what << time_name << " " << trip.time_s[row] << " does not increase (previous row " << trip.time_s[row - 1]
            << "); expected strictly increasing times";
       throw InputError(source, where, what.str());
     }

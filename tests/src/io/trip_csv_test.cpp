@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io/input_error.hpp"
 
@@ -199,6 +202,153 @@ TEST(TripCsv, ImplausibleAccelerationIsAWarningNamingTheLine) {
 TEST(TripCsv, PlausibleAccelerationGivesNoWarning) {
   // 5.4 m/s² over 0.5 s: strong, but within a passenger car's reach.
   EXPECT_TRUE(parse_trip_csv("time_s,speed_kmh\n0,0\n0.5,9.72\n1,19.44\n", kSource).warnings.empty());
+}
+
+TEST(TripCsv, ReadsTheCo2mpasColumnNames) {
+  // The obd_velocities_kmh differ from the dyno's: the dyno speed is the speed.
+  const Trip trip = parse_trip_csv(
+      "times_s,velocities_kmh,obd_velocities_kmh,engine_speeds_out_rpm,engine_coolant_temperatures_degC,"
+      "alternator_currents_A,service_battery_currents_A\n"
+      "0,0,0,800,20,0,-6.5\n"
+      "1,10,11,1500,20.5,-16,9.5\n",
+      kSource);
+  EXPECT_EQ(trip.time_s, (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(trip.speed_kmh, (std::vector<double>{0.0, 10.0}));
+  EXPECT_EQ(trip.engine_speed_rpm, (std::vector<double>{800.0, 1500.0}));
+  EXPECT_EQ(trip.coolant_temp_c, (std::vector<double>{20.0, 20.5}));
+  ASSERT_TRUE(trip.start_coolant_c.has_value());
+  EXPECT_DOUBLE_EQ(*trip.start_coolant_c, 20.0);
+  // Charging negative in the trip format: CO2MPAS's alternator current already is, its battery current
+  // (positive while charging) is negated.
+  EXPECT_EQ(trip.alternator_current_a, (std::vector<double>{0.0, -16.0}));
+  EXPECT_EQ(trip.battery_current_a, (std::vector<double>{6.5, -9.5}));
+  EXPECT_FALSE(std::signbit(parse_trip_csv("times_s,velocities_kmh,service_battery_currents_A\n0,0,0\n1,1,0\n", kSource)
+                                .battery_current_a[0]))
+      << "0 A stays +0";
+}
+
+TEST(TripCsv, Co2mpasSlopeAngleBecomesAGrade) {
+  // grade = 100·tan(angle): 0.05 rad is 5.004 %, a small angle not quite its own percentage.
+  const Trip trip = parse_trip_csv("times_s,velocities_kmh,angle_slopes_rad\n0,0,0\n1,5,0.05\n2,9,-0.1\n", kSource);
+  ASSERT_EQ(trip.grade_pct.size(), 3u);
+  EXPECT_DOUBLE_EQ(trip.grade_pct[0], 0.0);
+  EXPECT_NEAR(trip.grade_pct[1], 5.0042, 1e-4);
+  EXPECT_NEAR(trip.grade_pct[2], -10.0335, 1e-4);
+  EXPECT_GT(trip.grade_pct[1], 5.0) << "tan(x) > x";
+}
+
+TEST(TripCsv, Co2mpasSlopeInDegreesIsAnError) {
+  const std::string message = error_of("times_s,velocities_kmh,angle_slopes_rad\n0,0,0\n1,5,2.5\n");
+  EXPECT_TRUE(contains(message, kSource)) << message;
+  EXPECT_TRUE(contains(message, "line 3")) << message;
+  EXPECT_TRUE(contains(message, "angle_slopes_rad")) << message;
+  EXPECT_TRUE(contains(message, "degrees")) << message;
+  EXPECT_NO_THROW(parse_trip_csv("times_s,velocities_kmh,angle_slopes_rad\n0,0,0\n1,5,-0.3\n", kSource))
+      << "a 31 % downhill is steep but a road's";
+}
+
+TEST(TripCsv, ACanonicalNameAndItsCo2mpasAliasTogetherAreAnError) {
+  for (const auto& [canonical, alias] : std::vector<std::pair<std::string, std::string>>{
+           {"time_s", "times_s"},
+           {"speed_kmh", "velocities_kmh"},
+           {"grade_pct", "angle_slopes_rad"},
+           {"engine_speed_rpm", "engine_speeds_out_rpm"},
+           {"coolant_temp_c", "engine_coolant_temperatures_degC"},
+           {"alternator_current_a", "alternator_currents_A"},
+           {"battery_current_a", "service_battery_currents_A"}}) {
+    std::string header = "time_s,speed_kmh";
+    if (canonical == "time_s" || canonical == "speed_kmh") {
+      header += "," + alias;
+    } else {
+      header += "," + canonical + "," + alias;
+    }
+    const int cells = static_cast<int>(std::count(header.begin(), header.end(), ',')) + 1;
+    std::string zeros;
+    for (int i = 1; i < cells; ++i) zeros += ",0";
+    const std::string message = error_of(header + "\n0" + zeros + "\n1" + zeros + "\n");
+    EXPECT_TRUE(contains(message, kSource)) << message;
+    EXPECT_TRUE(contains(message, "line 1")) << message;
+    EXPECT_TRUE(contains(message, "'" + canonical + "'")) << message;
+    EXPECT_TRUE(contains(message, "'" + alias + "'")) << message;
+  }
+}
+
+TEST(TripCsv, ErrorsNameTheCo2mpasColumnAsInTheFile) {
+  const std::string speed = error_of("times_s,velocities_kmh\n0,0\n1,-2\n");
+  EXPECT_TRUE(contains(speed, "line 3, column 'velocities_kmh'")) << speed;
+  const std::string current = error_of("times_s,velocities_kmh,alternator_currents_A\n0,0,0\n1,2,x\n");
+  EXPECT_TRUE(contains(current, "column 'alternator_currents_A'")) << current;
+  const std::string missing = error_of("times_s,speed\n0,0\n1,2\n");
+  EXPECT_TRUE(contains(missing, "speed_kmh")) << missing;
+  EXPECT_TRUE(contains(missing, "velocities_kmh")) << missing;
+}
+
+TEST(TripCsv, ReadsTheCo2mpasDemoWltpTests) {
+  for (const char* relative : {"co2mpas_demo/conventional_wltp_h.csv", "co2mpas_demo/conventional_wltp_l.csv"}) {
+    SCOPED_TRACE(relative);
+    Trip trip;
+    ASSERT_NO_THROW(trip = read_trip_csv(shared(relative)));
+    // WLTC class 3b at 1 Hz: 0 to 1800 s, top speed 131.3 km/h; the dyno's measured speed follows the
+    // trace within GTR 15's tolerance of 2 km/h.
+    ASSERT_EQ(trip.size(), 1801u);
+    EXPECT_DOUBLE_EQ(trip.time_s.back(), 1800.0);
+    EXPECT_NEAR(*std::max_element(trip.speed_kmh.begin(), trip.speed_kmh.end()), 131.3, 2.0);
+    ASSERT_EQ(trip.engine_speed_rpm.size(), trip.size());
+    ASSERT_EQ(trip.coolant_temp_c.size(), trip.size());
+    ASSERT_EQ(trip.alternator_current_a.size(), trip.size());
+    ASSERT_EQ(trip.battery_current_a.size(), trip.size());
+    EXPECT_TRUE(trip.grade_pct.empty());
+    for (std::size_t i = 0; i < trip.size(); ++i) {
+      EXPECT_GT(trip.engine_speed_rpm[i], 500.0) << "a diesel runs above 500 rpm; at " << trip.time_s[i];
+      EXPECT_LT(trip.engine_speed_rpm[i], 4500.0) << trip.time_s[i];
+      EXPECT_GT(trip.coolant_temp_c[i], 15.0) << trip.time_s[i];
+      EXPECT_LT(trip.coolant_temp_c[i], 110.0) << trip.time_s[i];
+      // An alternator only delivers: charging negative.
+      EXPECT_LE(trip.alternator_current_a[i], 0.0) << trip.time_s[i];
+    }
+    // A cold start: the coolant warms from the 23 °C of the test cell.
+    EXPECT_NEAR(trip.coolant_temp_c.front(), 23.0, 1.0);
+    EXPECT_GT(trip.coolant_temp_c.back(), 70.0);
+    // Sign check in the trip convention: with the alternator off (0 A) the battery alone feeds the
+    // consumers and discharges, a positive current; when the alternator delivers more than the
+    // consumers draw, the battery charges, a negative one. Alternator + battery current is then minus
+    // the consumers' load, the same at every sample (alternator current = battery charge + load).
+    bool saw_battery_feeding = false;
+    bool saw_battery_charging = false;
+    for (std::size_t i = 0; i < trip.size(); ++i) {
+      if (trip.alternator_current_a[i] == 0.0) {
+        EXPECT_GT(trip.battery_current_a[i], 0.0) << "alternator off, battery discharging at " << trip.time_s[i];
+        saw_battery_feeding = true;
+      }
+      if (trip.alternator_current_a[i] < -20.0) {
+        EXPECT_LT(trip.battery_current_a[i], 0.0) << "alternator at " << trip.alternator_current_a[i] << " A at "
+                                                  << trip.time_s[i];
+        saw_battery_charging = true;
+      }
+    }
+    EXPECT_TRUE(saw_battery_feeding);
+    EXPECT_TRUE(saw_battery_charging);
+  }
+}
+
+TEST(TripCsv, ReadsTheCo2mpasRoadTripWithSlope) {
+  const Trip trip = read_trip_csv(shared("co2mpas_demo/simplan_road_trip_with_slope.csv"));
+  ASSERT_GT(trip.size(), 3000u);
+  ASSERT_EQ(trip.grade_pct.size(), trip.size());
+  double min_grade_pct = 0.0;
+  double max_grade_pct = 0.0;
+  for (const double grade_pct : trip.grade_pct) {
+    ASSERT_TRUE(std::isfinite(grade_pct));
+    min_grade_pct = std::min(min_grade_pct, grade_pct);
+    max_grade_pct = std::max(max_grade_pct, grade_pct);
+  }
+  // A road: grades within ±10 %, and both up- and downhill.
+  EXPECT_LT(max_grade_pct, 10.0);
+  EXPECT_GT(min_grade_pct, -10.0);
+  EXPECT_GT(max_grade_pct, 0.5);
+  EXPECT_LT(min_grade_pct, -0.5);
+  // The first row's slope, 2.6971e-3 rad, as a grade.
+  EXPECT_NEAR(trip.grade_pct[0], 100.0 * std::tan(2.6971301657342369e-3), 1e-9);
 }
 
 TEST(TripCsv, MissingFileIsAnInputErrorNamingThePath) {
