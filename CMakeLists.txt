@@ -25,6 +25,7 @@ set(LAB2ROAD_SHARED_DATA_DIR "${LAB2ROAD_SHARED_DATA_DIR}" CACHE PATH "Directory
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(pugixml REQUIRED)
+find_package(Ceres REQUIRED)  # calibration: bounded, robust least squares
 find_package(SUMO REQUIRED)  # no version argument: Debian's package has no SUMOConfigVersion.cmake
 
 # The model library: no SUMO inside.
@@ -43,14 +44,17 @@ add_library(lab2road_model
   src/vehicle_model.cpp
   src/simulation.cpp
   src/signal_quality.cpp
+  src/validation.cpp
+  src/calibration.cpp
   src/io/atomic_file.cpp
   src/io/cycles.cpp
   src/io/trip_csv.cpp
   src/io/bags_csv.cpp
+  src/io/model_json.cpp
   src/io/vehicle_json.cpp
 )
 target_include_directories(lab2road_model PUBLIC src)
-target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json PRIVATE Ceres::ceres)
 target_compile_definitions(lab2road_model PRIVATE
   LAB2ROAD_DEFAULT_CYCLES_DIR="${LAB2ROAD_SHARED_DATA_DIR}/cycles")
 
@@ -81,6 +85,9 @@ add_executable(lab2road
   plugin/cli/cycle_command.cpp
   plugin/cli/run_command.cpp
   plugin/cli/replay_command.cpp
+  plugin/cli/calibrate_command.cpp
+  plugin/cli/validate_command.cpp
+  plugin/cli/measured_data.cpp
 )
 target_include_directories(lab2road PRIVATE plugin)
 target_link_libraries(lab2road PRIVATE lab2road_coupling Boost::program_options ${CMAKE_DL_LIBS})

@@ -61,8 +61,8 @@ std::vector<std::filesystem::path> sumocfg_inputs(const std::filesystem::path& s
 }
 
 Fleet::Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& fleet_file, OnMissingModel on_missing,
-             const Effects& effects)
-    : sumocfg_(sumocfg.string()), on_missing_(on_missing), effects_(effects) {
+             const Effects& effects, const RoadLoadOverride& road_load)
+    : sumocfg_(sumocfg.string()), on_missing_(on_missing), effects_(effects), road_load_(road_load) {
   std::vector<std::filesystem::path> files = sumocfg_inputs(sumocfg, "additional-files");
   const auto routes = sumocfg_inputs(sumocfg, "route-files");
   files.insert(files.end(), routes.begin(), routes.end());
@@ -120,6 +120,7 @@ const VehicleParams& Fleet::load(const std::string& file) {
   if (!slot) {
     VehicleParams params = load_vehicle(file).params;
     params.effects = effects_;
+    apply_road_load_override(params.road_load, road_load_);
     slot = std::make_unique<VehicleParams>(std::move(params));
   }
   return *slot;
@@ -131,6 +132,7 @@ const VehicleParams& Fleet::generic_for(const std::string& vclass) {
   if (!slot) {
     VehicleParams params = generic_calibration(generic_spec(vclass)).params;
     params.effects = effects_;
+    apply_road_load_override(params.road_load, road_load_);
     slot = std::make_unique<VehicleParams>(std::move(params));
   }
   return *slot;

@@ -27,8 +27,9 @@ struct FleetModel {
 class Fleet {
  public:
   // Reads the sumocfg's route and additional files for lab2road.vehicle params; `fleet_file` may be empty.
+  // `road_load` replaces every model's mass and road load where set.
   Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& fleet_file, OnMissingModel on_missing,
-        const Effects& effects);
+        const Effects& effects, const RoadLoadOverride& road_load = {});
 
   // The model of a vehicle; throws InputError naming the scenario and the vType when it has none.
   FleetModel model_for(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass);
@@ -49,6 +50,7 @@ class Fleet {
   std::string sumocfg_;
   OnMissingModel on_missing_;
   Effects effects_;
+  RoadLoadOverride road_load_;
   std::size_t generic_vehicles_ = 0;
 };
 

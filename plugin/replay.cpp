@@ -74,7 +74,8 @@ std::string edge_of_lane(const std::string& lane) {
 RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   const RunEnvironment& environment = options.environment;
-  Fleet fleet(options.scenario, environment.fleet_file, environment.on_missing, environment.effects);
+  Fleet fleet(options.scenario, environment.fleet_file, environment.on_missing, environment.effects,
+              environment.road_load_override);
   fleet.load_all_named();
   Accounting accounting(environment.interval_s);
   FleetRun running(fleet, accounting, environment.departure_coolant_c());

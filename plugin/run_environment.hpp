@@ -9,6 +9,7 @@
 
 #include "effects.hpp"
 #include "fleet.hpp"
+#include "road_load.hpp"
 
 namespace lab2road {
 
@@ -21,6 +22,7 @@ struct RunEnvironment {
   std::vector<std::string> effect_assignments;  // as given, for the summary
   std::filesystem::path fleet_file;
   OnMissingModel on_missing = OnMissingModel::error;
+  RoadLoadOverride road_load_override;    // --mass-kg, --road-load: for every model of the run
 
   double departure_coolant_c() const { return start_coolant_c.value_or(ambient_c); }
 };

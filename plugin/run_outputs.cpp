@@ -46,7 +46,14 @@ const char* status_text(const TripRecord& trip) { return trip.status == TripStat
 }  // namespace
 
 nlohmann::json environment_json(const RunEnvironment& environment) {
+  nlohmann::json road_load = nullptr;
+  if (const auto& c = environment.road_load_override.coefficients) {
+    road_load = {{"f0_n", c->f0_n}, {"f1_n_per_kmh", c->f1_n_per_kmh}, {"f2_n_per_kmh2", c->f2_n_per_kmh2}};
+  }
+  const auto& mass = environment.road_load_override.mass_kg;
   return {{"interval_s", environment.interval_s},
+          {"mass_kg_override", mass ? nlohmann::json(*mass) : nlohmann::json(nullptr)},
+          {"road_load_override", road_load},
           {"ambient_c", environment.ambient_c},
           {"altitude_offset_m", environment.altitude_offset_m},
           {"start_coolant_c", environment.departure_coolant_c()},

@@ -97,7 +97,7 @@ GearChoice choose_gear(const GearboxParams& gearbox, const EngineParams& engine,
       gear = 1;
       gearbox_speed_rpm = std::clamp(line_rpm, low_rpm, std::max(low_rpm, high_rpm));
     } else {
-      gear = gearbox.type == TransmissionType::manual
+      gear = gearbox.type == TransmissionType::manual && !gearbox.shift_by_speed_table
                  ? choose_manual(gearbox, engine, rpm_per_mps_per_ratio, state, speed_mps, accel_mps2, demand_kw)
                  : choose_automatic(gearbox, engine, rpm_per_mps_per_ratio, state, speed_mps, demand_kw);
       if (gear > 0) gearbox_speed_rpm = speed_mps * rpm_per_mps_per_ratio * gearbox.ratios[gear - 1];

@@ -24,6 +24,8 @@ struct GearboxParams {
   std::array<double, kMaxGears> upshift_speed_mps{};
   std::array<double, kMaxGears> downshift_speed_mps{};
   double shift_load_gain = 0.6;
+  // A calibrated gear strategy: every gearbox type (manual too) shifts by the speed table above.
+  bool shift_by_speed_table = false;
   double min_gear_hold_s = 2.0;        // manual: a gear is held at least this long
   double manual_min_drive_share = 0.125;  // manual, 3rd gear up: n ≥ idle + share·(rated − idle) (WLTP: 0.125)
   double power_reserve = 0.9;          // a gear is allowed when this share of its full load covers the demand

@@ -51,4 +51,13 @@ double generic_drag_coefficient(std::string_view body) {
   return 0.30;
 }
 
+void apply_road_load_override(RoadLoadParams& params, const RoadLoadOverride& override_values) {
+  if (override_values.mass_kg) params.mass_kg = *override_values.mass_kg;
+  if (override_values.coefficients) {
+    params.f0_n = override_values.coefficients->f0_n;
+    params.f1_n_per_kmh = override_values.coefficients->f1_n_per_kmh;
+    params.f2_n_per_kmh2 = override_values.coefficients->f2_n_per_kmh2;
+  }
+}
+
 }  // namespace lab2road

@@ -2,6 +2,7 @@
 //   F = F0·cos φ + F1·v + F2·v²·ρ/ρ0 + m·a·(1 + f_rot) + m·g·sin φ   (v in km/h for F0..F2)
 #pragma once
 
+#include <optional>
 #include <string_view>
 
 #include "effects.hpp"
@@ -19,6 +20,16 @@ struct RoadLoadParams {
 struct RoadLoadCoefficients {
   double f0_n, f1_n_per_kmh, f2_n_per_kmh2;
 };
+
+// A run's replacement of a model's mass and road load (`--mass-kg`, `--road-load`): a model
+// calibrated on one test simulates another test's conditions (the NEDC's own road loads and test
+// mass, a road trip with the PEMS equipment on board).
+struct RoadLoadOverride {
+  std::optional<double> mass_kg;
+  std::optional<RoadLoadCoefficients> coefficients;
+  bool empty() const { return !mass_kg && !coefficients; }
+};
+void apply_road_load_override(RoadLoadParams& params, const RoadLoadOverride& override_values);
 
 // Below this speed the car is at rest: no rolling or grade force (the brakes hold it).
 inline constexpr double kStandstillSpeed_mps = 0.01;

@@ -18,5 +18,7 @@ int cycle_command(int argc, const char* const* argv);
 int run_command(int argc, const char* const* argv);
 int gui_command(int argc, const char* const* argv);
 int replay_command(int argc, const char* const* argv);
+int calibrate_command(int argc, const char* const* argv);
+int validate_command(int argc, const char* const* argv);
 
 }  // namespace lab2road::cli

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "vehicle_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/cycles.hpp"
 #include "io/vehicle_json.hpp"
@@ -100,9 +101,10 @@ int cycle_command(int argc, const char* const* argv) {
   std::string vehicle_path, cycle, timeseries_path, cycles_dir;
   std::vector<std::string> effects;
   double step_s = 0.0;
+  RoadLoadArguments road_load_arguments;
   options.add_options()
       ("help,h", "show this help")
-      ("vehicle", po::value(&vehicle_path)->required(), "vehicle spec (*.vehicle.json)")
+      ("vehicle", po::value(&vehicle_path)->required(), "vehicle spec (*.vehicle.json) or calibrated model (*.model.json)")
       ("cycle", po::value(&cycle)->required(), ("cycle name (" + cycle_names() + ") or a trip CSV path").c_str())
       ("ambient-c", po::value<double>(), "ambient temperature, °C (default: the trip's, else 23)")
       ("start-coolant-c", po::value<double>(), "coolant temperature at the start, °C (default: the trip's first row, else ambient: a cold start)")
@@ -111,6 +113,7 @@ int cycle_command(int argc, const char* const* argv) {
       ("timeseries", po::value(&timeseries_path), "write the per-step signals to this CSV")
       ("json", "print one JSON object on stdout instead of the table")
       ("cycles-dir", po::value(&cycles_dir), "directory of the cycle CSVs (default: $LAB2ROAD_CYCLES_DIR or ../shared/data/cycles)");
+  add_road_load_options(options, road_load_arguments);
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, options), vm);
   if (vm.count("help")) {
@@ -120,7 +123,9 @@ int cycle_command(int argc, const char* const* argv) {
   po::notify(vm);
   if (step_s < 0.0 || step_s > 10.0) throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
 
+  const RoadLoadOverride road_load = road_load_override(vm, road_load_arguments);
   LoadedVehicle vehicle = load_vehicle(vehicle_path);
+  apply_road_load_override(vehicle.params.road_load, road_load);
   for (const std::string& effect : effects) set_effect_from_assignment(vehicle.params.effects, effect);
   const TestProcedure procedure = load_procedure(cycle, cycles_dir.empty() ? default_cycles_dir() : std::filesystem::path(cycles_dir));
 

@@ -6,12 +6,14 @@
 #include <vector>
 
 #include "run_environment.hpp"
+#include "vehicle_options.hpp"
 
 namespace lab2road::cli {
 
 struct EnvironmentArguments {
   std::string fleet_file, on_missing = "error";
   std::vector<std::string> effects;
+  RoadLoadArguments road_load;
 };
 
 inline void add_environment_options(boost::program_options::options_description& options, RunEnvironment& environment,
@@ -25,6 +27,7 @@ inline void add_environment_options(boost::program_options::options_description&
       ("effect", po::value(&arguments.effects)->composing(), ("an effect for the whole fleet, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())
       ("fleet", po::value(&arguments.fleet_file), "fleet mapping CSV: VTYPE,MODEL_FILE per line (vType or vTypeDistribution id)")
       ("on-missing", po::value(&arguments.on_missing)->default_value("error"), "a vehicle without a model: error, or generic (a generic passenger car, counted)");
+  add_road_load_options(options, arguments.road_load);
 }
 
 // After notify(): checks and converts what the strings say. Throws std::invalid_argument.
@@ -39,6 +42,7 @@ inline void apply_environment_options(const boost::program_options::variables_ma
   environment.fleet_file = arguments.fleet_file;
   for (const std::string& effect : arguments.effects) set_effect_from_assignment(environment.effects, effect);
   environment.effect_assignments = arguments.effects;
+  environment.road_load_override = road_load_override(vm, arguments.road_load);
 }
 
 }  // namespace lab2road::cli

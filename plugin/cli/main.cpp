@@ -41,12 +41,14 @@ constexpr Subcommand kSubcommands[] = {
     {"run", lab2road::cli::run_command, "step a SUMO scenario, every vehicle with its own model"},
     {"gui", lab2road::cli::gui_command, "the same in sumo-gui (TraCI), vehicles coloured by CO2 rate"},
     {"replay", lab2road::cli::replay_command, "the same models and outputs from a SUMO fcd-output (offline)"},
+    {"calibrate", lab2road::cli::calibrate_command, "fit a vehicle's model to measured trips (lab test or road)"},
+    {"validate", lab2road::cli::validate_command, "a model over measured trips, beside the measurement"},
 };
 
 void print_usage(std::ostream& out) {
   out << "lab2road " << LAB2ROAD_VERSION << ": calibrated vehicle CO2 models for SUMO\n\n"
       << "usage: lab2road SUBCOMMAND [OPTIONS]   (lab2road SUBCOMMAND --help for its options)\n\nsubcommands:\n";
-  for (const auto& sub : kSubcommands) out << "  " << sub.name << std::string(10 - sub.name.size(), ' ') << sub.summary << "\n";
+  for (const auto& sub : kSubcommands) out << "  " << sub.name << std::string(11 - sub.name.size(), ' ') << sub.summary << "\n";
 }
 
 }  // namespace

@@ -75,7 +75,8 @@ std::vector<std::string> sumo_command(const RunOptions& options) {
 RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   const RunEnvironment& environment = options.environment;
-  Fleet fleet(options.sumocfg, environment.fleet_file, environment.on_missing, environment.effects);
+  Fleet fleet(options.sumocfg, environment.fleet_file, environment.on_missing, environment.effects,
+              environment.road_load_override);
   fleet.load_all_named();  // a bad model file fails before SUMO starts
   const auto net_files = sumocfg_inputs(options.sumocfg, "net-file");
   const NetworkGeometry geometry = net_files.empty() ? NetworkGeometry() : NetworkGeometry(net_files.front());

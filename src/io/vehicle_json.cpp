@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/model_json.hpp"
 #include "wheels.hpp"
 
 namespace lab2road {
@@ -286,7 +287,26 @@ VehicleSpecFile read_vehicle_spec(const std::filesystem::path& path) {
 }
 
 LoadedVehicle load_vehicle(const std::filesystem::path& path) {
-  VehicleSpecFile file = read_vehicle_spec(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", "cannot open the vehicle file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  // A calibrated model (*.model.json): its spec's generic model with the fitted values applied.
+  const json document = json::parse(text.str(), nullptr, false);
+  if (!document.is_discarded() && is_model_document(document)) {
+    const std::string source = path.string();
+    if (!document.contains("spec") || !document.at("spec").is_object()) {
+      throw InputError(source, "key 'spec'", "missing; a model file holds the vehicle spec it was calibrated from");
+    }
+    if (!document.contains("fitted")) throw InputError(source, "key 'fitted'", "missing; expected the fitted values");
+    VehicleSpecFile spec = parse_vehicle_spec(document.at("spec").dump(), source + " (spec)");
+    GenericCalibration calibration = generic_calibration(spec.spec);
+    apply_calibration(parse_calibrated_values(document.at("fitted"), source), calibration.params);
+    std::vector<std::string> derived = fitted_summary(document);
+    derived.insert(derived.end(), calibration.derived.begin(), calibration.derived.end());
+    return {std::move(calibration.params), std::move(derived), std::move(spec.warnings)};
+  }
+  VehicleSpecFile file = parse_vehicle_spec(text.str(), path.string());
   GenericCalibration calibration = generic_calibration(file.spec);
   return {std::move(calibration.params), std::move(calibration.derived), std::move(file.warnings)};
 }

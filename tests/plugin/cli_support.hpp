@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 namespace lab2road::test {
@@ -34,8 +35,9 @@ inline CliRun run_cli(const std::string& arguments, bool with_stderr = true) {
 
 inline std::string source_path(const std::string& relative) { return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative; }
 
+// Per process: ctest runs tests in parallel, each in its own process, and two tests may use one name.
 inline std::filesystem::path temp_path(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("lab2road_test_" + name);
+  return std::filesystem::temp_directory_path() / ("lab2road_test_" + std::to_string(getpid()) + "_" + name);
 }
 
 inline std::filesystem::path temp_file(const std::string& name, const std::string& content) {

@@ -1,0 +1,145 @@
+// `lab2road calibrate`: a vehicle's model fitted to measured trips (lab or road), written as a
+// calibrated model file that cycle, run and validate take wherever they take a spec.
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "calibration.hpp"
+#include "commands.hpp"
+#include "generic_calibration.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/model_json.hpp"
+#include "io/vehicle_json.hpp"
+#include "measured_data.hpp"
+
+#ifndef LAB2ROAD_VERSION
+#define LAB2ROAD_VERSION "0.0.0"
+#endif
+
+namespace lab2road::cli {
+
+namespace po = boost::program_options;
+
+namespace {
+
+struct SpecInput {
+  nlohmann::json document;  // the spec as written, kept in the model file
+  VehicleSpecFile spec;
+};
+
+// A spec file, or a model file's spec (a recalibration starts from the spec again).
+SpecInput read_spec_input(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the vehicle file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  nlohmann::json document = nlohmann::json::parse(text.str(), nullptr, false);
+  if (!document.is_discarded() && is_model_document(document)) {
+    if (!document.contains("spec") || !document.at("spec").is_object()) {
+      throw InputError(path, "key 'spec'", "missing; a model file holds the vehicle spec it was calibrated from");
+    }
+    nlohmann::json spec = document.at("spec");
+    return {spec, parse_vehicle_spec(spec.dump(), path + " (spec)")};
+  }
+  VehicleSpecFile spec = parse_vehicle_spec(text.str(), path);  // names the line of a JSON syntax error
+  return {document, std::move(spec)};
+}
+
+void print_result(const CalibrationResult& result, const std::string& out) {
+  std::printf("vehicle  %s\n\nfitted\n", result.params.id.c_str());
+  for (const FitRecord& r : result.fitted) {
+    std::printf("  %-12s %s\n  %-12s   from %s\n", r.component.c_str(), r.detail.c_str(), "", r.signals.c_str());
+  }
+  if (!result.not_fitted.empty()) std::printf("\nnot fitted (the generic values stay)\n");
+  for (const NotFitted& n : result.not_fitted) std::printf("  %-12s %s\n", n.component.c_str(), n.reason.c_str());
+  std::printf("\nfit quality (mean absolute error)   %-28s %12s %12s\n", "trip", "calibrated", "generic");
+  for (const SignalFitQuality& q : result.quality) {
+    std::printf("  %-33s %-28s %12.3f %12.3f  %s\n", q.signal.c_str(), q.trip.substr(0, 28).c_str(), q.calibrated_mae,
+                q.generic_mae, q.unit.c_str());
+  }
+  std::printf("\nmodel written to %s\n", out.c_str());
+}
+
+}  // namespace
+
+int calibrate_command(int argc, const char* const* argv) {
+  po::options_description options(
+      "lab2road calibrate: fit a vehicle's model to measured trips (a lab test or road trips)\n\n"
+      "usage: lab2road calibrate --vehicle V.vehicle.json --trip T.trip.csv [--bags B.csv] [--trip T2.csv ...]\n"
+      "                          --out calibrations/NAME.model.json [--report DIR]\n\noptions");
+  std::string vehicle_path, out_path, report_dir;
+  std::vector<std::string> trip_files, bags_files;
+  CalibrationOptions calibration;
+  options.add_options()
+      ("help,h", "show this help")
+      ("vehicle", po::value(&vehicle_path)->required(), "vehicle spec (*.vehicle.json), or a model file (its spec is used)")
+      ("trip", po::value(&trip_files)->composing()->required(), "a measured trip CSV (trip format, or CO2MPAS time-series columns); repeatable")
+      ("bags", po::value(&bags_files)->composing(), "per-phase CO2 of a lab test, phase,start_s,end_s,co2_gkm; the k-th --bags belongs to the k-th --trip")
+      ("out", po::value(&out_path)->required(), "the calibrated model file to write (*.model.json)")
+      ("report", po::value(&report_dir), "also validate the calibrated model on its trips into this directory (plots)")
+      ("step-s", po::value(&calibration.simulation.step_s)->default_value(0.0), "step length, s (0: one step per sample)")
+      ("max-time-shift-s", po::value(&calibration.max_time_shift_s)->default_value(10.0), "largest delay between signals searched, s")
+      ("json", "print the model file's content on stdout instead of the summary");
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, options), vm);
+  if (vm.count("help")) {
+    std::cout << options
+              << "\nFits what the data supports, in this order: time shifts (cross-correlation), idle speed and gears\n"
+                 "(engine_speed_rpm), electric load (currents), start-stop (engine-off at standstill), thermal model\n"
+                 "(coolant_temp_c), then the Willans line on the hot part, the cold-start exponent on the cold part and\n"
+                 "all together (co2_gps, fuel_gps, fuel_ccps or bags). What is not fitted is said, with the reason.\n";
+    return kExitOk;
+  }
+  po::notify(vm);
+  if (calibration.max_time_shift_s < 0.0 || calibration.max_time_shift_s > 60.0) {
+    throw std::invalid_argument("--max-time-shift-s: expected 0 to 60 s");
+  }
+
+  const SpecInput input = read_spec_input(vehicle_path);
+  for (const std::string& w : input.spec.warnings) std::cerr << "lab2road calibrate: warning: " << w << "\n";
+  const GenericCalibration generic = generic_calibration(input.spec.spec);
+  calibration.trust_spec_ratios = !input.spec.spec.transmission.ratios.empty();
+  const std::vector<MeasuredTrip> measured = load_measured_trips(trip_files, bags_files);
+  for (const MeasuredTrip& m : measured) {
+    for (const std::string& w : m.trip.warnings) std::cerr << "lab2road calibrate: warning: " << w << "\n";
+  }
+
+  CalibrationResult result;
+  try {
+    result = calibrate(generic.params, measured, calibration);
+  } catch (const CalibrationRefused& refused) {
+    std::cerr << "lab2road calibrate: refused: " << refused.what() << "\n";
+    return kExitBadInput;
+  }
+  std::vector<DataFileRecord> data;
+  for (std::size_t k = 0; k < measured.size(); ++k) {
+    data.push_back(describe_data_file("trip", trip_files[k], measured[k].trip.size()));
+    if (k < bags_files.size()) data.push_back(describe_data_file("bags", bags_files[k], measured[k].bags.size()));
+  }
+  const std::string model = calibrated_model_json(input.document, vehicle_path, result, data, LAB2ROAD_VERSION);
+  write_file_atomically(out_path, model);
+
+  if (!report_dir.empty()) {
+    ValidationReport report;
+    report.vehicle_id = result.params.id;
+    ValidationOptions validation;
+    validation.simulation = calibration.simulation;
+    for (const MeasuredTrip& m : measured) report.trips.push_back(validate_trip(result.params, m, validation));
+    report.summary = summarize(report.trips);
+    for (const std::string& w : write_validation_report(report_dir, report, measured)) {
+      std::cerr << "lab2road calibrate: warning: " << w << "\n";
+    }
+  }
+  if (vm.count("json")) {
+    std::cout << model;
+  } else {
+    print_result(result, out_path);
+    if (!report_dir.empty()) std::printf("report in %s\n", report_dir.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace lab2road::cli

@@ -1,0 +1,158 @@
+#include "measured_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "io/bags_csv.hpp"
+#include "io/trip_csv.hpp"
+#include "units.hpp"
+
+namespace lab2road::cli {
+
+std::vector<MeasuredTrip> load_measured_trips(const std::vector<std::string>& trip_files,
+                                              const std::vector<std::string>& bags_files) {
+  if (trip_files.empty()) throw std::invalid_argument("--trip: expected at least one trip file");
+  if (bags_files.size() > trip_files.size()) {
+    throw std::invalid_argument("--bags: " + std::to_string(bags_files.size()) + " bags files for " +
+                                std::to_string(trip_files.size()) +
+                                " trips; expected at most one per trip (the k-th --bags belongs to the k-th --trip)");
+  }
+  std::vector<MeasuredTrip> trips;
+  for (std::size_t k = 0; k < trip_files.size(); ++k) {
+    MeasuredTrip measured{read_trip_csv(trip_files[k]), {}};
+    if (k < bags_files.size()) {
+      measured.bags = read_bags_csv(bags_files[k]);
+      check_bags_within_trip(measured.bags, measured.trip, bags_files[k]);
+    }
+    trips.push_back(std::move(measured));
+  }
+  return trips;
+}
+
+namespace {
+
+nlohmann::json optional_number(const std::optional<double>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+std::string stem_of(const std::string& file) {
+  std::string stem = std::filesystem::path(file).filename().string();
+  for (const char* suffix : {".csv", ".trip"}) {
+    const std::string s(suffix);
+    if (stem.size() > s.size() && stem.compare(stem.size() - s.size(), s.size(), s) == 0) stem.resize(stem.size() - s.size());
+  }
+  return stem;
+}
+
+// Unique stems: two trips of the same name in different directories get _2, _3.
+std::vector<std::string> trip_stems(const std::vector<TripValidation>& trips) {
+  std::vector<std::string> stems;
+  for (const TripValidation& t : trips) {
+    std::string stem = stem_of(t.file);
+    int n = 1;
+    std::string candidate = stem;
+    while (std::find(stems.begin(), stems.end(), candidate) != stems.end()) candidate = stem + "_" + std::to_string(++n);
+    stems.push_back(candidate);
+  }
+  return stems;
+}
+
+std::string cell(double value, const char* format) {
+  if (!std::isfinite(value)) return "";
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+double at(const std::vector<double>& values, std::size_t i) {
+  return i < values.size() ? values[i] : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+nlohmann::json validation_json(const ValidationReport& report, bool with_report_files) {
+  const std::vector<std::string> stems = trip_stems(report.trips);
+  nlohmann::json trips = nlohmann::json::array();
+  for (std::size_t k = 0; k < report.trips.size(); ++k) {
+    const TripValidation& t = report.trips[k];
+    nlohmann::json bags = nlohmann::json::array();
+    for (const BagComparison& b : t.bags) {
+      bags.push_back({{"phase", b.phase}, {"measured_gkm", b.measured_gkm}, {"simulated_gkm", b.simulated_gkm}});
+    }
+    nlohmann::json trip = {{"file", t.file},
+                           {"name", stems[k]},
+                           {"distance_km", t.distance_km},
+                           {"measured_gkm", optional_number(t.measured_gkm)},
+                           {"simulated_gkm", t.simulated_gkm},
+                           {"error_pct", optional_number(t.error_pct)},
+                           {"co2_rate_mae_gps", optional_number(t.co2_rate_mae_gps)},
+                           {"co2_time_shift_s", t.co2_time_shift_s},
+                           {"engine_speed_mae_rpm", optional_number(t.engine_speed_mae_rpm)},
+                           {"coolant_mae_c", optional_number(t.coolant_mae_c)},
+                           {"bags", bags}};
+    if (with_report_files) trip["timeseries"] = stems[k] + ".timeseries.csv";
+    trips.push_back(trip);
+  }
+  const ValidationSummary& s = report.summary;
+  return {{"vehicle", report.vehicle_id},
+          {"trips", trips},
+          {"summary",
+           {{"trips", s.trips},
+            {"mean_error_pct", optional_number(s.mean_error_pct)},
+            {"std_error_pct", optional_number(s.std_error_pct)},
+            {"mae_pct", optional_number(s.mae_pct)},
+            {"std_abs_error_pct", optional_number(s.std_abs_error_pct)}}}};
+}
+
+std::filesystem::path scripts_dir() {
+  if (const char* dir = std::getenv("LAB2ROAD_SCRIPTS_DIR"); dir && *dir) return dir;
+  std::error_code error;
+  const auto exe_dir = std::filesystem::read_symlink("/proc/self/exe", error).parent_path();
+  for (const auto& candidate : {exe_dir / ".." / "scripts", exe_dir / ".." / ".." / "scripts"}) {
+    if (std::filesystem::exists(candidate / "plot_validation.py")) return std::filesystem::weakly_canonical(candidate);
+  }
+  return exe_dir / ".." / "scripts";
+}
+
+std::vector<std::string> write_validation_report(const std::filesystem::path& dir, const ValidationReport& report,
+                                                 const std::vector<MeasuredTrip>& measured) {
+  std::filesystem::create_directories(dir);
+  const std::vector<std::string> stems = trip_stems(report.trips);
+  for (std::size_t k = 0; k < report.trips.size(); ++k) {
+    const TripValidation& t = report.trips[k];
+    const Trip& trip = measured[k].trip;
+    const SimulatedSignals s = simulated_per_sample(trip, t.simulation);
+    std::ostringstream csv;
+    csv << "time_s,speed_kmh,co2_gps_measured,co2_gps_simulated,engine_speed_rpm_measured,engine_speed_rpm_simulated,"
+           "coolant_c_measured,coolant_c_simulated\n";
+    for (std::size_t i = 0; i < trip.size(); ++i) {
+      csv << cell(trip.time_s[i], "%.3f") << ',' << cell(trip.speed_kmh[i], "%.3f") << ','
+          << cell(at(t.measured_co2_gps_aligned, i), "%.5f") << ',' << cell(s.co2_gps[i], "%.5f") << ','
+          << cell(at(trip.engine_speed_rpm, i), "%.1f") << ',' << cell(s.engine_speed_rpm[i], "%.1f") << ','
+          << cell(at(trip.coolant_temp_c, i), "%.2f") << ',' << cell(s.coolant_c[i], "%.2f") << '\n';
+    }
+    write_file_atomically(dir / (stems[k] + ".timeseries.csv"), csv.str());
+  }
+  write_file_atomically(dir / "validation.json", validation_json(report, true).dump(2) + "\n");
+
+  std::vector<std::string> warnings;
+  const std::filesystem::path script = scripts_dir() / "plot_validation.py";
+  if (!std::filesystem::exists(script)) {
+    warnings.push_back("no plots: " + script.string() + " not found (set LAB2ROAD_SCRIPTS_DIR)");
+    return warnings;
+  }
+  // Debian's python3 has matplotlib (python3-matplotlib); another python3 on PATH may not.
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string command = python + " '" + script.string() + "' '" + dir.string() + "' > /dev/null";
+  if (std::system(command.c_str()) != 0) {
+    warnings.push_back("the plots failed (" + command + "); the numbers and time series are written");
+  }
+  return warnings;
+}
+
+}  // namespace lab2road::cli

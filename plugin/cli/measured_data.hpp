@@ -1,0 +1,35 @@
+// Measured trips and their bag values as `calibrate` and `validate` take them: --trip T (repeatable)
+// and --bags B (repeatable), the k-th bags file belonging to the k-th trip; and the validation report
+// (validation.json, a time series per trip, and the plots of scripts/plot_validation.py).
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "validation.hpp"
+
+namespace lab2road::cli {
+
+// Throws InputError for a bad file, std::invalid_argument for more bags files than trips.
+std::vector<MeasuredTrip> load_measured_trips(const std::vector<std::string>& trip_files,
+                                              const std::vector<std::string>& bags_files);
+
+struct ValidationReport {
+  std::string vehicle_id;
+  std::vector<TripValidation> trips;
+  ValidationSummary summary;
+};
+
+nlohmann::json validation_json(const ValidationReport& report, bool with_report_files);
+
+// Writes validation.json and one <stem>.timeseries.csv per trip into `dir`, atomically, then runs the
+// plotting script; returns the warnings (a missing Python, say) rather than failing: the numbers stand.
+std::vector<std::string> write_validation_report(const std::filesystem::path& dir, const ValidationReport& report,
+                                                 const std::vector<MeasuredTrip>& measured);
+
+// scripts/ beside the executable's tree, or $LAB2ROAD_SCRIPTS_DIR.
+std::filesystem::path scripts_dir();
+
+}  // namespace lab2road::cli

@@ -1,0 +1,1069 @@
+#include "calibration.hpp"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numeric>
+
+#include "signal_quality.hpp"
+#include "units.hpp"
+
+namespace lab2road {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// OBD against dyno or PEMS: delays of a few seconds are common; more is a different problem.
+constexpr double kGearMinSpeed_mps = 5.0 / 3.6;
+constexpr double kGearClusterTolerance = 0.04;    // a sample belongs to a gear within ±4 % of its ratio
+constexpr double kGearMinSeparation = 0.12;       // neighbouring gear ratios differ by more than 12 % (9-speeds: ~15 %)
+constexpr double kGearMinShare = 0.02;            // a gear holds at least 2 % of the moving samples
+constexpr std::size_t kGearMinSamples = 15;
+constexpr double kShiftMaxGap_s = 3.0;            // unknown gear between two known ones: a shift
+constexpr double kStandstillMin_s = 5.0;
+constexpr double kEngineOff_rpm = 100.0;
+constexpr double kWarmIdleCoolant_c = 70.0;       // idle is read on a warm engine (cold idle is raised)
+constexpr std::size_t kMinIdleSamples = 20;
+constexpr double kSystemVoltage_v = 14.0;         // the regulated on-board voltage with the alternator running
+constexpr double kMinWarmUp_c = 15.0;             // a coolant rise that shows the engine's heat capacity
+constexpr std::size_t kMinFuelSamples = 60;
+
+std::string format(const char* pattern, auto... values) {
+  char text[512];
+  std::snprintf(text, sizeof text, pattern, values...);
+  return text;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return kNaN;
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+double rpm_per_mps_per_ratio(const VehicleParams& params) {
+  return params.drivetrain.final_drive_ratio * kRpmPerRadps / params.dynamic_radius_m;
+}
+
+bool has(const std::vector<double>& signal) { return !signal.empty(); }
+
+// ---------------------------------------------------------------------------------------------
+// The Willans line as a template, for Ceres' automatic derivatives. Same equation as fuel.cpp.
+template <typename T>
+T willans_fuel_gps(const T* line /*a, l*/, const T* shape /*b, c, a2, l2*/, const T* cold_exponent, double bmep_bar,
+                   double cm_mps, double tn, double speed_rpm, double capacity_cc, double lhv_kj_per_kg) {
+  const T& a = line[0];
+  const T& l = line[1];
+  const T& b = shape[0];
+  const T& c = shape[1];
+  const T& a2 = shape[2];
+  const T& l2 = shape[3];
+  const T cold = tn < 1.0 ? T(1.0) * pow(T(tn), -cold_exponent[0]) : T(1.0);
+  const T linear = a + (b + c * cm_mps) * cm_mps;
+  const T constant = (l + l2 * cm_mps * cm_mps) * cold - bmep_bar;
+  const T discriminant = linear * linear - 4.0 * a2 * constant;
+  T x;
+  if (ceres::abs(a2) < T(1e-12)) {
+    x = -constant / linear;
+  } else if (discriminant <= T(0.0)) {
+    x = -linear / (2.0 * a2);
+  } else {
+    x = (-linear + sqrt(discriminant)) / (2.0 * a2);
+  }
+  if (x < T(0.0)) x = T(0.0);
+  return x * (speed_rpm * capacity_cc / (lhv_kj_per_kg * 1200.0));
+}
+
+// One simulated step, where the engine burns fuel, with what the fit needs of it.
+struct FuelSample {
+  double bmep_bar, cm_mps, tn, speed_rpm, duration_s;
+  double coolant_c;
+  double measured_fuel_gps;  // NaN where not measured per second
+  int bag = -1;              // index of the bag the step falls in, −1 for none
+};
+
+// Residual per second: simulated − measured fuel rate, in units of the measurement noise.
+struct FuelRateResidual {
+  FuelSample sample;
+  double capacity_cc, lhv_kj_per_kg, noise_gps;
+  template <typename T>
+  bool operator()(const T* line, const T* shape, const T* cold, T* residual) const {
+    residual[0] = (willans_fuel_gps(line, shape, cold, sample.bmep_bar, sample.cm_mps, sample.tn, sample.speed_rpm,
+                                    capacity_cc, lhv_kj_per_kg) -
+                   sample.measured_fuel_gps) /
+                  noise_gps;
+    return true;
+  }
+};
+
+// Residual per bag: simulated − measured CO2 of the phase, in g/km, relative to 1 % of the bag value.
+// `weight` > 1 makes a trip's total outweigh its many per-second residuals: a robust per-second fit
+// discounts the transients the model does not follow, and would otherwise come out low in g/km.
+struct BagResidual {
+  std::vector<FuelSample> samples;
+  double distance_km, measured_gkm, co2_per_fuel, capacity_cc, lhv_kj_per_kg;
+  double weight = 1.0;
+  template <typename T>
+  bool operator()(const T* line, const T* shape, const T* cold, T* residual) const {
+    T fuel_g(0.0);
+    for (const FuelSample& s : samples) {
+      fuel_g += willans_fuel_gps(line, shape, cold, s.bmep_bar, s.cm_mps, s.tn, s.speed_rpm, capacity_cc,
+                                 lhv_kj_per_kg) *
+                s.duration_s;
+    }
+    residual[0] = weight * (fuel_g * co2_per_fuel / distance_km - measured_gkm) / (0.01 * measured_gkm);
+    return true;
+  }
+};
+
+// A weak pull towards the generic value: keeps what the data barely sees where physics puts it.
+struct PriorResidual {
+  int index;
+  double target, sigma;
+  template <typename T>
+  bool operator()(const T* block, T* residual) const {
+    residual[0] = (block[index] - target) / sigma;
+    return true;
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+struct PreparedTrip {
+  const MeasuredTrip* source;
+  Trip trip;                       // measured signals shifted into line with the speed
+  std::vector<double> co2_gps;     // measured CO2 rate (aligned), empty if none
+  bool co2_usable = false;
+  bool engine_speed_usable = false;
+  bool coolant_usable = false;
+  bool currents_usable = false;
+};
+
+TripResult simulate(const VehicleParams& params, const Trip& trip, const SimulationOptions& options, bool history) {
+  SimulationOptions sim = options;
+  sim.record_history = history;
+  VehicleState state = initial_state(params, start_coolant_c(trip, sim));
+  return simulate_trip(params, state, trip, sim);
+}
+
+std::string trip_name(const Trip& trip) { return std::filesystem::path(trip.source).filename().string(); }
+
+}  // namespace
+
+void apply_calibration(const CalibratedValues& values, VehicleParams& params) {
+  if (values.willans) params.willans = *values.willans;
+  if (values.idle_speed_rpm) params.engine.idle_speed_rpm = *values.idle_speed_rpm;
+  if (values.gears && !values.gears->ratios.empty()) {
+    GearboxParams& gearbox = params.gearbox;
+    const GearStrategy& gears = *values.gears;
+    gearbox.gear_count = static_cast<int>(std::min<std::size_t>(gears.ratios.size(), kMaxGears));
+    for (int g = 0; g < gearbox.gear_count; ++g) {
+      const auto i = static_cast<std::size_t>(g);
+      gearbox.ratios[i] = gears.ratios[i];
+      gearbox.upshift_speed_mps[i] = i < gears.upshift_speed_mps.size() ? gears.upshift_speed_mps[i] : 1e9;
+      gearbox.downshift_speed_mps[i] = i < gears.downshift_speed_mps.size() ? gears.downshift_speed_mps[i] : 0.0;
+    }
+    if (gears.manual_min_drive_share) {
+      gearbox.shift_by_speed_table = false;
+      gearbox.manual_min_drive_share = *gears.manual_min_drive_share;
+    } else {
+      gearbox.shift_by_speed_table = true;
+      gearbox.shift_load_gain = gears.shift_load_gain;
+    }
+  }
+  if (values.thermal) params.thermal = *values.thermal;
+  if (values.electric_load_w) params.electrics.electric_load_w = *values.electric_load_w;
+  if (values.start_stop) {
+    params.electrics.start_stop = values.start_stop->enabled;
+    if (values.start_stop->enabled) {
+      params.electrics.start_stop_activation_s = values.start_stop->activation_s;
+      params.electrics.start_stop_min_coolant_c = values.start_stop->min_coolant_c;
+    }
+  }
+}
+
+GearIdentification identify_gears(const Trip& trip, double k_rpm_per_mps, double idle_speed_rpm,
+                                  std::span<const double> known_ratios) {
+  GearIdentification result;
+  const std::size_t n = trip.size();
+  result.gear.assign(n, 0);
+  if (trip.engine_speed_rpm.empty()) return result;
+  std::vector<double> log_ratio(n, kNaN);
+  std::size_t moving = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v_mps = kmh_to_mps(trip.speed_kmh[i]);
+    const double rpm = trip.engine_speed_rpm[i];
+    if (v_mps < kGearMinSpeed_mps || !std::isfinite(rpm) || rpm < 1.05 * idle_speed_rpm) continue;
+    log_ratio[i] = std::log(rpm / (v_mps * k_rpm_per_mps));
+    ++moving;
+  }
+  std::vector<double> centres;
+  if (!known_ratios.empty()) {
+    for (const double r : known_ratios) centres.push_back(std::log(r));
+  } else if (moving > 0) {
+    // Histogram of log ratios (bins of 1 %), smoothed; its peaks are the gears.
+    constexpr double kBin = 0.01, kLow = -1.5, kHigh = 2.0;
+    const auto bins = static_cast<std::size_t>((kHigh - kLow) / kBin);
+    std::vector<double> counts(bins, 0.0), smooth(bins, 0.0);
+    for (const double lr : log_ratio) {
+      if (!std::isfinite(lr) || lr < kLow || lr >= kHigh) continue;
+      counts[static_cast<std::size_t>((lr - kLow) / kBin)] += 1.0;
+    }
+    for (std::size_t b = 0; b < bins; ++b) {
+      for (int d = -3; d <= 3; ++d) {
+        const auto j = static_cast<std::ptrdiff_t>(b) + d;
+        if (j >= 0 && j < static_cast<std::ptrdiff_t>(bins)) smooth[b] += (4.0 - std::abs(d)) * counts[static_cast<std::size_t>(j)];
+      }
+    }
+    const double min_count = std::max<double>(kGearMinSamples, kGearMinShare * static_cast<double>(moving));
+    std::vector<std::pair<double, double>> peaks;  // (height, log ratio)
+    for (std::size_t b = 1; b + 1 < bins; ++b) {
+      if (smooth[b] >= smooth[b - 1] && smooth[b] > smooth[b + 1]) peaks.push_back({smooth[b], kLow + (double(b) + 0.5) * kBin});
+    }
+    std::sort(peaks.rbegin(), peaks.rend());
+    const auto bin_of = [&](double lr) { return static_cast<std::size_t>((lr - kLow) / kBin); };
+    for (const auto& [height, centre] : peaks) {
+      const bool separate = std::all_of(centres.begin(), centres.end(),
+                                        [&](double c) { return std::abs(c - centre) > kGearMinSeparation; });
+      if (!separate) continue;
+      // A gear is a peak of its own: the valley to each higher neighbouring peak falls below half its
+      // height. Shoulders (slip at launch, the engine speed moving during a shift) do not.
+      bool prominent = true;
+      for (const double c : centres) {
+        const std::size_t from = std::min(bin_of(c), bin_of(centre)), to = std::max(bin_of(c), bin_of(centre));
+        const double valley = *std::min_element(smooth.begin() + static_cast<std::ptrdiff_t>(from),
+                                                smooth.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+        const bool nearest = std::none_of(centres.begin(), centres.end(), [&](double other) {
+          return other != c && (other - c) * (other - centre) < 0.0;  // another accepted peak lies between
+        });
+        if (nearest && valley > 0.5 * height) prominent = false;
+      }
+      if (!prominent) continue;
+      std::size_t support = 0;
+      for (const double lr : log_ratio) support += std::isfinite(lr) && std::abs(lr - centre) < kGearClusterTolerance;
+      if (static_cast<double>(support) >= min_count) centres.push_back(centre);
+      if (centres.size() == static_cast<std::size_t>(kMaxGears)) break;
+    }
+    // Refine each centre to the median of its samples.
+    for (double& centre : centres) {
+      std::vector<double> members;
+      for (const double lr : log_ratio) {
+        if (std::isfinite(lr) && std::abs(lr - centre) < kGearClusterTolerance) members.push_back(lr);
+      }
+      centre = median(members);
+    }
+  }
+  std::sort(centres.rbegin(), centres.rend());  // 1st gear has the highest ratio
+  if (known_ratios.empty() && !centres.empty()) {
+    // Every drive-off is in 1st gear, but a motorway trip spends too little time in it to make a
+    // peak: the ratio just after drive-offs (clutch closed by 8 km/h) adds 1st gear where it is missing.
+    std::vector<double> launch;
+    for (std::size_t i = 1; i < n; ++i) {
+      if (!(trip.speed_kmh[i - 1] <= 0.0 && trip.speed_kmh[i] > 0.0)) continue;
+      for (std::size_t j = i; j < n && trip.time_s[j] - trip.time_s[i] <= 6.0; ++j) {
+        if (trip.speed_kmh[j] >= 8.0 && trip.speed_kmh[j] <= 20.0 && std::isfinite(log_ratio[j])) launch.push_back(log_ratio[j]);
+      }
+    }
+    if (launch.size() >= 3) {
+      const double first = median(launch);
+      if (first > centres.front() + kGearMinSeparation) centres.insert(centres.begin(), first);
+    }
+  }
+  for (const double c : centres) result.ratios.push_back(std::exp(c));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(log_ratio[i])) continue;
+    for (std::size_t g = 0; g < centres.size(); ++g) {
+      if (std::abs(log_ratio[i] - centres[g]) < kGearClusterTolerance) result.gear[i] = static_cast<int>(g) + 1;
+    }
+  }
+  return result;
+}
+
+namespace {
+
+// Shift speeds from an identified gear sequence: the median vehicle speed at each kind of shift.
+struct ShiftObservations {
+  std::vector<std::vector<double>> up, down;  // per gear shifted from
+};
+
+void collect_shifts(const Trip& trip, const std::vector<int>& gear, std::size_t gear_count, ShiftObservations& obs) {
+  obs.up.resize(gear_count);
+  obs.down.resize(gear_count);
+  int last_gear = 0;
+  double last_time = -1e9;
+  for (std::size_t i = 0; i < gear.size(); ++i) {
+    if (gear[i] == 0) continue;
+    if (last_gear != 0 && gear[i] != last_gear && trip.time_s[i] - last_time <= kShiftMaxGap_s) {
+      const double v = kmh_to_mps(trip.speed_kmh[i]);
+      auto& list = gear[i] > last_gear ? obs.up : obs.down;
+      list[static_cast<std::size_t>(last_gear - 1)].push_back(v);
+    }
+    last_gear = gear[i];
+    last_time = trip.time_s[i];
+  }
+}
+
+class Calibrator {
+ public:
+  Calibrator(const VehicleParams& generic, std::span<const MeasuredTrip> trips, const CalibrationOptions& options)
+      : generic_(generic), params_(generic), options_(options) {
+    for (const MeasuredTrip& m : trips) prepared_.push_back(prepare(m));
+  }
+
+  CalibrationResult run() {
+    fit_idle_speed();
+    fit_gears();
+    fit_electrics();
+    fit_start_stop();
+    // Coolant and fuel depend on each other: the warm-up follows the fuel burnt, the cold-start fuel
+    // the coolant. Fitted twice, in turn; the second round's records replace the first's.
+    for (int round = 0; round < 2; ++round) {
+      const std::size_t fitted = result_.fitted.size(), not_fitted = result_.not_fitted.size();
+      fit_thermal();
+      fit_willans();
+      if (round == 0) {
+        result_.fitted.resize(fitted);
+        result_.not_fitted.resize(not_fitted);
+      }
+    }
+    if (result_.fitted.empty() || only_time_shifts()) {
+      std::string reasons;
+      for (const NotFitted& nf : result_.not_fitted) reasons += "\n  " + nf.component + ": " + nf.reason;
+      throw CalibrationRefused("nothing could be fitted from the data:" + reasons);
+    }
+    compute_quality();
+    result_.params = params_;
+    return std::move(result_);
+  }
+
+ private:
+  bool only_time_shifts() const {
+    return std::all_of(result_.fitted.begin(), result_.fitted.end(),
+                       [](const FitRecord& r) { return r.component == "time_shift"; });
+  }
+
+  void refuse(const std::string& component, const std::string& reason) { result_.not_fitted.push_back({component, reason}); }
+
+  bool usable(const Trip& trip, const char* name, const std::vector<double>& values, const char* component) {
+    if (values.empty()) return false;
+    const SignalLimits limits = default_signal_limits(name);
+    const SignalQuality quality = assess_signal(trip, name, values, limits);
+    if (const auto reason = unusable_reason(quality, limits)) {
+      refuse(component, trip_name(trip) + ": " + *reason);
+      return false;
+    }
+    return true;
+  }
+
+  PreparedTrip prepare(const MeasuredTrip& measured) {
+    PreparedTrip p{&measured, measured.trip, {}, false, false, false, false};
+    Trip& trip = p.trip;
+    if (const auto reason = too_short_reason(trip, options_.min_trip_duration_s, options_.min_trip_distance_km)) {
+      throw CalibrationRefused(trip.source + ": " + *reason);
+    }
+    p.engine_speed_usable = usable(trip, "engine_speed_rpm", trip.engine_speed_rpm, "gears");
+    p.coolant_usable = usable(trip, "coolant_temp_c", trip.coolant_temp_c, "thermal");
+    p.currents_usable = has(trip.alternator_current_a) || has(trip.battery_current_a);
+    if (has(trip.alternator_current_a)) {
+      p.currents_usable &= usable(trip, "alternator_current_a", trip.alternator_current_a, "electrics");
+    }
+    if (has(trip.battery_current_a)) {
+      p.currents_usable &= usable(trip, "battery_current_a", trip.battery_current_a, "electrics");
+    }
+    const std::string co2_column = measured_co2_source(trip);
+    std::vector<double> co2 = measured_co2_gps(trip, generic_.fuel_constants);
+    if (!co2.empty()) p.co2_usable = usable(trip, co2_column.c_str(), co2, "willans");
+
+    // Time shifts against the generic model's simulation of the same speed trace.
+    if (p.engine_speed_usable || p.co2_usable) {
+      const TripResult sim = simulate(generic_, trip, options_.simulation, true);
+      const SimulatedSignals simulated = simulated_per_sample(trip, sim);
+      if (p.engine_speed_usable) {
+        // Against the vehicle speed's changes: a gear strategy that differs must not move the shift.
+        shift_signal(trip, trip.engine_speed_rpm, simulated.engine_speed_rpm, "engine_speed_rpm");
+      }
+      if (p.co2_usable) co2 = shift_signal(trip, co2, simulated.co2_gps, co2_column);
+    }
+    if (p.co2_usable) p.co2_gps = std::move(co2);
+    return p;
+  }
+
+  std::vector<double>& shift_signal(const Trip& trip, std::vector<double>& values, const std::vector<double>& reference,
+                                    const std::string& name) {
+    const TimeShift shift = estimate_time_shift(trip.time_s, reference, values, options_.max_time_shift_s);
+    result_.time_shifts.push_back({trip_name(trip), name, shift.shift_s, shift.correlation});
+    if (shift.shift_s != 0.0) {
+      values = shifted_signal(trip.time_s, values, shift.shift_s);
+      result_.fitted.push_back({"time_shift", name, name + " of " + trip_name(trip),
+                                format("%+.0f s (correlation %.2f)", shift.shift_s, shift.correlation)});
+    }
+    return values;
+  }
+
+  void fit_idle_speed() {
+    std::vector<double> idle;
+    std::size_t trips = 0;
+    for (const PreparedTrip& p : prepared_) {
+      if (!p.engine_speed_usable) continue;
+      ++trips;
+      const Trip& t = p.trip;
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        const double rpm = t.engine_speed_rpm[i];
+        if (t.speed_kmh[i] > 0.0 || !std::isfinite(rpm) || rpm < kEngineOff_rpm) continue;
+        if (has(t.coolant_temp_c) && !(t.coolant_temp_c[i] >= kWarmIdleCoolant_c)) continue;
+        idle.push_back(rpm);
+      }
+    }
+    if (trips == 0) {
+      refuse("idle_speed", "no usable engine_speed_rpm signal");
+      return;
+    }
+    if (idle.size() < kMinIdleSamples) {
+      refuse("idle_speed", format("only %zu samples at standstill with the engine running%s; expected at least %zu",
+                                  idle.size(), " and warm (coolant >= 70 °C)", kMinIdleSamples));
+      return;
+    }
+    const double rpm = median(idle);
+    result_.values.idle_speed_rpm = rpm;
+    params_.engine.idle_speed_rpm = rpm;
+    result_.fitted.push_back({"idle_speed", "engine.idle_speed_rpm",
+                              format("engine_speed_rpm at standstill, warm (%zu samples)", idle.size()),
+                              format("%.0f rpm (generic %.0f)", rpm, generic_.engine.idle_speed_rpm)});
+  }
+
+  void fit_gears() {
+    if (params_.gearbox.type == TransmissionType::cvt) {
+      refuse("gears", "a CVT has no gears to identify");
+      return;
+    }
+    const double k = rpm_per_mps_per_ratio(params_);
+    std::vector<double> known;
+    if (options_.trust_spec_ratios) {
+      known.assign(params_.gearbox.ratios.begin(), params_.gearbox.ratios.begin() + params_.gearbox.gear_count);
+    }
+    // Ratios from all trips together, then each trip's gear sequence.
+    Trip all;
+    for (const PreparedTrip& p : prepared_) {
+      if (!p.engine_speed_usable) continue;
+      const double offset = all.time_s.empty() ? 0.0 : all.time_s.back() + 1000.0;
+      for (std::size_t i = 0; i < p.trip.size(); ++i) {
+        all.time_s.push_back(p.trip.time_s[i] + offset);
+        all.speed_kmh.push_back(p.trip.speed_kmh[i]);
+        all.engine_speed_rpm.push_back(p.trip.engine_speed_rpm[i]);
+      }
+    }
+    if (all.time_s.empty()) {
+      refuse("gears", "no usable engine_speed_rpm signal");
+      return;
+    }
+    const GearIdentification found = identify_gears(all, k, params_.engine.idle_speed_rpm, known);
+    if (found.ratios.size() < 2) {
+      refuse("gears", format("the ratio of engine speed to vehicle speed shows %zu gear(s); expected at least 2",
+                             found.ratios.size()));
+      return;
+    }
+    const std::size_t gears = found.ratios.size();
+    ShiftObservations obs;
+    std::size_t identified = 0;
+    for (const PreparedTrip& p : prepared_) {
+      if (!p.engine_speed_usable) continue;
+      const GearIdentification seq = identify_gears(p.trip, k, params_.engine.idle_speed_rpm, found.ratios);
+      for (const int g : seq.gear) identified += g > 0;
+      collect_shifts(p.trip, seq.gear, gears, obs);
+    }
+    // Generic shift speeds for these ratios, for shifts the trips never made.
+    GearboxParams generic_box = params_.gearbox;
+    generic_box.gear_count = static_cast<int>(gears);
+    for (std::size_t g = 0; g < gears; ++g) generic_box.ratios[g] = found.ratios[g];
+    const EngineParams& engine = params_.engine;
+    set_generic_shift_speeds(generic_box, k, engine.idle_speed_rpm + 0.15 * (engine.rated_speed_rpm - engine.idle_speed_rpm),
+                             engine.idle_speed_rpm * 1.1);
+    GearStrategy strategy;
+    strategy.ratios = found.ratios;
+    strategy.upshift_speed_mps.assign(gears, 1e9);
+    strategy.downshift_speed_mps.assign(gears, 0.0);
+    std::vector<double> up_scale, down_scale;
+    std::size_t shifts = 0;
+    for (std::size_t g = 0; g < gears; ++g) {
+      shifts += obs.up[g].size() + obs.down[g].size();
+      if (g + 1 < gears && obs.up[g].size() >= 2) {
+        strategy.upshift_speed_mps[g] = median(obs.up[g]);
+        up_scale.push_back(strategy.upshift_speed_mps[g] / generic_box.upshift_speed_mps[g]);
+      }
+      if (g > 0 && obs.down[g].size() >= 2) {
+        strategy.downshift_speed_mps[g] = median(obs.down[g]);
+        down_scale.push_back(strategy.downshift_speed_mps[g] / generic_box.downshift_speed_mps[g]);
+      }
+    }
+    const double up_fill = up_scale.empty() ? 1.0 : median(up_scale);
+    const double down_fill = down_scale.empty() ? 1.0 : median(down_scale);
+    std::size_t filled = 0;
+    for (std::size_t g = 0; g < gears; ++g) {
+      if (g + 1 < gears && obs.up[g].size() < 2) {
+        strategy.upshift_speed_mps[g] = generic_box.upshift_speed_mps[g] * up_fill;
+        ++filled;
+      }
+      if (g > 0 && obs.down[g].size() < 2) {
+        strategy.downshift_speed_mps[g] = generic_box.downshift_speed_mps[g] * down_fill;
+        ++filled;
+      }
+    }
+    // A usable strategy: upshift speeds rise with the gear, and each downshift lies below the upshift
+    // into that gear (hysteresis), else the gearbox would hunt.
+    for (std::size_t g = 1; g + 1 < gears; ++g) {
+      strategy.upshift_speed_mps[g] = std::max(strategy.upshift_speed_mps[g], 1.05 * strategy.upshift_speed_mps[g - 1]);
+    }
+    for (std::size_t g = 1; g < gears; ++g) {
+      strategy.downshift_speed_mps[g] = std::min(strategy.downshift_speed_mps[g], 0.9 * strategy.upshift_speed_mps[g - 1]);
+    }
+    // The observed shift speeds hold the load the car was driven with (no load gain). A rule may
+    // still reproduce the engine speed better, above all in steady driving, where nobody shifts:
+    // try the gearbox's rule with a fitted parameter and keep the better.
+    // The rule has one parameter, the table two per gear: the rule is kept unless the table is
+    // clearly better (by more than 10 %), as it carries over better to driving the trip did not show.
+    const double table_mae = engine_speed_mae(strategy);
+    GearStrategy best_rule = strategy;
+    double rule_mae = 1e18;
+    std::string rule_how;
+    for (int step = 0; step <= 45; ++step) {
+      const double share = 0.02 + 0.01 * step;  // of the range from idle to rated speed
+      GearStrategy candidate = strategy;
+      if (params_.gearbox.type == TransmissionType::manual) {
+        candidate.manual_min_drive_share = share;
+      } else {
+        GearboxParams box = params_.gearbox;
+        set_generic_shift_speeds(box, k, engine.idle_speed_rpm + share * (engine.rated_speed_rpm - engine.idle_speed_rpm),
+                                 engine.idle_speed_rpm * 1.1);
+        candidate.upshift_speed_mps.assign(box.upshift_speed_mps.begin(), box.upshift_speed_mps.begin() + long(gears));
+        candidate.downshift_speed_mps.assign(box.downshift_speed_mps.begin(), box.downshift_speed_mps.begin() + long(gears));
+        candidate.shift_load_gain = generic_.gearbox.shift_load_gain;
+      }
+      const double mae = engine_speed_mae(candidate);
+      if (mae < rule_mae - 1e-9) {
+        rule_mae = mae;
+        best_rule = candidate;
+        rule_how = params_.gearbox.type == TransmissionType::manual
+                  ? format("the manual rule with the minimum drive speed at idle + %.2f of the range to rated", share)
+                  : format("upshift at idle + %.2f of the range to rated speed, with the load gain", share);
+      }
+    }
+    const bool rule = rule_mae <= 1.1 * table_mae;
+    const GearStrategy& best = rule ? best_rule : strategy;
+    const double best_mae = rule ? rule_mae : table_mae;
+    const std::string how =
+        rule ? rule_how
+             : format("speed table from the observed shifts (%zu shift speeds from the generic rule, never observed)", filled);
+    std::string ratios;
+    for (const double r : best.ratios) ratios += format("%s%.3f", ratios.empty() ? "" : ", ", r);
+    result_.values.gears = best;
+    CalibratedValues only_gears;
+    only_gears.gears = best;
+    apply_calibration(only_gears, params_);
+    result_.fitted.push_back({"gears", "gearbox ratios and shift strategy",
+                              format("engine_speed_rpm / speed (%zu samples in gear, %zu shifts)", identified, shifts),
+                              format("%zu gears: %s; %s: engine speed MAE %.0f rpm moving (speed table %.0f, rule %.0f)",
+                                     best.ratios.size(), ratios.c_str(), how.c_str(), best_mae, table_mae, rule_mae)});
+  }
+
+  // Engine-speed MAE over the calibration trips with a gear strategy in place of the current one.
+  double engine_speed_mae(const GearStrategy& strategy) const {
+    VehicleParams params = params_;
+    CalibratedValues only_gears;
+    only_gears.gears = strategy;
+    apply_calibration(only_gears, params);
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (const PreparedTrip& p : prepared_) {
+      if (!p.engine_speed_usable) continue;
+      const SimulatedSignals s = simulated_per_sample(p.trip, simulate(params, p.trip, options_.simulation, true));
+      for (std::size_t i = 0; i < p.trip.size(); ++i) {
+        // Moving samples: the standstill is idle or start-stop, not the gear strategy.
+        if (p.trip.speed_kmh[i] <= 0.0 || !std::isfinite(s.engine_speed_rpm[i]) || !std::isfinite(p.trip.engine_speed_rpm[i])) continue;
+        sum += std::abs(s.engine_speed_rpm[i] - p.trip.engine_speed_rpm[i]);
+        ++n;
+      }
+    }
+    return n > 0 ? sum / static_cast<double>(n) : 0.0;
+  }
+
+  void fit_electrics() {
+    std::vector<double> load_a;
+    std::string used;
+    for (const PreparedTrip& p : prepared_) {
+      if (!p.currents_usable) continue;
+      const Trip& t = p.trip;
+      const bool alternator = has(t.alternator_current_a), battery = has(t.battery_current_a);
+      used = alternator && battery ? "alternator_current_a and battery_current_a"
+                                   : alternator ? "alternator_current_a" : "battery_current_a";
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        // Trip convention: charging negative. The consumers take what the alternator gives and the
+        // battery does not take (I_battery − I_alternator).
+        const double alt = alternator ? t.alternator_current_a[i] : 0.0;
+        const double bat = battery ? t.battery_current_a[i] : 0.0;
+        if (std::isfinite(alt) && std::isfinite(bat)) load_a.push_back(bat - alt);
+      }
+    }
+    if (load_a.empty()) {
+      refuse("electrics", "no alternator_current_a or battery_current_a measured");
+      return;
+    }
+    const double mean_a = std::accumulate(load_a.begin(), load_a.end(), 0.0) / static_cast<double>(load_a.size());
+    const double load_w = mean_a * kSystemVoltage_v;
+    if (load_w <= 0.0 || load_w > 5000.0) {
+      refuse("electrics", format("the currents give a consumer load of %.0f W; expected 0 to 5000 W (charging "
+                                 "negative, as the trip format says: is a sign flipped?)", load_w));
+      return;
+    }
+    result_.values.electric_load_w = load_w;
+    params_.electrics.electric_load_w = load_w;
+    result_.fitted.push_back({"electrics", "electrics.electric_load_w", used + format(" (%zu samples)", load_a.size()),
+                              format("%.0f W at %.0f V (generic %.0f W)", load_w, kSystemVoltage_v,
+                                     generic_.electrics.electric_load_w)});
+  }
+
+  void fit_start_stop() {
+    std::size_t standstills = 0, engine_off = 0;
+    double first_off_s = 1e18, min_coolant_c = 1e18;
+    bool any = false;
+    for (const PreparedTrip& p : prepared_) {
+      if (!p.engine_speed_usable) continue;
+      any = true;
+      const Trip& t = p.trip;
+      bool ran = false;
+      std::size_t i = 0;
+      while (i < t.size()) {
+        if (t.engine_speed_rpm[i] > kEngineOff_rpm) ran = true;
+        if (t.speed_kmh[i] > 0.0) {
+          ++i;
+          continue;
+        }
+        std::size_t j = i;
+        bool off = false;
+        double off_time = 0.0, off_coolant = kNaN;
+        while (j < t.size() && t.speed_kmh[j] <= 0.0) {
+          if (ran && t.engine_speed_rpm[j] < kEngineOff_rpm && !off) {
+            off = true;
+            off_time = t.time_s[j] - t.time_s.front();
+            off_coolant = has(t.coolant_temp_c) ? t.coolant_temp_c[j] : kNaN;
+          }
+          if (t.engine_speed_rpm[j] > kEngineOff_rpm) ran = true;
+          ++j;
+        }
+        if (ran && j < t.size() && t.time_s[j - 1] - t.time_s[i] >= kStandstillMin_s) {
+          ++standstills;
+          if (off) {
+            ++engine_off;
+            first_off_s = std::min(first_off_s, off_time);
+            if (std::isfinite(off_coolant)) min_coolant_c = std::min(min_coolant_c, off_coolant);
+          }
+        }
+        i = j;
+      }
+    }
+    if (!any) {
+      refuse("start_stop", "no usable engine_speed_rpm signal");
+      return;
+    }
+    StartStopFit fit;
+    if (engine_off > 0) {
+      fit.enabled = true;
+      fit.activation_s = first_off_s;
+      fit.min_coolant_c = min_coolant_c < 1e17 ? min_coolant_c : generic_.electrics.start_stop_min_coolant_c;
+    } else if (standstills < 3) {
+      refuse("start_stop", format("%zu standstills of %.0f s or more with the engine running; expected at least 3 to "
+                                  "tell whether the engine stops", standstills, kStandstillMin_s));
+      return;
+    }
+    result_.values.start_stop = fit;
+    CalibratedValues only_start_stop;
+    only_start_stop.start_stop = fit;
+    apply_calibration(only_start_stop, params_);
+    result_.fitted.push_back(
+        {"start_stop", "electrics.start_stop, start_stop_activation_s, start_stop_min_coolant_c",
+         format("engine_speed_rpm below %.0f rpm at standstill (%zu of %zu standstills)", kEngineOff_rpm, engine_off,
+                standstills),
+         fit.enabled ? format("on: first stop after %.0f s, coolant %.1f °C", fit.activation_s, fit.min_coolant_c)
+                     : std::string("off: the engine never stopped")});
+  }
+
+  // Coolant residuals of all trips with a usable coolant trace, for thermal parameters
+  // (heat capacity scale, heat-to-coolant share, block loss).
+  struct CoolantResidual {
+    Calibrator* self;
+    std::size_t residuals;
+    bool operator()(const double* const* parameters, double* residual) const {
+      VehicleParams params = self->params_;
+      params.thermal.heat_capacity_j_per_k = self->generic_.thermal.heat_capacity_j_per_k * parameters[0][0];
+      params.thermal.heat_to_coolant_share = parameters[0][1];
+      params.thermal.block_loss_w_per_k = parameters[0][2];
+      std::size_t r = 0;
+      for (const PreparedTrip& p : self->prepared_) {
+        if (!p.coolant_usable) continue;
+        const TripResult sim = simulate(params, p.trip, self->options_.simulation, true);
+        const SimulatedSignals s = simulated_per_sample(p.trip, sim);
+        for (std::size_t i = 0; i < p.trip.size(); ++i) {
+          if (!std::isfinite(p.trip.coolant_temp_c[i])) continue;
+          residual[r++] = std::isfinite(s.coolant_c[i]) ? s.coolant_c[i] - p.trip.coolant_temp_c[i] : 0.0;
+        }
+      }
+      return r == residuals;
+    }
+  };
+
+  void fit_thermal() {
+    std::size_t residuals = 0;
+    double rise_c = 0.0;
+    std::vector<double> warm;
+    for (const PreparedTrip& p : prepared_) {
+      if (!p.coolant_usable) continue;
+      const auto& c = p.trip.coolant_temp_c;
+      double lo = 1e9, hi = -1e9;
+      for (const double v : c) {
+        if (!std::isfinite(v)) continue;
+        ++residuals;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+      rise_c = std::max(rise_c, hi - lo);
+      for (const double v : c) {
+        if (std::isfinite(v) && hi >= kWarmIdleCoolant_c && v >= hi - 5.0) warm.push_back(v);
+      }
+    }
+    if (residuals == 0) {
+      refuse("thermal", "no usable coolant_temp_c trace (a start temperature alone is not a trace)");
+      return;
+    }
+    ThermalParams thermal = params_.thermal;
+    std::string what;
+    if (warm.size() >= 60) {
+      thermal.thermostat_c = median(warm);
+      what = format("thermostat %.1f °C from %zu warm samples", thermal.thermostat_c, warm.size());
+    }
+    params_.thermal = thermal;
+    params_.willans.target_coolant_c = thermal.thermostat_c;
+    if (rise_c < kMinWarmUp_c) {
+      if (what.empty()) {
+        refuse("thermal", format("the coolant varies by %.1f °C and never reaches a warm plateau; expected a warm-up of "
+                                 "at least %.0f °C or a warm engine", rise_c, kMinWarmUp_c));
+        return;
+      }
+      refuse("thermal.warm_up", format("the coolant rises by only %.1f °C: heat capacity and heat share need a warm-up "
+                                       "of at least %.0f °C", rise_c, kMinWarmUp_c));
+    } else {
+      double x[3] = {1.0, thermal.heat_to_coolant_share, thermal.block_loss_w_per_k};
+      ceres::Problem problem;
+      auto* cost = new ceres::DynamicNumericDiffCostFunction<CoolantResidual>(new CoolantResidual{this, residuals});
+      cost->AddParameterBlock(3);
+      cost->SetNumResiduals(static_cast<int>(residuals));
+      problem.AddResidualBlock(cost, new ceres::HuberLoss(2.0), x);
+      const double lower[3] = {0.3, 0.1, 0.0}, upper[3] = {3.0, 0.6, 80.0};
+      for (int i = 0; i < 3; ++i) {
+        problem.SetParameterLowerBound(x, i, lower[i]);
+        problem.SetParameterUpperBound(x, i, upper[i]);
+      }
+      solve(problem, 50);
+      thermal.heat_capacity_j_per_k = generic_.thermal.heat_capacity_j_per_k * x[0];
+      thermal.heat_to_coolant_share = x[1];
+      thermal.block_loss_w_per_k = x[2];
+      what += format("%sheat capacity %.0f kJ/K, heat share %.3f, block loss %.1f W/K", what.empty() ? "" : "; ",
+                     thermal.heat_capacity_j_per_k / 1000.0, x[1], x[2]);
+    }
+    params_.thermal = thermal;
+    result_.values.thermal = thermal;
+    result_.fitted.push_back({"thermal", "thermal.thermostat_c, heat_capacity_j_per_k, heat_to_coolant_share, block_loss_w_per_k",
+                              format("coolant_temp_c (%zu samples)", residuals), what});
+  }
+
+  static void solve(ceres::Problem& problem, int iterations) {
+    ceres::Solver::Options solver;
+    solver.linear_solver_type = ceres::DENSE_QR;
+    solver.max_num_iterations = iterations;
+    solver.num_threads = 1;  // deterministic
+    solver.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver, &problem, &summary);
+  }
+
+  // Per trip the fuelled steps of a simulation with the current model, for the Willans fit.
+  std::vector<FuelSample> fuel_samples(const PreparedTrip& p) const {
+    const TripResult sim = simulate(params_, p.trip, options_.simulation, true);
+    const Trip& t = p.trip;
+    std::vector<FuelSample> samples;
+    const double co2_per_fuel = params_.fuel_constants.co2_g_per_fuel_g;
+    std::size_t k = 0;
+    for (std::size_t s = 0; s < sim.history.size(); ++s) {
+      const StepRecord& r = sim.history[s];
+      while (k + 1 < t.size() && r.time_s >= t.time_s[k + 1] - 1e-9) ++k;
+      const double next_s = s + 1 < sim.history.size() ? sim.history[s + 1].time_s : t.time_s.back();
+      if (!r.output.engine_on || r.output.fuel_cut) continue;
+      FuelSample f;
+      f.speed_rpm = r.output.engine_speed_rpm;
+      f.bmep_bar = bmep_bar(std::max(0.0, r.output.engine_power_kw), f.speed_rpm, params_.engine.capacity_cc);
+      f.cm_mps = mean_piston_speed_mps(params_.engine.stroke_mm, f.speed_rpm);
+      // The coolant at the step's start, as the step uses it.
+      const double coolant_c = s == 0 ? sim.start_coolant_c : sim.history[s - 1].output.coolant_c;
+      f.coolant_c = coolant_c;
+      f.tn = std::min(1.0, celsius_to_kelvin(coolant_c) / celsius_to_kelvin(params_.willans.target_coolant_c));
+      f.duration_s = next_s - r.time_s;
+      f.measured_fuel_gps = p.co2_usable ? p.co2_gps[k] / co2_per_fuel : kNaN;
+      for (std::size_t b = 0; b < p.source->bags.size(); ++b) {
+        if (r.time_s >= p.source->bags[b].start_s && r.time_s < p.source->bags[b].end_s) f.bag = static_cast<int>(b);
+      }
+      samples.push_back(f);
+    }
+    return samples;
+  }
+
+  void fit_willans() {
+    bool per_second = false, bags = false;
+    for (const PreparedTrip& p : prepared_) {
+      per_second |= p.co2_usable;
+      bags |= !p.source->bags.empty();
+    }
+    if (!per_second && !bags) {
+      bool any_signal = false;
+      for (const PreparedTrip& p : prepared_) any_signal |= !measured_co2_source(p.trip).empty();
+      if (!any_signal) refuse("willans", "no co2_gps, fuel_gps, fuel_ccps or bag values measured");
+      return;
+    }
+    WillansParams w = params_.willans;
+    double line[2] = {w.a, w.l}, shape[4] = {w.b, w.c, w.a2, w.l2}, cold[1] = {w.cold_exponent};
+    const double capacity = params_.engine.capacity_cc, lhv = params_.fuel_constants.lower_heating_value_kj_per_kg;
+    const double co2_per_fuel = params_.fuel_constants.co2_g_per_fuel_g;
+    std::size_t hot_samples = 0, cold_samples = 0, bag_count = 0;
+    std::string stages;
+
+    // Two passes: the coolant the model simulates depends on the fuel it burns.
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<FuelSample> hot, cold_part;
+      std::vector<BagResidual> bag_residuals, trip_totals;
+      for (const PreparedTrip& p : prepared_) {
+        const std::vector<FuelSample> samples = fuel_samples(p);
+        if (p.co2_usable) {
+          for (const FuelSample& f : samples) {
+            if (!std::isfinite(f.measured_fuel_gps)) continue;
+            (f.coolant_c < kColdEngineCoolant_c ? cold_part : hot).push_back(f);
+          }
+          // The trip's total as one more residual: per-second noise and delays must not bias the g/km.
+          BagResidual total{{}, 0.0, 0.0, co2_per_fuel, capacity, lhv};
+          double measured_g = 0.0;
+          for (const FuelSample& f : samples) {
+            if (!std::isfinite(f.measured_fuel_gps)) continue;
+            total.samples.push_back(f);
+          }
+          for (std::size_t k = 0; k + 1 < p.trip.size(); ++k) {
+            const double dt = p.trip.time_s[k + 1] - p.trip.time_s[k];
+            total.distance_km += kmh_to_mps(0.5 * (p.trip.speed_kmh[k] + p.trip.speed_kmh[k + 1])) * dt / 1000.0;
+            if (std::isfinite(p.co2_gps[k])) measured_g += p.co2_gps[k] * dt;
+          }
+          if (total.distance_km > 0.0 && measured_g > 0.0) {
+            total.measured_gkm = measured_g / total.distance_km;
+            total.weight = std::sqrt(static_cast<double>(total.samples.size()));
+            trip_totals.push_back(std::move(total));
+          }
+        } else {
+          for (std::size_t b = 0; b < p.source->bags.size(); ++b) {
+            const Bag& bag = p.source->bags[b];
+            BagResidual residual{{}, 0.0, bag.co2_gkm, co2_per_fuel, capacity, lhv};
+            for (const FuelSample& f : samples) {
+              if (f.bag == static_cast<int>(b)) residual.samples.push_back(f);
+            }
+            for (std::size_t k = 0; k + 1 < p.trip.size(); ++k) {
+              const double t0 = std::max(p.trip.time_s[k], bag.start_s), t1 = std::min(p.trip.time_s[k + 1], bag.end_s);
+              if (t1 > t0) residual.distance_km += kmh_to_mps(0.5 * (p.trip.speed_kmh[k] + p.trip.speed_kmh[k + 1])) * (t1 - t0) / 1000.0;
+            }
+            if (residual.distance_km > 0.0) bag_residuals.push_back(std::move(residual));
+          }
+        }
+      }
+      hot_samples = hot.size();
+      cold_samples = cold_part.size();
+      bag_count = bag_residuals.size();
+      if (pass == 0 && bag_residuals.empty() && hot.size() < kMinFuelSamples) {
+        refuse("willans", format("%zu fuelled samples with a warm engine; expected at least %zu to fit the Willans line",
+                                 hot.size(), kMinFuelSamples));
+        return;
+      }
+      // Friction (l) is seen at idle and light load; a trip with little of either (a motorway run)
+      // trades it against the efficiency a, so it is held near the generic value unless the data insist.
+      const auto add_friction_prior = [&](ceres::Problem& problem) {
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 1, 2>(
+                                     new PriorResidual{1, generic_.willans.l, 0.4 * std::abs(generic_.willans.l)}),
+                                 nullptr, line);
+      };
+      const auto add_priors = [&](ceres::Problem& problem, bool shape_free) {
+        add_friction_prior(problem);
+        // Within physics: b, c, a2, l2 shape the line and stay near CO2MPAS's values unless the data insist.
+        if (!shape_free) return;
+        const double sigmas[4] = {std::max(0.005, 0.5 * std::abs(w.b)), std::max(0.0005, 0.5 * std::abs(w.c)),
+                                  std::max(0.001, 0.5 * std::abs(w.a2)), std::max(0.001, 0.5 * std::abs(w.l2))};
+        const double targets[4] = {generic_.willans.b, generic_.willans.c, generic_.willans.a2, generic_.willans.l2};
+        for (int i = 0; i < 4; ++i) {
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 1, 4>(new PriorResidual{i, targets[i], sigmas[i]}),
+                                   nullptr, shape);
+        }
+      };
+      const auto bounds = [&](ceres::Problem& problem) {
+        const double line_lo[2] = {0.25, -6.0}, line_hi[2] = {0.7, -0.5};
+        const double shape_lo[4] = {-0.05, -0.01, -0.03, -0.05}, shape_hi[4] = {0.1, 0.005, 0.0, 0.0};
+        for (int i = 0; i < 2; ++i) {
+          problem.SetParameterLowerBound(line, i, line_lo[i]);
+          problem.SetParameterUpperBound(line, i, line_hi[i]);
+        }
+        for (int i = 0; i < 4; ++i) {
+          if (!problem.HasParameterBlock(shape)) break;
+          problem.SetParameterLowerBound(shape, i, shape_lo[i]);
+          problem.SetParameterUpperBound(shape, i, shape_hi[i]);
+        }
+        if (problem.HasParameterBlock(cold)) {
+          problem.SetParameterLowerBound(cold, 0, 0.5);
+          problem.SetParameterUpperBound(cold, 0, 12.0);
+        }
+      };
+      const auto add_totals = [&](ceres::Problem& problem) {
+        for (const BagResidual& t : trip_totals) {
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 1>(new BagResidual(t)), nullptr,
+                                   line, shape, cold);
+        }
+      };
+      const auto add_rates = [&](ceres::Problem& problem, const std::vector<FuelSample>& samples) {
+        for (const FuelSample& f : samples) {
+          // Noise of a per-second fuel measurement: a floor plus a share of the rate.
+          const double noise = 0.02 + 0.05 * std::abs(f.measured_fuel_gps);
+          problem.AddResidualBlock(
+              new ceres::AutoDiffCostFunction<FuelRateResidual, 1, 2, 4, 1>(new FuelRateResidual{f, capacity, lhv, noise}),
+              new ceres::HuberLoss(2.0), line, shape, cold);
+        }
+      };
+      if (!bag_residuals.empty() && hot.empty() && cold_part.empty()) {
+        // Bags: a handful of values. a and l with 2+ bags, the cold exponent with 3+ and a cold part.
+        ceres::Problem problem;
+        for (BagResidual& b : bag_residuals) {
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 1>(new BagResidual(b)), nullptr,
+                                   line, shape, cold);
+        }
+        problem.SetParameterBlockConstant(shape);
+        bool cold_in_bags = false;
+        for (const BagResidual& b : bag_residuals) {
+          for (const FuelSample& f : b.samples) cold_in_bags |= f.tn < 0.97;
+        }
+        if (bag_residuals.size() < 3 || !cold_in_bags) problem.SetParameterBlockConstant(cold);
+        if (bag_residuals.size() < 2) {
+          problem.SetManifold(line, new ceres::SubsetManifold(2, {1}));
+        }
+        bounds(problem);
+        solve(problem, 100);
+        if (pass == 1) {
+          stages = format("bags (%zu phases): a%s%s; b, c, a2, l2 held (%zu values cannot tell them)", bag_count,
+                          bag_count >= 2 ? ", l" : "", bag_count >= 3 && cold_in_bags ? ", cold exponent" : "",
+                          bag_count);
+          if (bag_count < 2) refuse("willans.l", "one bag value fits only the efficiency a");
+          if (bag_count < 3 || !cold_in_bags) refuse("willans.cold_exponent", "the bags show no cold part to fit it on");
+        }
+      } else {
+        // Per-second: hot part (a, b, c, a2, l, l2), then the cold part (the exponent), then all.
+        {
+          ceres::Problem problem;
+          add_rates(problem, hot);
+          if (cold_part.size() < kMinFuelSamples) add_totals(problem);
+          problem.SetParameterBlockConstant(cold);
+          add_priors(problem, true);
+          bounds(problem);
+          solve(problem, 100);
+        }
+        const bool cold_fit = cold_part.size() >= kMinFuelSamples;
+        if (cold_fit) {
+          {
+            ceres::Problem problem;
+            add_rates(problem, cold_part);
+            problem.SetParameterBlockConstant(line);
+            problem.SetParameterBlockConstant(shape);
+            bounds(problem);
+            solve(problem, 100);
+          }
+          ceres::Problem problem;
+          add_rates(problem, hot);
+          add_rates(problem, cold_part);
+          add_totals(problem);
+          add_priors(problem, true);
+          bounds(problem);
+          solve(problem, 100);
+        }
+        if (pass == 1) {
+          stages = format("hot part (%zu samples): a, b, c, a2, l, l2", hot_samples);
+          if (cold_fit) {
+            stages += format("; cold part (%zu samples): cold exponent; then all together", cold_samples);
+          } else {
+            refuse("willans.cold_exponent", format("%zu fuelled samples with a cold engine (coolant below %.0f °C); "
+                                                   "expected at least %zu", cold_samples, kColdEngineCoolant_c,
+                                                   kMinFuelSamples));
+          }
+        }
+      }
+      w.a = line[0];
+      w.l = line[1];
+      w.b = shape[0];
+      w.c = shape[1];
+      w.a2 = shape[2];
+      w.l2 = shape[3];
+      w.cold_exponent = cold[0];
+      params_.willans = w;
+    }
+    result_.values.willans = w;
+    std::string sources;
+    for (const PreparedTrip& p : prepared_) {
+      const std::string column = p.co2_usable ? measured_co2_source(p.trip) : (!p.source->bags.empty() ? "bags" : "");
+      if (!column.empty()) sources += (sources.empty() ? "" : ", ") + column + " of " + trip_name(p.trip);
+    }
+    result_.fitted.push_back({"willans", "willans.a, b, c, a2, l, l2, cold_exponent", sources + "; " + stages,
+                              format("a %.4f, b %.5f, c %.6f, a2 %.5f, l %.3f, l2 %.5f, t %.2f", w.a, w.b, w.c, w.a2,
+                                     w.l, w.l2, w.cold_exponent)});
+  }
+
+  void compute_quality() {
+    for (const PreparedTrip& p : prepared_) {
+      const std::string name = trip_name(p.trip);
+      const TripResult calibrated = simulate(params_, p.trip, options_.simulation, true);
+      const TripResult generic = simulate(generic_, p.trip, options_.simulation, true);
+      const SimulatedSignals c = simulated_per_sample(p.trip, calibrated), g = simulated_per_sample(p.trip, generic);
+      const auto add = [&](const char* signal, const char* unit, const std::vector<double>& cal,
+                           const std::vector<double>& gen, const std::vector<double>& measured) {
+        const auto cal_mae = mean_absolute_error(cal, measured), gen_mae = mean_absolute_error(gen, measured);
+        if (cal_mae && gen_mae) result_.quality.push_back({name, signal, unit, *cal_mae, *gen_mae});
+      };
+      if (p.co2_usable) add("co2_gps", "g/s", c.co2_gps, g.co2_gps, p.co2_gps);
+      if (p.engine_speed_usable) add("engine_speed_rpm", "rpm", c.engine_speed_rpm, g.engine_speed_rpm, p.trip.engine_speed_rpm);
+      if (p.coolant_usable) add("coolant_temp_c", "°C", c.coolant_c, g.coolant_c, p.trip.coolant_temp_c);
+      if (!p.source->bags.empty()) {
+        ValidationOptions vo;
+        vo.simulation = options_.simulation;
+        const TripValidation vc = validate_trip(params_, *p.source, vo), vg = validate_trip(generic_, *p.source, vo);
+        double cal = 0.0, gen = 0.0;
+        for (std::size_t b = 0; b < vc.bags.size(); ++b) {
+          cal += std::abs(vc.bags[b].simulated_gkm - vc.bags[b].measured_gkm);
+          gen += std::abs(vg.bags[b].simulated_gkm - vg.bags[b].measured_gkm);
+        }
+        const double n = static_cast<double>(std::max<std::size_t>(1, vc.bags.size()));
+        result_.quality.push_back({name, "co2_bags_gkm", "g/km", cal / n, gen / n});
+      }
+    }
+  }
+
+  const VehicleParams& generic_;
+  VehicleParams params_;
+  CalibrationOptions options_;
+  std::vector<PreparedTrip> prepared_;
+  CalibrationResult result_;
+};
+
+}  // namespace
+
+CalibrationResult calibrate(const VehicleParams& generic, std::span<const MeasuredTrip> trips,
+                            const CalibrationOptions& options) {
+  if (trips.empty()) throw CalibrationRefused("no trips to calibrate on");
+  return Calibrator(generic, trips, options).run();
+}
+
+}  // namespace lab2road

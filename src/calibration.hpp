@@ -1,0 +1,113 @@
+// Calibration from measured data (the paper's LDC and RWDC): a vehicle's generic model is fitted to
+// one or more measured trips, each component from the signals that support it, in the methodology's
+// order: time shifts, idle speed and gears (engine speed), electrics (currents), start-stop
+// (engine-off periods), the thermal model (coolant), then the Willans line on the hot part, the
+// cold-start term on the cold part, and all together. A component the data cannot support is not
+// fitted, and the reason is given; nothing unfitted is reported as fitted.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "validation.hpp"
+#include "vehicle_model.hpp"
+
+namespace lab2road {
+
+// The values a calibration replaces in the generic model; what is empty was not fitted.
+// Either a speed table (shift speeds per gear, raised by shift_load_gain at full load) or, for a
+// manual gearbox, the WLTP-style rule with a fitted minimum drive speed share; whichever reproduces
+// the measured engine speed better.
+struct GearStrategy {
+  std::vector<double> ratios;                 // gearbox ratios, 1st to top (overall ÷ final drive)
+  std::vector<double> upshift_speed_mps;      // g → g+1, per gear (top gear: none, a large number)
+  std::vector<double> downshift_speed_mps;    // g → g−1, per gear (1st: 0)
+  double shift_load_gain = 0.0;
+  std::optional<double> manual_min_drive_share;  // set: the manual rule, the tables unused
+};
+
+struct StartStopFit {
+  bool enabled = false;
+  double activation_s = 0.0;
+  double min_coolant_c = 0.0;
+};
+
+struct CalibratedValues {
+  std::optional<WillansParams> willans;
+  std::optional<double> idle_speed_rpm;
+  std::optional<GearStrategy> gears;
+  std::optional<ThermalParams> thermal;
+  std::optional<double> electric_load_w;
+  std::optional<StartStopFit> start_stop;
+};
+
+// Writes the fitted values into a model (a generic one, or one already calibrated).
+void apply_calibration(const CalibratedValues& values, VehicleParams& params);
+
+// What was fitted, from which signals; and what was not, with the reason.
+struct FitRecord {
+  std::string component;   // "willans", "gears", "idle_speed", "thermal", "electrics", "start_stop", "time_shift"
+  std::string parameters;  // e.g. "a, b, c, a2, l, l2"
+  std::string signals;     // e.g. "fuel_ccps (1403 samples, hot part)"
+  std::string detail;      // the values, briefly
+};
+struct NotFitted {
+  std::string component;
+  std::string reason;
+};
+
+// Fit quality per signal and trip: the calibrated model's error next to the generic model's.
+struct SignalFitQuality {
+  std::string trip;
+  std::string signal;  // "co2_gps", "engine_speed_rpm", "coolant_temp_c", "co2_bags_gkm"
+  std::string unit;
+  double calibrated_mae = 0.0;
+  double generic_mae = 0.0;
+};
+
+struct TripShift {
+  std::string trip;
+  std::string signal;
+  double shift_s = 0.0;
+  double correlation = 0.0;
+};
+
+struct CalibrationOptions {
+  SimulationOptions simulation;
+  double max_time_shift_s = 10.0;
+  double min_trip_duration_s = 120.0;
+  double min_trip_distance_km = 0.5;
+  bool trust_spec_ratios = false;  // the spec gives the gear ratios: identify gears against them
+};
+
+struct CalibrationResult {
+  CalibratedValues values;
+  VehicleParams params;  // the generic model with the values applied
+  std::vector<FitRecord> fitted;
+  std::vector<NotFitted> not_fitted;
+  std::vector<SignalFitQuality> quality;
+  std::vector<TripShift> time_shifts;
+};
+
+// Throws CalibrationRefused when no component can be fitted (the reasons listed), or when a trip
+// is too short or its signals are unusable for everything.
+class CalibrationRefused : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+CalibrationResult calibrate(const VehicleParams& generic, std::span<const MeasuredTrip> trips,
+                            const CalibrationOptions& options);
+
+// Gear identification: the gear per sample (0 where unknown: standstill, clutch open, shifting) from
+// the ratio of engine speed to vehicle speed, clustered around `ratios` (empty: find the clusters).
+struct GearIdentification {
+  std::vector<double> ratios;  // gearbox ratios found, 1st to top
+  std::vector<int> gear;       // per sample
+};
+GearIdentification identify_gears(const Trip& trip, double rpm_per_mps_per_ratio, double idle_speed_rpm,
+                                  std::span<const double> known_ratios);
+
+}  // namespace lab2road

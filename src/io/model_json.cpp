@@ -1,0 +1,242 @@
+#include "io/model_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "io/input_error.hpp"
+#include "units.hpp"
+
+namespace lab2road {
+
+using nlohmann::json;
+
+std::string fnv1a64_hex(const std::string& bytes) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : bytes) {
+    hash ^= c;
+    hash *= 0x100000001b3ULL;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+DataFileRecord describe_data_file(const std::string& role, const std::filesystem::path& path, std::size_t rows) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return {role, path.string(), fnv1a64_hex(text.str()), rows};
+}
+
+namespace {
+
+json speeds_kmh(const std::vector<double>& speeds_mps) {
+  json out = json::array();
+  for (const double v : speeds_mps) out.push_back(v > 1e8 ? json(nullptr) : json(mps_to_kmh(v)));
+  return out;
+}
+
+json fitted_json(const CalibratedValues& v) {
+  json fitted = json::object();
+  if (v.willans) {
+    const WillansParams& w = *v.willans;
+    fitted["willans"] = {{"a", w.a}, {"b", w.b}, {"c", w.c}, {"a2", w.a2}, {"l", w.l}, {"l2", w.l2},
+                         {"cold_exponent", w.cold_exponent}, {"target_coolant_c", w.target_coolant_c}};
+  }
+  if (v.idle_speed_rpm) fitted["idle_speed_rpm"] = *v.idle_speed_rpm;
+  if (v.gears) {
+    fitted["gears"] = {{"ratios", v.gears->ratios},
+                       {"upshift_speed_kmh", speeds_kmh(v.gears->upshift_speed_mps)},
+                       {"downshift_speed_kmh", speeds_kmh(v.gears->downshift_speed_mps)},
+                       {"shift_load_gain", v.gears->shift_load_gain}};
+    if (v.gears->manual_min_drive_share) fitted["gears"]["manual_min_drive_share"] = *v.gears->manual_min_drive_share;
+  }
+  if (v.thermal) {
+    const ThermalParams& t = *v.thermal;
+    fitted["thermal"] = {{"heat_capacity_j_per_k", t.heat_capacity_j_per_k},
+                         {"heat_to_coolant_share", t.heat_to_coolant_share},
+                         {"block_loss_w_per_k", t.block_loss_w_per_k},
+                         {"block_loss_w_per_k_per_mps", t.block_loss_w_per_k_per_mps},
+                         {"radiator_w_per_k", t.radiator_w_per_k},
+                         {"radiator_w_per_k_per_mps", t.radiator_w_per_k_per_mps},
+                         {"thermostat_c", t.thermostat_c}};
+  }
+  if (v.electric_load_w) fitted["electric_load_w"] = *v.electric_load_w;
+  if (v.start_stop) {
+    fitted["start_stop"] = {{"enabled", v.start_stop->enabled},
+                            {"activation_s", v.start_stop->activation_s},
+                            {"min_coolant_c", v.start_stop->min_coolant_c}};
+  }
+  return fitted;
+}
+
+class FittedReader {
+ public:
+  explicit FittedReader(std::string source) : source_(std::move(source)) {}
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(source_, "key 'fitted." + key + "'", what);
+  }
+  double number(const json& obj, const std::string& prefix, const char* key, double min, double max) const {
+    const std::string full = prefix + key;
+    if (!obj.contains(key)) fail(full, "missing; expected a number");
+    const json& value = obj.at(key);
+    if (!value.is_number()) fail(full, "expected a number, got " + std::string(value.type_name()));
+    const double x = value.get<double>();
+    if (!std::isfinite(x) || x < min || x > max) {
+      std::ostringstream what;
+      what << "expected a number between " << min << " and " << max << ", got " << value.dump();
+      fail(full, what.str());
+    }
+    return x;
+  }
+  const json& object(const json& obj, const char* key) const {
+    const json& value = obj.at(key);
+    if (!value.is_object()) fail(key, "expected an object");
+    return value;
+  }
+  std::vector<double> speeds_mps(const json& obj, const std::string& prefix, const char* key, std::size_t size,
+                                 double missing_mps) const {
+    const std::string full = prefix + key;
+    if (!obj.contains(key) || !obj.at(key).is_array() || obj.at(key).size() != size) {
+      fail(full, "expected an array of " + std::to_string(size) + " speeds in km/h (null for none)");
+    }
+    std::vector<double> out;
+    for (const json& v : obj.at(key)) {
+      if (v.is_null()) out.push_back(missing_mps);
+      else if (v.is_number() && v.get<double>() >= 0.0 && v.get<double>() < 500.0) out.push_back(kmh_to_mps(v.get<double>()));
+      else fail(full, "expected speeds in km/h between 0 and 500, or null, got " + v.dump());
+    }
+    return out;
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+std::string calibrated_model_json(const json& spec, const std::string& spec_file, const CalibrationResult& calibration,
+                                  const std::vector<DataFileRecord>& data, const std::string& program_version) {
+  json document;
+  document["format"] = kModelFormat;
+  document["program"] = "lab2road " + program_version;
+  document["id"] = calibration.params.id;
+  document["spec_file"] = spec_file;
+  document["spec"] = spec;
+  document["fitted"] = fitted_json(calibration.values);
+  json fitted_from = json::array();
+  for (const FitRecord& r : calibration.fitted) {
+    fitted_from.push_back({{"component", r.component}, {"parameters", r.parameters}, {"signals", r.signals}, {"values", r.detail}});
+  }
+  document["fitted_from"] = fitted_from;
+  json not_fitted = json::array();
+  for (const NotFitted& n : calibration.not_fitted) not_fitted.push_back({{"component", n.component}, {"reason", n.reason}});
+  document["not_fitted"] = not_fitted;
+  json files = json::array();
+  for (const DataFileRecord& d : data) files.push_back({{"role", d.role}, {"file", d.file}, {"fnv1a64", d.fnv1a64}, {"rows", d.rows}});
+  document["data"] = files;
+  json shifts = json::array();
+  for (const TripShift& s : calibration.time_shifts) {
+    shifts.push_back({{"trip", s.trip}, {"signal", s.signal}, {"shift_s", s.shift_s}, {"correlation", s.correlation}});
+  }
+  document["time_shifts"] = shifts;
+  json quality = json::array();
+  for (const SignalFitQuality& q : calibration.quality) {
+    quality.push_back({{"trip", q.trip}, {"signal", q.signal}, {"unit", q.unit}, {"mae", q.calibrated_mae},
+                       {"generic_mae", q.generic_mae}});
+  }
+  document["quality"] = quality;
+  return document.dump(2) + "\n";
+}
+
+bool is_model_document(const json& document) {
+  return document.is_object() && document.contains("format") && document.at("format").is_string() &&
+         document.at("format").get<std::string>().rfind("lab2road.model", 0) == 0;
+}
+
+CalibratedValues parse_calibrated_values(const json& fitted, const std::string& source) {
+  const FittedReader reader(source);
+  if (!fitted.is_object()) throw InputError(source, "key 'fitted'", "expected an object");
+  CalibratedValues values;
+  for (const auto& [key, value] : fitted.items()) {
+    if (key != "willans" && key != "idle_speed_rpm" && key != "gears" && key != "thermal" && key != "electric_load_w" &&
+        key != "start_stop") {
+      reader.fail(key, "unknown; expected willans, idle_speed_rpm, gears, thermal, electric_load_w or start_stop");
+    }
+  }
+  if (fitted.contains("willans")) {
+    const json& w = reader.object(fitted, "willans");
+    const std::string p = "willans.";
+    WillansParams willans;
+    willans.a = reader.number(w, p, "a", 0.05, 2.0);
+    willans.b = reader.number(w, p, "b", -1.0, 1.0);
+    willans.c = reader.number(w, p, "c", -0.1, 0.1);
+    willans.a2 = reader.number(w, p, "a2", -0.1, 0.0);
+    willans.l = reader.number(w, p, "l", -10.0, 0.0);
+    willans.l2 = reader.number(w, p, "l2", -0.5, 0.0);
+    willans.cold_exponent = reader.number(w, p, "cold_exponent", 0.0, 20.0);
+    willans.target_coolant_c = reader.number(w, p, "target_coolant_c", 40.0, 130.0);
+    values.willans = willans;
+  }
+  if (fitted.contains("idle_speed_rpm")) values.idle_speed_rpm = reader.number(fitted, "", "idle_speed_rpm", 300.0, 1500.0);
+  if (fitted.contains("gears")) {
+    const json& g = reader.object(fitted, "gears");
+    GearStrategy gears;
+    if (!g.contains("ratios") || !g.at("ratios").is_array() || g.at("ratios").size() < 2 ||
+        g.at("ratios").size() > static_cast<std::size_t>(kMaxGears)) {
+      reader.fail("gears.ratios", "expected an array of 2 to " + std::to_string(kMaxGears) + " gear ratios");
+    }
+    for (const json& r : g.at("ratios")) {
+      if (!r.is_number() || r.get<double>() <= 0.1 || r.get<double>() > 25.0) {
+        reader.fail("gears.ratios", "expected ratios between 0.1 and 25, got " + r.dump());
+      }
+      gears.ratios.push_back(r.get<double>());
+    }
+    gears.upshift_speed_mps = reader.speeds_mps(g, "gears.", "upshift_speed_kmh", gears.ratios.size(), 1e9);
+    gears.downshift_speed_mps = reader.speeds_mps(g, "gears.", "downshift_speed_kmh", gears.ratios.size(), 0.0);
+    gears.shift_load_gain = reader.number(g, "gears.", "shift_load_gain", 0.0, 3.0);
+    if (g.contains("manual_min_drive_share")) {
+      gears.manual_min_drive_share = reader.number(g, "gears.", "manual_min_drive_share", 0.0, 1.0);
+    }
+    values.gears = gears;
+  }
+  if (fitted.contains("thermal")) {
+    const json& t = reader.object(fitted, "thermal");
+    const std::string p = "thermal.";
+    ThermalParams thermal;
+    thermal.heat_capacity_j_per_k = reader.number(t, p, "heat_capacity_j_per_k", 1e3, 1e7);
+    thermal.heat_to_coolant_share = reader.number(t, p, "heat_to_coolant_share", 0.0, 1.0);
+    thermal.block_loss_w_per_k = reader.number(t, p, "block_loss_w_per_k", 0.0, 1e4);
+    thermal.block_loss_w_per_k_per_mps = reader.number(t, p, "block_loss_w_per_k_per_mps", 0.0, 1e3);
+    thermal.radiator_w_per_k = reader.number(t, p, "radiator_w_per_k", 0.0, 1e5);
+    thermal.radiator_w_per_k_per_mps = reader.number(t, p, "radiator_w_per_k_per_mps", 0.0, 1e4);
+    thermal.thermostat_c = reader.number(t, p, "thermostat_c", 40.0, 130.0);
+    values.thermal = thermal;
+  }
+  if (fitted.contains("electric_load_w")) values.electric_load_w = reader.number(fitted, "", "electric_load_w", 0.0, 1e4);
+  if (fitted.contains("start_stop")) {
+    const json& s = reader.object(fitted, "start_stop");
+    StartStopFit fit;
+    if (!s.contains("enabled") || !s.at("enabled").is_boolean()) reader.fail("start_stop.enabled", "expected true or false");
+    fit.enabled = s.at("enabled").get<bool>();
+    fit.activation_s = reader.number(s, "start_stop.", "activation_s", 0.0, 1e5);
+    fit.min_coolant_c = reader.number(s, "start_stop.", "min_coolant_c", -50.0, 130.0);
+    values.start_stop = fit;
+  }
+  return values;
+}
+
+std::vector<std::string> fitted_summary(const json& document) {
+  std::vector<std::string> lines;
+  if (!document.contains("fitted_from") || !document.at("fitted_from").is_array()) return lines;
+  for (const json& r : document.at("fitted_from")) {
+    if (!r.is_object()) continue;
+    lines.push_back("calibrated " + r.value("component", std::string("?")) + ": " + r.value("values", std::string()) +
+                    " (from " + r.value("signals", std::string()) + ")");
+  }
+  return lines;
+}
+
+}  // namespace lab2road
