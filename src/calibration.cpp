@@ -258,7 +258,7 @@ GearIdentification identify_gears(const Trip& trip, double k_rpm_per_mps, double
   std::sort(centres.rbegin(), centres.rend());  // 1st gear has the highest ratio
   if (known_ratios.empty() && !centres.empty()) {
     // Every drive-off is in 1st gear, but a motorway trip spends too little time in it to make a
-    // peak: the ratio just after drive-offs (clutch closed by 8 km/h) adds 1st gear where it is missing.
+    // peak: the ratio just after drive-offs adds 1st gear where it is missing.
     std::vector<double> launch;
     for (std::size_t i = 1; i < n; ++i) {
       if (!(trip.speed_kmh[i - 1] <= 0.0 && trip.speed_kmh[i] > 0.0)) continue;
@@ -266,9 +266,27 @@ GearIdentification identify_gears(const Trip& trip, double k_rpm_per_mps, double
         if (trip.speed_kmh[j] >= 8.0 && trip.speed_kmh[j] <= 20.0 && std::isfinite(log_ratio[j])) launch.push_back(log_ratio[j]);
       }
     }
-    if (launch.size() >= 3) {
-      const double first = median(launch);
-      if (first > centres.front() + kGearMinSeparation) centres.insert(centres.begin(), first);
+    // A slipping clutch spreads the ratios seen (the engine runs ahead of the gearbox), a quick shift
+    // adds 2nd gear: the locked 1st gear is where the launch samples crowd, within the cluster width.
+    double first = kNaN;
+    std::size_t best_support = 0;
+    for (const double candidate : launch) {
+      std::size_t support = 0;
+      for (const double other : launch) support += std::abs(other - candidate) < kGearClusterTolerance / 2.0;
+      if (support > best_support) {
+        best_support = support;
+        first = candidate;
+      }
+    }
+    // Gear steps widen towards 1st: a launch cluster closer to the lowest gear found than that gear is
+    // to the next is clutch slip, not a gear.
+    const bool plausible_step = centres.size() < 2 || first - centres[0] >= 0.9 * (centres[0] - centres[1]);
+    if (best_support >= 3 && first > centres.front() + kGearMinSeparation && plausible_step) {
+      std::vector<double> members;
+      for (const double other : launch) {
+        if (std::abs(other - first) < kGearClusterTolerance / 2.0) members.push_back(other);
+      }
+      centres.insert(centres.begin(), median(members));
     }
   }
   for (const double c : centres) result.ratios.push_back(std::exp(c));
@@ -464,24 +482,34 @@ class Calibrator {
                              found.ratios.size()));
       return;
     }
-    const std::size_t gears = found.ratios.size();
+    GearIdentification completed = found;
+    std::size_t extrapolated = 0;
+    // The spec says how many gears there are; gears the trips never show (1st on a motorway trip)
+    // continue the lowest steps geometrically, as the generic ratios do, and the record says so.
+    while (options_.spec_gear_count > 0 && completed.ratios.size() < static_cast<std::size_t>(options_.spec_gear_count) &&
+           completed.ratios.size() >= 2) {
+      const double step = completed.ratios[0] / completed.ratios[1];
+      completed.ratios.insert(completed.ratios.begin(), completed.ratios[0] * step);
+      ++extrapolated;
+    }
+    const std::size_t gears = completed.ratios.size();
     ShiftObservations obs;
     std::size_t identified = 0;
     for (const PreparedTrip& p : prepared_) {
       if (!p.engine_speed_usable) continue;
-      const GearIdentification seq = identify_gears(p.trip, k, params_.engine.idle_speed_rpm, found.ratios);
+      const GearIdentification seq = identify_gears(p.trip, k, params_.engine.idle_speed_rpm, completed.ratios);
       for (const int g : seq.gear) identified += g > 0;
       collect_shifts(p.trip, seq.gear, gears, obs);
     }
     // Generic shift speeds for these ratios, for shifts the trips never made.
     GearboxParams generic_box = params_.gearbox;
     generic_box.gear_count = static_cast<int>(gears);
-    for (std::size_t g = 0; g < gears; ++g) generic_box.ratios[g] = found.ratios[g];
+    for (std::size_t g = 0; g < gears; ++g) generic_box.ratios[g] = completed.ratios[g];
     const EngineParams& engine = params_.engine;
     set_generic_shift_speeds(generic_box, k, engine.idle_speed_rpm + 0.15 * (engine.rated_speed_rpm - engine.idle_speed_rpm),
                              engine.idle_speed_rpm * 1.1);
     GearStrategy strategy;
-    strategy.ratios = found.ratios;
+    strategy.ratios = completed.ratios;
     strategy.upshift_speed_mps.assign(gears, 1e9);
     strategy.downshift_speed_mps.assign(gears, 0.0);
     std::vector<double> up_scale, down_scale;
@@ -563,8 +591,11 @@ class Calibrator {
     apply_calibration(only_gears, params_);
     result_.fitted.push_back({"gears", "gearbox ratios and shift strategy",
                               format("engine_speed_rpm / speed (%zu samples in gear, %zu shifts)", identified, shifts),
-                              format("%zu gears: %s; %s: engine speed MAE %.0f rpm moving (speed table %.0f, rule %.0f)",
-                                     best.ratios.size(), ratios.c_str(), how.c_str(), best_mae, table_mae, rule_mae)});
+                              format("%zu gears: %s%s; %s: engine speed MAE %.0f rpm moving (speed table %.0f, rule %.0f)",
+                                     best.ratios.size(), ratios.c_str(),
+                                     extrapolated > 0 ? format(" (the lowest %zu not in the data: extrapolated to the "
+                                                               "spec's gear count)", extrapolated).c_str() : "",
+                                     how.c_str(), best_mae, table_mae, rule_mae)});
   }
 
   // Engine-speed MAE over the calibration trips with a gear strategy in place of the current one.

@@ -80,6 +80,7 @@ struct CalibrationOptions {
   double min_trip_duration_s = 120.0;
   double min_trip_distance_km = 0.5;
   bool trust_spec_ratios = false;  // the spec gives the gear ratios: identify gears against them
+  int spec_gear_count = 0;         // the spec gives the number of gears (0: it does not)
 };
 
 struct CalibrationResult {

@@ -102,6 +102,7 @@ int calibrate_command(int argc, const char* const* argv) {
   for (const std::string& w : input.spec.warnings) std::cerr << "lab2road calibrate: warning: " << w << "\n";
   const GenericCalibration generic = generic_calibration(input.spec.spec);
   calibration.trust_spec_ratios = !input.spec.spec.transmission.ratios.empty();
+  calibration.spec_gear_count = input.spec.spec.transmission.gears.value_or(0);
   const std::vector<MeasuredTrip> measured = load_measured_trips(trip_files, bags_files);
   for (const MeasuredTrip& m : measured) {
     for (const std::string& w : m.trip.warnings) std::cerr << "lab2road calibrate: warning: " << w << "\n";
