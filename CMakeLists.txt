@@ -109,4 +109,9 @@ if(LAB2ROAD_BUILD_BENCHMARKS)
   target_compile_definitions(model_bench PRIVATE
     LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
     LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_executable(calibrate_bench tests/bench/calibrate_bench.cpp)  # calibrate() on a WLTP test and a UDDS
+  target_link_libraries(calibrate_bench PRIVATE lab2road_model benchmark::benchmark)
+  target_compile_definitions(calibrate_bench PRIVATE
+    LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
+    LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

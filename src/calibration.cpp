@@ -175,6 +175,7 @@ void apply_calibration(const CalibratedValues& values, VehicleParams& params) {
   }
   if (values.thermal) params.thermal = *values.thermal;
   if (values.electric_load_w) params.electrics.electric_load_w = *values.electric_load_w;
+  if (values.fuel_cut_delay_s) params.engine.fuel_cut_delay_s = *values.fuel_cut_delay_s;
   if (values.start_stop) {
     params.electrics.start_stop = values.start_stop->enabled;
     if (values.start_stop->enabled) {
@@ -346,6 +347,7 @@ class Calibrator {
         result_.not_fitted.resize(not_fitted);
       }
     }
+    fit_fuel_cut_delay();
     if (result_.fitted.empty() || only_time_shifts()) {
       std::string reasons;
       for (const NotFitted& nf : result_.not_fitted) reasons += "\n  " + nf.component + ": " + nf.reason;
@@ -362,7 +364,12 @@ class Calibrator {
                        [](const FitRecord& r) { return r.component == "time_shift"; });
   }
 
-  void refuse(const std::string& component, const std::string& reason) { result_.not_fitted.push_back({component, reason}); }
+  // One reason per component: the first, most specific one (a frozen sensor before "no usable signal").
+  void refuse(const std::string& component, const std::string& reason) {
+    const bool known = std::any_of(result_.not_fitted.begin(), result_.not_fitted.end(),
+                                   [&](const NotFitted& n) { return n.component == component; });
+    if (!known) result_.not_fitted.push_back({component, reason});
+  }
 
   bool usable(const Trip& trip, const char* name, const std::vector<double>& values, const char* component) {
     if (values.empty()) return false;
@@ -657,6 +664,8 @@ class Calibrator {
   void fit_start_stop() {
     std::size_t standstills = 0, engine_off = 0;
     double first_off_s = 1e18, min_coolant_c = 1e18;
+    // Standstills with the engine running: they bound the activation time and coolant from below.
+    std::vector<std::pair<double, double>> running;  // (time since start, coolant)
     bool any = false;
     for (const PreparedTrip& p : prepared_) {
       if (!p.engine_speed_usable) continue;
@@ -688,6 +697,8 @@ class Calibrator {
             ++engine_off;
             first_off_s = std::min(first_off_s, off_time);
             if (std::isfinite(off_coolant)) min_coolant_c = std::min(min_coolant_c, off_coolant);
+          } else {
+            running.push_back({t.time_s[i] - t.time_s.front(), has(t.coolant_temp_c) ? t.coolant_temp_c[i] : kNaN});
           }
         }
         i = j;
@@ -698,10 +709,25 @@ class Calibrator {
       return;
     }
     StartStopFit fit;
+    std::string bounds;
     if (engine_off > 0) {
       fit.enabled = true;
-      fit.activation_s = first_off_s;
-      fit.min_coolant_c = min_coolant_c < 1e17 ? min_coolant_c : generic_.electrics.start_stop_min_coolant_c;
+      // The first stop's time and coolant are upper bounds of the thresholds; they are the thresholds
+      // only when the engine ran at an earlier standstill (a cooler one) that they explain. Otherwise
+      // the generic value stands where it is lower.
+      // A running standstill below the coolant bound is explained by the coolant, not by the time.
+      const auto explained_by_coolant = [&](const std::pair<double, double>& r) {
+        return min_coolant_c < 1e17 && std::isfinite(r.second) && r.second < min_coolant_c;
+      };
+      const bool coolant_seen = std::any_of(running.begin(), running.end(), explained_by_coolant);
+      const bool time_seen = std::any_of(running.begin(), running.end(), [&](const auto& r) {
+        return r.first < first_off_s && !explained_by_coolant(r);
+      });
+      const ElectricsParams& g = generic_.electrics;
+      fit.activation_s = time_seen ? first_off_s : std::min(first_off_s, g.start_stop_activation_s);
+      fit.min_coolant_c = coolant_seen ? min_coolant_c : std::min(min_coolant_c, g.start_stop_min_coolant_c);
+      if (!time_seen) bounds += "; activation time only bounded by the first stop (generic where lower)";
+      if (!coolant_seen) bounds += "; coolant threshold only bounded (generic where lower)";
     } else if (standstills < 3) {
       refuse("start_stop", format("%zu standstills of %.0f s or more with the engine running; expected at least 3 to "
                                   "tell whether the engine stops", standstills, kStandstillMin_s));
@@ -715,7 +741,8 @@ class Calibrator {
         {"start_stop", "electrics.start_stop, start_stop_activation_s, start_stop_min_coolant_c",
          format("engine_speed_rpm below %.0f rpm at standstill (%zu of %zu standstills)", kEngineOff_rpm, engine_off,
                 standstills),
-         fit.enabled ? format("on: first stop after %.0f s, coolant %.1f °C", fit.activation_s, fit.min_coolant_c)
+         fit.enabled ? format("on: from %.0f s after start, coolant from %.1f °C%s", fit.activation_s, fit.min_coolant_c,
+                              bounds.c_str())
                      : std::string("off: the engine never stopped")});
   }
 
@@ -1051,6 +1078,55 @@ class Calibrator {
     result_.fitted.push_back({"willans", "willans.a, b, c, a2, l, l2, cold_exponent", sources + "; " + stages,
                               format("a %.4f, b %.5f, c %.6f, a2 %.5f, l %.3f, l2 %.5f, t %.2f", w.a, w.b, w.c, w.a2,
                                      w.l, w.l2, w.cold_exponent)});
+  }
+
+  // The overrun fuel cut-off's delay, from per-second CO2 or fuel: the delay (0 to 3 s) whose
+  // refitted Willans line reproduces the measured rate best. Bags cannot tell it.
+  void fit_fuel_cut_delay() {
+    if (!result_.values.willans || std::none_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.co2_usable; })) {
+      refuse("fuel_cut", "no per-second co2_gps, fuel_gps or fuel_ccps: the cut-off delay needs the rate");
+      return;
+    }
+    const auto rate_mae = [&] {
+      double sum = 0.0;
+      std::size_t n = 0;
+      for (const PreparedTrip& p : prepared_) {
+        if (!p.co2_usable) continue;
+        const SimulatedSignals s = simulated_per_sample(p.trip, simulate(params_, p.trip, options_.simulation, true));
+        for (std::size_t i = 0; i < p.trip.size(); ++i) {
+          if (!std::isfinite(s.co2_gps[i]) || !std::isfinite(p.co2_gps[i])) continue;
+          sum += std::abs(s.co2_gps[i] - p.co2_gps[i]);
+          ++n;
+        }
+      }
+      return n > 0 ? sum / static_cast<double>(n) : 0.0;
+    };
+    const std::size_t fitted = result_.fitted.size(), not_fitted = result_.not_fitted.size();
+    const WillansParams start = params_.willans;
+    double best_delay = 0.0, best_mae = 1e18, zero_mae = 0.0;
+    for (const double delay_s : {0.0, 1.0, 2.0, 3.0}) {
+      params_.engine.fuel_cut_delay_s = delay_s;
+      params_.willans = start;
+      fit_willans();
+      result_.fitted.resize(fitted);
+      result_.not_fitted.resize(not_fitted);
+      const double mae = rate_mae();
+      if (delay_s == 0.0) zero_mae = mae;
+      if (mae < best_mae - 1e-9) {
+        best_mae = mae;
+        best_delay = delay_s;
+      }
+    }
+    params_.engine.fuel_cut_delay_s = best_delay;
+    params_.willans = start;
+    // The final Willans fit with that delay replaces the record of the one before.
+    std::erase_if(result_.fitted, [](const FitRecord& r) { return r.component == "willans"; });
+    std::erase_if(result_.not_fitted, [](const NotFitted& r) { return r.component.rfind("willans", 0) == 0; });
+    fit_willans();
+    result_.values.fuel_cut_delay_s = best_delay;
+    result_.fitted.push_back({"fuel_cut", "engine.fuel_cut_delay_s", "the measured CO2 rate on overrun",
+                              format("%.0f s of overrun before the cut (CO2 rate MAE %.3f g/s; %.3f g/s without a delay)",
+                                     best_delay, best_mae, zero_mae)});
   }
 
   void compute_quality() {

@@ -25,6 +25,7 @@ struct EngineParams {
   double auxiliary_torque_nm = 0.0;  // mechanical auxiliaries while the engine runs
   double auxiliary_power_kw = 0.0;
   double fuel_cutoff_speed_ratio = 1.1;  // overrun fuel cut-off above this multiple of idle speed
+  double fuel_cut_delay_s = 0.0;         // overrun time before the cut (ECUs wait for drivability); calibrated
 };
 
 // CO2MPAS's normalised full-load curves: spark ignition and compression ignition.

@@ -93,8 +93,10 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
         drive_kw + auxiliary_kw + engine.auxiliary_torque_nm * rpm_to_radps(engine_speed_rpm) / 1000.0;
     alternator_w = alternator_power_w(params.electrics, state.soc, electric_load_w, true, false);
     double engine_kw = mechanical_kw + alternator_w / params.electrics.alternator_efficiency / 1000.0;
-    out.fuel_cut = engine_kw < 0.0 && choice.gear > 0 &&
-                   engine_speed_rpm > engine.fuel_cutoff_speed_ratio * engine.idle_speed_rpm;
+    const bool overrun = engine_kw < 0.0 && choice.gear > 0 &&
+                         engine_speed_rpm > engine.fuel_cutoff_speed_ratio * engine.idle_speed_rpm;
+    out.fuel_cut = overrun && state.overrun_s >= engine.fuel_cut_delay_s;
+    state.overrun_s = overrun ? state.overrun_s + dt_s : 0.0;
     if (out.fuel_cut) {
       // Overrun: the wheels drive the engine; the alternator recuperates at full power.
       alternator_w = alternator_power_w(params.electrics, state.soc, electric_load_w, true, true);
@@ -118,6 +120,7 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
     out.engine_power_kw = engine_kw;
     out.engine_speed_rpm = engine_speed_rpm;
   }
+  if (!engine_on) state.overrun_s = 0.0;
   out.engine_on = engine_on;
   out.co2_gps = out.fuel_gps * params.fuel_constants.co2_g_per_fuel_g;
 

@@ -39,6 +39,7 @@ struct VehicleState {
   double soc = 0.8;
   GearState gear;
   double time_since_start_s = 0.0;
+  double overrun_s = 0.0;  // how long the engine has been on overrun (driven by the wheels), for the cut delay
   // The air density ratio is recomputed only when altitude or ambient temperature change.
   double cached_altitude_m = std::numeric_limits<double>::quiet_NaN();
   double cached_ambient_c = std::numeric_limits<double>::quiet_NaN();

@@ -22,6 +22,9 @@ add_executable(model_tests
   src/vehicle_model_test.cpp
   src/simulation_test.cpp
   src/signal_quality_test.cpp
+  src/validation_test.cpp
+  src/calibration_test.cpp
+  src/io/model_json_test.cpp
 )
 target_link_libraries(model_tests PRIVATE lab2road_model GTest::gtest_main)
 target_compile_definitions(model_tests PRIVATE
@@ -30,7 +33,7 @@ target_compile_definitions(model_tests PRIVATE
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 
 # Tests of the command-line tool run the built executable, as a user does.
-add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/run_test.cpp)
+add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/cli_calibrate_test.cpp plugin/run_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(cli_tests lab2road)
 target_compile_definitions(cli_tests PRIVATE
@@ -44,3 +47,6 @@ add_executable(coupling_tests plugin/accounting_test.cpp plugin/fleet_test.cpp)
 target_link_libraries(coupling_tests PRIVATE lab2road_coupling GTest::gtest_main)
 target_compile_definitions(coupling_tests PRIVATE LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60)
+
+# The plotting script of `validate --report`, on a synthetic report directory.
+add_test(NAME PlotValidation.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_validation_test.py)

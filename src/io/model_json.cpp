@@ -64,6 +64,7 @@ json fitted_json(const CalibratedValues& v) {
                          {"thermostat_c", t.thermostat_c}};
   }
   if (v.electric_load_w) fitted["electric_load_w"] = *v.electric_load_w;
+  if (v.fuel_cut_delay_s) fitted["fuel_cut_delay_s"] = *v.fuel_cut_delay_s;
   if (v.start_stop) {
     fitted["start_stop"] = {{"enabled", v.start_stop->enabled},
                             {"activation_s", v.start_stop->activation_s},
@@ -162,8 +163,9 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
   CalibratedValues values;
   for (const auto& [key, value] : fitted.items()) {
     if (key != "willans" && key != "idle_speed_rpm" && key != "gears" && key != "thermal" && key != "electric_load_w" &&
-        key != "start_stop") {
-      reader.fail(key, "unknown; expected willans, idle_speed_rpm, gears, thermal, electric_load_w or start_stop");
+        key != "start_stop" && key != "fuel_cut_delay_s") {
+      reader.fail(key, "unknown; expected willans, idle_speed_rpm, gears, thermal, electric_load_w, start_stop or "
+                       "fuel_cut_delay_s");
     }
   }
   if (fitted.contains("willans")) {
@@ -216,6 +218,7 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
     values.thermal = thermal;
   }
   if (fitted.contains("electric_load_w")) values.electric_load_w = reader.number(fitted, "", "electric_load_w", 0.0, 1e4);
+  if (fitted.contains("fuel_cut_delay_s")) values.fuel_cut_delay_s = reader.number(fitted, "", "fuel_cut_delay_s", 0.0, 30.0);
   if (fitted.contains("start_stop")) {
     const json& s = reader.object(fitted, "start_stop");
     StartStopFit fit;

@@ -71,6 +71,25 @@ TEST(VehicleModel, OverrunCutsFuelAndRecuperates) {
   EXPECT_GT(state.soc, 0.7);  // brake energy charged the battery
 }
 
+TEST(VehicleModel, FuelCutDelayKeepsTheEngineFuelledForThatLongOnOverrun) {
+  VehicleParams params = small_gasoline();
+  params.engine.fuel_cut_delay_s = 2.0;
+  for (const double dt_s : {1.0, 0.1}) {
+    VehicleState state = initial_state(params, params.thermal.thermostat_c);
+    for (int i = 0; i < 3; ++i) step(params, state, at_speed(70), 1.0);  // cruising, fuelled
+    double overrun_s = 0.0, first_cut_s = -1.0;
+    while (overrun_s < 4.0) {
+      const StepOutput out = step(params, state, at_speed(70, -1.0), dt_s);
+      if (out.fuel_cut && first_cut_s < 0.0) first_cut_s = overrun_s;
+      if (!out.fuel_cut) {
+        EXPECT_GT(out.fuel_gps, 0.0);
+      }
+      overrun_s += dt_s;
+    }
+    EXPECT_NEAR(first_cut_s, 2.0, dt_s + 1e-9) << dt_s;  // the same delay at any step length
+  }
+}
+
 TEST(VehicleModel, StartStopTurnsTheWarmEngineOffAtStandstill) {
   VehicleParams params = small_gasoline();
   params.electrics.start_stop = true;
