@@ -30,6 +30,9 @@ constexpr std::size_t kMinIdleSamples = 20;
 constexpr double kSystemVoltage_v = 14.0;         // the regulated on-board voltage with the alternator running
 constexpr double kMinWarmUp_c = 15.0;             // a coolant rise that shows the engine's heat capacity
 constexpr std::size_t kMinFuelSamples = 60;
+// Physical bounds of the Willans line's efficiency a and friction l (bar), and the cold exponent.
+constexpr double kWillansLower[2] = {0.25, -6.0}, kWillansUpper[2] = {0.7, -0.5};
+constexpr double kColdExponentBounds[2] = {0.5, 12.0};
 
 std::string format(const char* pattern, auto... values) {
   char text[512];
@@ -754,8 +757,7 @@ class Calibrator {
     bool operator()(const double* const* parameters, double* residual) const {
       VehicleParams params = self->params_;
       params.thermal.heat_capacity_j_per_k = self->generic_.thermal.heat_capacity_j_per_k * parameters[0][0];
-      params.thermal.heat_to_coolant_share = parameters[0][1];
-      params.thermal.block_loss_w_per_k = parameters[0][2];
+      params.thermal.block_loss_w_per_k = parameters[0][1];
       std::size_t r = 0;
       for (const PreparedTrip& p : self->prepared_) {
         if (!p.coolant_usable) continue;
@@ -810,27 +812,36 @@ class Calibrator {
       refuse("thermal.warm_up", format("the coolant rises by only %.1f °C: heat capacity and heat share need a warm-up "
                                        "of at least %.0f °C", rise_c, kMinWarmUp_c));
     } else {
-      double x[3] = {1.0, thermal.heat_to_coolant_share, thermal.block_loss_w_per_k};
+      // Coolant alone shows the warm-up rate, heat share / heat capacity, not the two apart: the share
+      // stays generic and the capacity carries the rate; the block loss shapes the curve.
+      double x[2] = {1.0, thermal.block_loss_w_per_k};
       ceres::Problem problem;
       auto* cost = new ceres::DynamicNumericDiffCostFunction<CoolantResidual>(new CoolantResidual{this, residuals});
-      cost->AddParameterBlock(3);
+      cost->AddParameterBlock(2);
       cost->SetNumResiduals(static_cast<int>(residuals));
       problem.AddResidualBlock(cost, new ceres::HuberLoss(2.0), x);
-      const double lower[3] = {0.3, 0.1, 0.0}, upper[3] = {3.0, 0.6, 80.0};
-      for (int i = 0; i < 3; ++i) {
+      const double lower[2] = {0.2, 0.0}, upper[2] = {5.0, 80.0};
+      for (int i = 0; i < 2; ++i) {
         problem.SetParameterLowerBound(x, i, lower[i]);
         problem.SetParameterUpperBound(x, i, upper[i]);
       }
       solve(problem, 50);
       thermal.heat_capacity_j_per_k = generic_.thermal.heat_capacity_j_per_k * x[0];
-      thermal.heat_to_coolant_share = x[1];
-      thermal.block_loss_w_per_k = x[2];
-      what += format("%sheat capacity %.0f kJ/K, heat share %.3f, block loss %.1f W/K", what.empty() ? "" : "; ",
-                     thermal.heat_capacity_j_per_k / 1000.0, x[1], x[2]);
+      thermal.block_loss_w_per_k = x[1];
+      what += format("%sheat capacity %.0f kJ/K (%.2f × generic, at heat share %.2f), block loss %.1f W/K",
+                     what.empty() ? "" : "; ", thermal.heat_capacity_j_per_k / 1000.0, x[0],
+                     thermal.heat_to_coolant_share, x[1]);
+      // A value at its bound is the data pushing beyond physics (or another component's error): said.
+      const char* names[2] = {"heat capacity", "block loss"};
+      for (int i = 0; i < 2; ++i) {
+        if (std::abs(x[i] - lower[i]) < 1e-6 * (1.0 + std::abs(lower[i])) || std::abs(x[i] - upper[i]) < 1e-6 * (1.0 + upper[i])) {
+          what += format(" (%s at its bound)", names[i]);
+        }
+      }
     }
     params_.thermal = thermal;
     result_.values.thermal = thermal;
-    result_.fitted.push_back({"thermal", "thermal.thermostat_c, heat_capacity_j_per_k, heat_to_coolant_share, block_loss_w_per_k",
+    result_.fitted.push_back({"thermal", "thermal.thermostat_c, heat_capacity_j_per_k, block_loss_w_per_k",
                               format("coolant_temp_c (%zu samples)", residuals), what});
   }
 
@@ -964,7 +975,8 @@ class Calibrator {
         }
       };
       const auto bounds = [&](ceres::Problem& problem) {
-        const double line_lo[2] = {0.25, -6.0}, line_hi[2] = {0.7, -0.5};
+        const double* line_lo = kWillansLower;
+        const double* line_hi = kWillansUpper;
         const double shape_lo[4] = {-0.05, -0.01, -0.03, -0.05}, shape_hi[4] = {0.1, 0.005, 0.0, 0.0};
         for (int i = 0; i < 2; ++i) {
           problem.SetParameterLowerBound(line, i, line_lo[i]);
@@ -976,8 +988,8 @@ class Calibrator {
           problem.SetParameterUpperBound(shape, i, shape_hi[i]);
         }
         if (problem.HasParameterBlock(cold)) {
-          problem.SetParameterLowerBound(cold, 0, 0.5);
-          problem.SetParameterUpperBound(cold, 0, 12.0);
+          problem.SetParameterLowerBound(cold, 0, kColdExponentBounds[0]);
+          problem.SetParameterUpperBound(cold, 0, kColdExponentBounds[1]);
         }
       };
       const auto add_totals = [&](ceres::Problem& problem) {
@@ -1075,9 +1087,18 @@ class Calibrator {
       const std::string column = p.co2_usable ? measured_co2_source(p.trip) : (!p.source->bags.empty() ? "bags" : "");
       if (!column.empty()) sources += (sources.empty() ? "" : ", ") + column + " of " + trip_name(p.trip);
     }
+    std::string at_bounds;
+    const auto check = [&](const char* name, double value, double lo, double hi) {
+      if (std::abs(value - lo) < 1e-6 * (1.0 + std::abs(lo)) || std::abs(value - hi) < 1e-6 * (1.0 + std::abs(hi))) {
+        at_bounds += format("%s%s", at_bounds.empty() ? "; at its bound: " : ", ", name);
+      }
+    };
+    check("a", w.a, kWillansLower[0], kWillansUpper[0]);
+    check("l", w.l, kWillansLower[1], kWillansUpper[1]);
+    check("cold exponent", w.cold_exponent, kColdExponentBounds[0], kColdExponentBounds[1]);
     result_.fitted.push_back({"willans", "willans.a, b, c, a2, l, l2, cold_exponent", sources + "; " + stages,
-                              format("a %.4f, b %.5f, c %.6f, a2 %.5f, l %.3f, l2 %.5f, t %.2f", w.a, w.b, w.c, w.a2,
-                                     w.l, w.l2, w.cold_exponent)});
+                              format("a %.4f, b %.5f, c %.6f, a2 %.5f, l %.3f, l2 %.5f, t %.2f%s", w.a, w.b, w.c, w.a2,
+                                     w.l, w.l2, w.cold_exponent, at_bounds.c_str())});
   }
 
   // The overrun fuel cut-off's delay, from per-second CO2 or fuel: the delay (0 to 3 s) whose
