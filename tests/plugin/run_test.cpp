@@ -92,6 +92,25 @@ TEST(Run, AHeavierCalibrationEmitsMore) {
   EXPECT_GT(heavy_g, 1.05 * light_g);
 }
 
+TEST(Run, TakesACalibratedModelAndTheTestConditions) {
+  // A calibrated model file in --fleet, as a vType would name it; then a heavier car, a higher road load.
+  const auto fleet = temp_file("model_fleet.csv", "vtype,model\nunmapped," +
+                                                      source_path("calibrations/co2mpas_demo_wltp_h.model.json") + "\n");
+  const std::string run = kUnmapped + " --fleet " + fleet.string();
+  const auto base = summary(run_scenario("model", run));
+  const double base_g = base["totals"]["co2_g"];
+  EXPECT_GT(base_g, 0.0);
+  const auto heavier = summary(run_scenario("model_heavy", run + " --mass-kg 2300"));
+  EXPECT_GT(heavier["totals"]["co2_g"].get<double>(), base_g);
+  EXPECT_EQ(heavier["parameters"]["mass_kg_override"].get<double>(), 2300.0);
+  const auto draggier = summary(run_scenario("model_drag", run + " --road-load 250,1.2,0.06"));
+  EXPECT_GT(draggier["totals"]["co2_g"].get<double>(), base_g);
+  EXPECT_EQ(draggier["parameters"]["road_load_override"]["f2_n_per_kmh2"].get<double>(), 0.06);
+  const CliRun bad = run_cli("run " + run + " --road-load 250,1.2 --out " + temp_path("model_bad").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--road-load"), std::string::npos) << bad.out;
+}
+
 TEST(Run, FleetEffectsChangeTheTotalsTheExpectedWay) {
   const double base = summary(run_scenario("base", kHill))["totals"]["co2_g"];
   EXPECT_GT(summary(run_scenario("payload", kHill + " --effect payload_mass=300"))["totals"]["co2_g"].get<double>(), base);
