@@ -140,6 +140,7 @@ struct PreparedTrip {
   std::vector<double> co2_gps;     // measured CO2 rate (aligned), empty if none
   bool co2_usable = false;
   bool engine_speed_usable = false;
+  bool gear_usable = false;
   bool coolant_usable = false;
   bool currents_usable = false;
 };
@@ -392,6 +393,7 @@ class Calibrator {
       throw CalibrationRefused(trip.source + ": " + *reason);
     }
     p.engine_speed_usable = usable(trip, "engine_speed_rpm", trip.engine_speed_rpm, "gears");
+    p.gear_usable = usable(trip, "gear", trip.gear, "gears");
     p.coolant_usable = usable(trip, "coolant_temp_c", trip.coolant_temp_c, "thermal");
     p.currents_usable = has(trip.alternator_current_a) || has(trip.battery_current_a);
     if (has(trip.alternator_current_a)) {
@@ -482,11 +484,43 @@ class Calibrator {
         all.engine_speed_rpm.push_back(p.trip.engine_speed_rpm[i]);
       }
     }
-    if (all.time_s.empty()) {
-      refuse("gears", "no usable engine_speed_rpm signal");
+    const bool measured_gear = std::any_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.gear_usable; });
+    if (all.time_s.empty() && !measured_gear) {
+      refuse("gears", "no usable engine_speed_rpm or gear signal");
       return;
     }
-    const GearIdentification found = identify_gears(all, k, params_.engine.idle_speed_rpm, known);
+    // A measured gear is the gear: its ratio is the median engine speed per speed in it (where engine
+    // speed is measured too), else the spec's or generic ratio.
+    GearIdentification found;
+    if (measured_gear) {
+      int top = 0;
+      for (const PreparedTrip& p : prepared_) {
+        if (!p.gear_usable) continue;
+        for (const double g : p.trip.gear) {
+          if (std::isfinite(g)) top = std::max(top, static_cast<int>(std::lround(g)));
+        }
+      }
+      if (top > kMaxGears || (!p_has_engine_speed() && top > params_.gearbox.gear_count)) {
+        refuse("gears", format("the gear signal reaches gear %d; the model has %d gears and no engine speed to tell "
+                               "the ratios of the others", top, params_.gearbox.gear_count));
+        return;
+      }
+      for (int g = 1; g <= top; ++g) {
+        std::vector<double> log_ratios;
+        for (const PreparedTrip& p : prepared_) {
+          if (!p.gear_usable || !p.engine_speed_usable) continue;
+          for (std::size_t i = 0; i < p.trip.size(); ++i) {
+            const double v_mps = kmh_to_mps(p.trip.speed_kmh[i]), rpm = p.trip.engine_speed_rpm[i];
+            if (std::lround(p.trip.gear[i]) != g || v_mps < kGearMinSpeed_mps || !(rpm > 1.05 * params_.engine.idle_speed_rpm)) continue;
+            log_ratios.push_back(std::log(rpm / (v_mps * k)));
+          }
+        }
+        found.ratios.push_back(log_ratios.size() >= kGearMinSamples ? std::exp(median(log_ratios))
+                                                                    : params_.gearbox.ratios[static_cast<std::size_t>(g - 1)]);
+      }
+    } else {
+      found = identify_gears(all, k, params_.engine.idle_speed_rpm, known);
+    }
     if (found.ratios.size() < 2) {
       refuse("gears", format("the ratio of engine speed to vehicle speed shows %zu gear(s); expected at least 2",
                              found.ratios.size()));
@@ -506,8 +540,13 @@ class Calibrator {
     ShiftObservations obs;
     std::size_t identified = 0;
     for (const PreparedTrip& p : prepared_) {
-      if (!p.engine_speed_usable) continue;
-      const GearIdentification seq = identify_gears(p.trip, k, params_.engine.idle_speed_rpm, completed.ratios);
+      if (!p.engine_speed_usable && !p.gear_usable) continue;
+      GearIdentification seq;
+      if (p.gear_usable) {
+        for (const double g : p.trip.gear) seq.gear.push_back(std::isfinite(g) ? static_cast<int>(std::lround(g)) : 0);
+      } else {
+        seq = identify_gears(p.trip, k, params_.engine.idle_speed_rpm, completed.ratios);
+      }
       for (const int g : seq.gear) identified += g > 0;
       collect_shifts(p.trip, seq.gear, gears, obs);
     }
@@ -565,7 +604,8 @@ class Calibrator {
     GearStrategy best_rule = strategy;
     double rule_mae = 1e18;
     std::string rule_how;
-    for (int step = 0; step <= 45; ++step) {
+    // Without engine speed (a gear signal alone) there is nothing to compare the rule with: the table.
+    for (int step = 0; step <= 45 && p_has_engine_speed(); ++step) {
       const double share = 0.02 + 0.01 * step;  // of the range from idle to rated speed
       GearStrategy candidate = strategy;
       if (params_.gearbox.type == TransmissionType::manual) {
@@ -600,12 +640,20 @@ class Calibrator {
     only_gears.gears = best;
     apply_calibration(only_gears, params_);
     result_.fitted.push_back({"gears", "gearbox ratios and shift strategy",
-                              format("engine_speed_rpm / speed (%zu samples in gear, %zu shifts)", identified, shifts),
-                              format("%zu gears: %s%s; %s: engine speed MAE %.0f rpm moving (speed table %.0f, rule %.0f)",
-                                     best.ratios.size(), ratios.c_str(),
+                              format("%s (%zu samples in gear, %zu shifts)",
+                                     measured_gear ? "the measured gear" : "engine_speed_rpm / speed", identified, shifts),
+                              format("%zu gears: %s%s; %s%s", best.ratios.size(), ratios.c_str(),
                                      extrapolated > 0 ? format(" (the lowest %zu not in the data: extrapolated to the "
                                                                "spec's gear count)", extrapolated).c_str() : "",
-                                     how.c_str(), best_mae, table_mae, rule_mae)});
+                                     how.c_str(),
+                                     p_has_engine_speed()
+                                         ? format(": engine speed MAE %.0f rpm moving (speed table %.0f, rule %.0f)",
+                                                  best_mae, table_mae, rule_mae).c_str()
+                                         : " (no engine speed: ratios from the spec or generic)")});
+  }
+
+  bool p_has_engine_speed() const {
+    return std::any_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.engine_speed_usable; });
   }
 
   // Engine-speed MAE over the calibration trips with a gear strategy in place of the current one.

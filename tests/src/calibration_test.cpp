@@ -251,6 +251,42 @@ TEST(Calibration, StartStopFromEngineOffPeriods) {
   EXPECT_FALSE(none.values.start_stop->enabled);
 }
 
+// The gear the true car was in, per sample, as a logger with a gear channel records it.
+std::vector<double> measured_gear(const VehicleParams& truth, const Trip& trip) {
+  SimulationOptions sim;
+  sim.record_history = true;
+  VehicleState state = initial_state(truth, 23.0);
+  const TripResult result = simulate_trip(truth, state, trip, sim);
+  std::vector<double> gear;
+  for (const StepRecord& r : result.history) gear.push_back(r.output.gear);
+  gear.push_back(gear.back());
+  return gear;
+}
+
+TEST(Calibration, AMeasuredGearGivesTheRatiosAndTheShifts) {
+  const VehicleParams truth = true_car();
+  Trip trip = measured_wltc(truth, Noise{});
+  trip.gear = measured_gear(truth, trip);
+  const std::vector<MeasuredTrip> trips{{trip, {}}};
+  const CalibrationResult result = calibrate(small_gasoline(), trips, {});  // no gear count needed
+  ASSERT_TRUE(result.values.gears);
+  const FitRecord* record = find_fit(result, "gears");
+  ASSERT_NE(record, nullptr);
+  EXPECT_NE(record->signals.find("measured gear"), std::string::npos) << record->signals;
+  const GearStrategy& gears = *result.values.gears;
+  ASSERT_EQ(gears.ratios.size(), static_cast<std::size_t>(truth.gearbox.gear_count));
+  // 2nd gear up: enough samples above walking pace for the ratio; 1st keeps the generic one.
+  for (std::size_t g = 1; g < gears.ratios.size(); ++g) EXPECT_NEAR(gears.ratios[g] / truth.gearbox.ratios[g], 1.0, 0.01) << g;
+
+  // The gear alone, without engine speed: the shifts still come from it.
+  trip.engine_speed_rpm.clear();
+  const std::vector<MeasuredTrip> gear_only{{trip, {}}};
+  const CalibrationResult shifts = calibrate(small_gasoline(), gear_only, {});
+  ASSERT_TRUE(shifts.values.gears);
+  EXPECT_FALSE(shifts.values.gears->upshift_speed_mps.empty());
+  EXPECT_FALSE(shifts.values.idle_speed_rpm);  // idle needs the engine speed
+}
+
 TEST(GearIdentification, FindsTheRatiosOfASynthesisedTrip) {
   const VehicleParams truth = true_car();
   const Trip trip = measured_wltc(truth, Noise{});
