@@ -31,7 +31,7 @@ constexpr double kSystemVoltage_v = 14.0;         // the regulated on-board volt
 constexpr double kMinWarmUp_c = 15.0;             // a coolant rise that shows the engine's heat capacity
 constexpr std::size_t kMinFuelSamples = 60;
 // Physical bounds of the Willans line's efficiency a and friction l (bar), and the cold exponent.
-constexpr double kWillansLower[2] = {0.25, -6.0}, kWillansUpper[2] = {0.7, -0.5};
+constexpr double kWillansLower[2] = {0.25, -6.0}, kWillansUpper[2] = {0.7, -0.8};
 constexpr double kColdExponentBounds[2] = {0.5, 12.0};
 
 std::string format(const char* pattern, auto... values) {
