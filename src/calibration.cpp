@@ -411,7 +411,8 @@ class Calibrator {
       const TripResult sim = simulate(generic_, trip, options_.simulation, true);
       const SimulatedSignals simulated = simulated_per_sample(trip, sim);
       if (p.engine_speed_usable) {
-        // Against the vehicle speed's changes: a gear strategy that differs must not move the shift.
+        // Against the generic model's engine speed: its gears may differ, its rises and falls with the
+        // speed trace line up all the same.
         shift_signal(trip, trip.engine_speed_rpm, simulated.engine_speed_rpm, "engine_speed_rpm");
       }
       if (p.co2_usable) co2 = shift_signal(trip, co2, simulated.co2_gps, co2_column);
