@@ -46,6 +46,7 @@ add_library(lab2road_model
   src/signal_quality.cpp
   src/validation.cpp
   src/calibration.cpp
+  src/diagnosis.cpp
   src/io/atomic_file.cpp
   src/io/cycles.cpp
   src/io/trip_csv.cpp
@@ -87,6 +88,7 @@ add_executable(lab2road
   plugin/cli/replay_command.cpp
   plugin/cli/calibrate_command.cpp
   plugin/cli/validate_command.cpp
+  plugin/cli/diagnose_command.cpp
   plugin/cli/measured_data.cpp
 )
 target_include_directories(lab2road PRIVATE plugin)

@@ -119,7 +119,7 @@ const VehicleParams& Fleet::load(const std::string& file) {
   auto& slot = models_[file];
   if (!slot) {
     VehicleParams params = load_vehicle(file).params;
-    params.effects = effects_;
+    params.effects = combined(params.effects, effects_);
     apply_road_load_override(params.road_load, road_load_);
     slot = std::make_unique<VehicleParams>(std::move(params));
   }

@@ -48,6 +48,12 @@ void set_effect(Effects& effects, std::string_view name, double strength) {
   effects.*(info->strength) = strength;
 }
 
+Effects combined(const Effects& model, const Effects& run) {
+  Effects sum = model;
+  for (const auto& info : effect_catalogue()) sum.*(info.strength) += run.*(info.strength);
+  return sum;
+}
+
 void set_effect_from_assignment(Effects& effects, std::string_view assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos) {

@@ -38,6 +38,9 @@ void set_effect(Effects& effects, std::string_view name, double strength);
 // Parses "name=value"; throws std::invalid_argument with what was expected.
 void set_effect_from_assignment(Effects& effects, std::string_view assignment);
 
+// The strengths of both, added: a run's effects on top of those a model file carries (a diagnosis).
+Effects combined(const Effects& model, const Effects& run);
+
 // All catalogue ids, comma-separated, for messages and --help.
 std::string effect_names();
 

@@ -20,5 +20,6 @@ int gui_command(int argc, const char* const* argv);
 int replay_command(int argc, const char* const* argv);
 int calibrate_command(int argc, const char* const* argv);
 int validate_command(int argc, const char* const* argv);
+int diagnose_command(int argc, const char* const* argv);
 
 }  // namespace lab2road::cli

@@ -126,7 +126,9 @@ int cycle_command(int argc, const char* const* argv) {
   const RoadLoadOverride road_load = road_load_override(vm, road_load_arguments);
   LoadedVehicle vehicle = load_vehicle(vehicle_path);
   apply_road_load_override(vehicle.params.road_load, road_load);
-  for (const std::string& effect : effects) set_effect_from_assignment(vehicle.params.effects, effect);
+  Effects asked;
+  for (const std::string& effect : effects) set_effect_from_assignment(asked, effect);
+  vehicle.params.effects = combined(vehicle.params.effects, asked);  // on top of a diagnosed model's
   const TestProcedure procedure = load_procedure(cycle, cycles_dir.empty() ? default_cycles_dir() : std::filesystem::path(cycles_dir));
 
   SimulationOptions sim;

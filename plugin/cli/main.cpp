@@ -43,6 +43,7 @@ constexpr Subcommand kSubcommands[] = {
     {"replay", lab2road::cli::replay_command, "the same models and outputs from a SUMO fcd-output (offline)"},
     {"calibrate", lab2road::cli::calibrate_command, "fit a vehicle's model to measured trips (lab test or road)"},
     {"validate", lab2road::cli::validate_command, "a model over measured trips, beside the measurement"},
+    {"diagnose", lab2road::cli::diagnose_command, "which effect explains where a model and road trips disagree"},
 };
 
 void print_usage(std::ostream& out) {

@@ -152,6 +152,29 @@ std::string calibrated_model_json(const json& spec, const std::string& spec_file
   return document.dump(2) + "\n";
 }
 
+json effects_json(const Effects& effects) {
+  json out = json::object();
+  for (const EffectInfo& info : effect_catalogue()) {
+    if (effects.*(info.strength) != 0.0) out[std::string(info.name)] = effects.*(info.strength);
+  }
+  return out;
+}
+
+Effects parse_effects(const json& effects, const std::string& source) {
+  if (!effects.is_object()) throw InputError(source, "key 'effects'", "expected an object of effect: strength");
+  Effects out;
+  for (const auto& [name, value] : effects.items()) {
+    if (find_effect(name) == nullptr) {
+      throw InputError(source, "key 'effects." + name + "'", "unknown effect; expected one of: " + effect_names());
+    }
+    if (!value.is_number() || !std::isfinite(value.get<double>())) {
+      throw InputError(source, "key 'effects." + name + "'", "expected a number (the effect's strength)");
+    }
+    set_effect(out, name, value.get<double>());
+  }
+  return out;
+}
+
 bool is_model_document(const json& document) {
   return document.is_object() && document.contains("format") && document.at("format").is_string() &&
          document.at("format").get<std::string>().rfind("lab2road.model", 0) == 0;

@@ -35,6 +35,11 @@ bool is_model_document(const nlohmann::json& document);
 // The fitted values of a model file's "fitted" object; InputError naming the key otherwise.
 CalibratedValues parse_calibrated_values(const nlohmann::json& fitted, const std::string& source);
 
+// A model's effects (a diagnosis adds one) as the model file's "effects" object: {id: strength}.
+nlohmann::json effects_json(const Effects& effects);
+// InputError naming the key for an unknown id or a strength that is not a finite number.
+Effects parse_effects(const nlohmann::json& effects, const std::string& source);
+
 // A one-line summary per fitted component, for reports ("calibrated: willans from ...").
 std::vector<std::string> fitted_summary(const nlohmann::json& document);
 

@@ -302,6 +302,7 @@ LoadedVehicle load_vehicle(const std::filesystem::path& path) {
     VehicleSpecFile spec = parse_vehicle_spec(document.at("spec").dump(), source + " (spec)");
     GenericCalibration calibration = generic_calibration(spec.spec);
     apply_calibration(parse_calibrated_values(document.at("fitted"), source), calibration.params);
+    if (document.contains("effects")) calibration.params.effects = parse_effects(document.at("effects"), source);
     std::vector<std::string> derived = fitted_summary(document);
     derived.insert(derived.end(), calibration.derived.begin(), calibration.derived.end());
     return {std::move(calibration.params), std::move(derived), std::move(spec.warnings)};

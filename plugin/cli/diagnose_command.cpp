@@ -1,0 +1,294 @@
+// `lab2road diagnose`: calibrates on a lab trip (or takes a model), measures the gap to road trips,
+// locates it, names the catalogue effect that explains it (or none), adds it to the model and shows
+// the gap shrink. Writes report.json, report.md, residuals.csv, model.json and the plots into DIR.
+#include <boost/program_options.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "calibration.hpp"
+#include "commands.hpp"
+#include "diagnosis.hpp"
+#include "generic_calibration.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/model_json.hpp"
+#include "io/vehicle_json.hpp"
+#include "measured_data.hpp"
+#include "vehicle_options.hpp"
+
+#ifndef LAB2ROAD_VERSION
+#define LAB2ROAD_VERSION "0.0.0"
+#endif
+
+namespace lab2road::cli {
+
+namespace po = boost::program_options;
+using nlohmann::json;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string stem_of(const std::string& file) {
+  std::string stem = std::filesystem::path(file).filename().string();
+  for (const std::string suffix : {".csv", ".trip"}) {
+    if (stem.size() > suffix.size() && stem.ends_with(suffix)) stem.resize(stem.size() - suffix.size());
+  }
+  return stem;
+}
+
+std::string cell(double value, const char* format) {
+  if (!std::isfinite(value)) return "";
+  char text[48];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+json report_json(const DiagnosisResult& d, const std::vector<std::string>& names, double min_explained_share) {
+  json trips = json::array();
+  for (std::size_t j = 0; j < d.trips.size(); ++j) {
+    const TripDiagnosis& t = d.trips[j];
+    trips.push_back({{"file", t.file}, {"name", names[j]}, {"distance_km", t.distance_km}, {"measured_gkm", t.measured_gkm},
+                     {"before_gkm", t.before_gkm}, {"after_gkm", t.after_gkm}, {"before_error_pct", t.before_error_pct},
+                     {"after_error_pct", t.after_error_pct}, {"co2_time_shift_s", t.co2_time_shift_s}});
+  }
+  json candidates = json::array();
+  for (const CandidateEffect& c : d.candidates) {
+    candidates.push_back({{"effect", c.effect}, {"strength", c.strength}, {"unit", c.unit}, {"score", c.cv_score},
+                          {"explained_share", c.explained_share}, {"fold_strengths", c.fold_strengths}});
+  }
+  json conditions = json::array();
+  for (const ConditionAnalysis& c : d.conditions) {
+    json bins = json::array();
+    for (const ConditionBin& b : c.bins) {
+      bins.push_back({{"from", b.from}, {"to", b.to}, {"samples", b.samples}, {"mean_residual_gps", b.mean_residual_gps},
+                      {"relative_residual", b.relative_residual}});
+    }
+    conditions.push_back({{"signal", c.signal}, {"unit", c.unit}, {"correlation", c.correlation}, {"bins", bins}});
+  }
+  json windows = json::array();
+  for (const ErrorWindow& w : d.windows) {
+    windows.push_back({{"file", w.file}, {"from_s", w.from_s}, {"to_s", w.to_s}, {"error_g", w.error_g}, {"measured_g", w.measured_g}});
+  }
+  const std::string signal = d.effect == "none" ? (d.conditions.empty() ? "speed_kmh" : d.conditions.front().signal)
+                                                : driving_signal(d.effect);
+  return {{"effect", d.effect},         {"strength", d.strength},       {"unit", d.unit},
+          {"min_explained_share", min_explained_share},
+          {"driving_signal", signal},   {"evidence", d.evidence},       {"before_mae_pct", d.before_mae_pct},
+          {"after_mae_pct", d.after_mae_pct}, {"trips", trips},         {"candidates", candidates},
+          {"conditions", conditions},   {"windows", windows}};
+}
+
+std::string residuals_csv(const DiagnosisResult& d, const std::vector<std::string>& names) {
+  std::ostringstream csv;
+  csv << "trip,time_s,speed_kmh,accel_mps2,grade_pct,altitude_m,ambient_c,coolant_c,engine_load,measured_gps,before_gps,"
+         "after_gps\n";
+  for (std::size_t j = 0; j < d.trips.size(); ++j) {
+    const TripDiagnosis& t = d.trips[j];
+    for (std::size_t i = 0; i < t.time_s.size(); ++i) {
+      csv << names[j] << ',' << cell(t.time_s[i], "%.2f") << ',' << cell(t.speed_kmh[i], "%.2f") << ','
+          << cell(t.accel_mps2[i], "%.3f") << ',' << cell(t.grade_pct[i], "%.2f") << ',' << cell(t.altitude_m[i], "%.1f")
+          << ',' << cell(t.ambient_c[i], "%.1f") << ',' << cell(t.coolant_c[i], "%.1f") << ','
+          << cell(t.engine_load[i], "%.4f") << ',' << cell(t.measured_gps[i], "%.4f") << ','
+          << cell(t.before_gps[i], "%.4f") << ',' << cell(t.after_gps[i], "%.4f") << '\n';
+    }
+  }
+  return csv.str();
+}
+
+std::string report_markdown(const DiagnosisResult& d, const std::vector<std::string>& names, const std::string& base,
+                            bool plotted) {
+  std::ostringstream md;
+  char line[512];
+  md << "# Diagnosis\n\n" << d.evidence << "\n\n";
+  md << "Base model: `" << base << "`. ";
+  if (d.effect == "none") {
+    md << "**Named effect: none.**\n\n";
+  } else {
+    std::snprintf(line, sizeof line, "**Named effect: `%s` = %.4g %s**, added to `model.json`.\n\n", d.effect.c_str(),
+                  d.strength, d.unit.c_str());
+    md << line;
+  }
+  md << "## The gap per trip\n\n| trip | measured g/km | before g/km | after g/km | error before | error after |\n"
+        "|---|---|---|---|---|---|\n";
+  for (std::size_t j = 0; j < d.trips.size(); ++j) {
+    const TripDiagnosis& t = d.trips[j];
+    std::snprintf(line, sizeof line, "| %s | %.1f | %.1f | %.1f | %+.2f %% | %+.2f %% |\n", names[j].c_str(), t.measured_gkm,
+                  t.before_gkm, t.after_gkm, t.before_error_pct, t.after_error_pct);
+    md << line;
+  }
+  std::snprintf(line, sizeof line, "\nMean absolute trip error: %.2f %% before, %.2f %% after.\n\n", d.before_mae_pct,
+                d.after_mae_pct);
+  md << line;
+  md << "## Candidates (leave-one-trip-out)\n\nExplained share: how much of the CO2-rate residual on a trip the effect "
+        "removes when its strength is fitted on the other trips.\n\n| effect | strength (all trips) | explained share |\n"
+        "|---|---|---|\n";
+  for (const CandidateEffect& c : d.candidates) {
+    std::snprintf(line, sizeof line, "| %s | %.4g %s | %.0f %% |\n", c.effect.c_str(), c.strength, c.unit.c_str(),
+                  100.0 * c.explained_share);
+    md << line;
+  }
+  md << "\n## Where the model disagrees\n\nCorrelation of the CO2-rate residual (simulated − measured, 10-s means) "
+        "with each signal, strongest first:\n\n| signal | r | residual by bin (g/s) |\n|---|---|---|\n";
+  for (const ConditionAnalysis& c : d.conditions) {
+    std::string bins;
+    for (const ConditionBin& b : c.bins) {
+      char text[96];
+      std::snprintf(text, sizeof text, "%s%g–%g: %+.3f", bins.empty() ? "" : "; ", b.from, b.to, b.mean_residual_gps);
+      bins += text;
+    }
+    std::snprintf(line, sizeof line, "| %s (%s) | %+.2f | ", c.signal.c_str(), c.unit.c_str(), c.correlation);
+    md << line << bins << " |\n";
+  }
+  md << "\nWindows where the cumulative error grows most (" << "simulated − measured):\n\n";
+  for (const ErrorWindow& w : d.windows) {
+    std::snprintf(line, sizeof line, "- %s, %.0f–%.0f s: %+.1f g of %.1f g measured\n",
+                  std::filesystem::path(w.file).filename().string().c_str(), w.from_s, w.to_s, w.error_g, w.measured_g);
+    md << line;
+  }
+  if (plotted) {
+    const std::string signal = d.effect == "none" ? (d.conditions.empty() ? "speed_kmh" : d.conditions.front().signal)
+                                                  : driving_signal(d.effect);
+    md << "\n## Plots\n\n![residual](residual_vs_" << signal << ".png)\n\n![cumulative error](cumulative_error.png)\n\n"
+       << "![candidates](candidates.png)\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
+int diagnose_command(int argc, const char* const* argv) {
+  po::options_description options(
+      "lab2road diagnose: where a calibrated model and road trips disagree, and which effect explains it\n\n"
+      "usage: lab2road diagnose --vehicle V.vehicle.json --calibration-trip LAB.csv [--bags B.csv]\n"
+      "                         --trip ROAD1.csv [--trip ROAD2.csv ...] --report DIR\n"
+      "       lab2road diagnose --model M.model.json --trip ROAD1.csv [...] --report DIR\n\noptions");
+  std::string vehicle_path, model_path, calibration_trip, bags, report_dir;
+  std::vector<std::string> trip_files, trip_bags;
+  DiagnosisOptions diagnosis;
+  RoadLoadArguments road_load_arguments;
+  options.add_options()
+      ("help,h", "show this help")
+      ("vehicle", po::value(&vehicle_path), "vehicle spec (*.vehicle.json), calibrated on --calibration-trip")
+      ("calibration-trip", po::value(&calibration_trip), "the lab trip the base model is calibrated on")
+      ("bags", po::value(&bags), "bag values of the calibration trip, phase,start_s,end_s,co2_gkm")
+      ("trip-bags", po::value(&trip_bags)->composing(), "bag values of a road trip without per-second CO2 (a lab test as the 'road'); the k-th belongs to the k-th --trip")
+      ("model", po::value(&model_path), "a calibrated model (*.model.json) instead of --vehicle and --calibration-trip")
+      ("trip", po::value(&trip_files)->composing()->required(), "a road trip with measured CO2 or fuel per second; repeatable")
+      ("report", po::value(&report_dir)->required(), "output directory: report.json, report.md, residuals.csv, model.json, plots")
+      ("min-explained-share", po::value(&diagnosis.min_explained_share)->default_value(0.5), "share of the held-out residual an effect must explain to be named")
+      ("step-s", po::value(&diagnosis.simulation.step_s)->default_value(0.0), "step length, s (0: one step per sample)");
+  add_road_load_options(options, road_load_arguments);
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, options), vm);
+  if (vm.count("help")) {
+    std::cout << options << "\nCandidates: " << effect_names()
+              << ".\nEach is fitted (one strength) and scored by leave-one-trip-out cross-validation; the best is named "
+                 "when it explains at least --min-explained-share of the held-out CO2-rate residual, else none.\n"
+                 "--mass-kg and --road-load set the road trips' conditions (the PEMS equipment's mass, say).\n";
+    return kExitOk;
+  }
+  po::notify(vm);
+  if (model_path.empty() == vehicle_path.empty()) {
+    throw std::invalid_argument("give either --model M.model.json, or --vehicle V.vehicle.json with --calibration-trip");
+  }
+  if (!vehicle_path.empty() && calibration_trip.empty()) {
+    throw std::invalid_argument("--vehicle needs --calibration-trip (the lab trip to calibrate on), or use --model");
+  }
+  if (!model_path.empty() && (!calibration_trip.empty() || !bags.empty())) {
+    throw std::invalid_argument("--model is already calibrated: --calibration-trip and --bags go with --vehicle");
+  }
+  if (!(diagnosis.min_explained_share > 0.0 && diagnosis.min_explained_share < 1.0)) {
+    throw std::invalid_argument("--min-explained-share: expected a share between 0 and 1");
+  }
+  const RoadLoadOverride road_load = road_load_override(vm, road_load_arguments);
+
+  // 1. The base model: calibrated here, or given.
+  json document;
+  VehicleParams base;
+  std::string base_name;
+  if (!model_path.empty()) {
+    document = json::parse(read_text(model_path), nullptr, false);
+    if (document.is_discarded() || !is_model_document(document)) {
+      throw InputError(model_path, "", "not a calibrated model file (lab2road.model); use --vehicle for a spec");
+    }
+    base = load_vehicle(model_path).params;
+    base_name = model_path;
+  } else {
+    const std::string text = read_text(vehicle_path);
+    const VehicleSpecFile spec = parse_vehicle_spec(text, vehicle_path);
+    const GenericCalibration generic = generic_calibration(spec.spec);
+    std::vector<std::string> bags_files;
+    if (!bags.empty()) bags_files.push_back(bags);
+    const std::vector<MeasuredTrip> lab = load_measured_trips({calibration_trip}, bags_files);
+    CalibrationOptions calibration;
+    calibration.simulation = diagnosis.simulation;
+    calibration.trust_spec_ratios = !spec.spec.transmission.ratios.empty();
+    calibration.spec_gear_count = spec.spec.transmission.gears.value_or(0);
+    CalibrationResult calibrated;
+    try {
+      calibrated = calibrate(generic.params, lab, calibration);
+    } catch (const CalibrationRefused& refused) {
+      std::cerr << "lab2road diagnose: the calibration trip was refused: " << refused.what() << "\n";
+      return kExitBadInput;
+    }
+    std::vector<DataFileRecord> data{describe_data_file("trip", calibration_trip, lab[0].trip.size())};
+    if (!bags.empty()) data.push_back(describe_data_file("bags", bags, lab[0].bags.size()));
+    document = json::parse(calibrated_model_json(json::parse(text), vehicle_path, calibrated, data, LAB2ROAD_VERSION));
+    base = calibrated.params;
+    base_name = vehicle_path + " calibrated on " + calibration_trip;
+  }
+  apply_road_load_override(base.road_load, road_load);
+
+  // 2–6. The gap, where it is, which effect, the model with it, the gap after.
+  const std::vector<MeasuredTrip> road = load_measured_trips(trip_files, trip_bags);
+  for (const MeasuredTrip& m : road) {
+    for (const std::string& w : m.trip.warnings) std::cerr << "lab2road diagnose: warning: " << w << "\n";
+  }
+  const DiagnosisResult result = diagnose(base, road, diagnosis);
+
+  std::vector<std::string> names;
+  for (const TripDiagnosis& t : result.trips) {
+    std::string name = stem_of(t.file);
+    for (int k = 2; std::find(names.begin(), names.end(), name) != names.end(); ++k) name = stem_of(t.file) + "_" + std::to_string(k);
+    names.push_back(name);
+  }
+  std::filesystem::create_directories(report_dir);
+  const std::filesystem::path dir(report_dir);
+  document["effects"] = effects_json(result.model.effects);
+  document["diagnosis"] = {{"effect", result.effect}, {"strength", result.strength}, {"unit", result.unit},
+                           {"evidence", result.evidence}, {"road_trips", trip_files}};
+  write_file_atomically(dir / "model.json", document.dump(2) + "\n");
+  write_file_atomically(dir / "report.json", report_json(result, names, diagnosis.min_explained_share).dump(2) + "\n");
+  write_file_atomically(dir / "residuals.csv", residuals_csv(result, names));
+
+  const std::filesystem::path script = scripts_dir() / "plot_diagnosis.py";
+  bool plotted = false;
+  if (std::filesystem::exists(script)) {
+    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string command = python + " '" + script.string() + "' '" + dir.string() + "' > /dev/null";
+    plotted = std::system(command.c_str()) == 0;
+    if (!plotted) std::cerr << "lab2road diagnose: warning: the plots failed (" << command << "); the report stands\n";
+  } else {
+    std::cerr << "lab2road diagnose: warning: no plots: " << script << " not found (set LAB2ROAD_SCRIPTS_DIR)\n";
+  }
+  write_file_atomically(dir / "report.md", report_markdown(result, names, base_name, plotted));
+
+  std::printf("%s\n\neffect   %s", result.evidence.c_str(), result.effect.c_str());
+  if (result.effect != "none") std::printf(" = %.4g %s", result.strength, result.unit.c_str());
+  std::printf("\nreport   %s (report.md, report.json, model.json)\n", report_dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace lab2road::cli

@@ -1,0 +1,485 @@
+#include "diagnosis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "effects.hpp"
+#include "units.hpp"
+
+namespace lab2road {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kGoldenIterations = 20;
+
+std::string format(const char* pattern, auto... values) {
+  char text[768];
+  std::snprintf(text, sizeof text, pattern, values...);
+  return text;
+}
+
+// Centred moving mean over `window_s`, skipping unmeasured samples (NaN where none is measured).
+std::vector<double> moving_mean(const std::vector<double>& time_s, const std::vector<double>& values, double window_s) {
+  const std::size_t n = values.size();
+  std::vector<double> out(n, kNaN);
+  std::size_t lo = 0, hi = 0;
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (hi < n && time_s[hi] <= time_s[i] + window_s / 2.0) {
+      if (std::isfinite(values[hi])) sum += values[hi], ++count;
+      ++hi;
+    }
+    while (time_s[lo] < time_s[i] - window_s / 2.0) {
+      if (std::isfinite(values[lo])) sum -= values[lo], --count;
+      ++lo;
+    }
+    if (count > 0) out[i] = sum / static_cast<double>(count);
+  }
+  return out;
+}
+
+struct PreparedRoadTrip {
+  const Trip* trip;
+  std::vector<Bag> bags;             // a lab test without per-second CO2: its phases are the residual
+  std::vector<double> bag_distance_km, bag_measured_g;
+  std::vector<double> measured_gps;  // aligned, per sample
+  std::vector<double> measured_smooth;
+  double co2_time_shift_s = 0.0;
+  double measured_g = 0.0, distance_km = 0.0;
+};
+
+struct Simulated {
+  TripResult result;
+  SimulatedSignals signals;
+  std::vector<double> smooth;
+};
+
+class Diagnoser {
+ public:
+  Diagnoser(const VehicleParams& base, std::span<const MeasuredTrip> trips, const DiagnosisOptions& options)
+      : base_(base), options_(options) {
+    for (const MeasuredTrip& m : trips) {
+      const std::vector<double> co2 = measured_co2_gps(m.trip, base.fuel_constants);
+      if (co2.empty() && !m.bags.empty()) {
+        trips_.push_back(prepare_bags(m));
+        continue;
+      }
+      if (co2.empty()) continue;
+      PreparedRoadTrip p{&m.trip, {}, {}, {}, {}, {}, 0.0, 0.0, 0.0};
+      const Simulated sim = simulate(base_, p);
+      const TimeShift shift = estimate_time_shift(m.trip.time_s, sim.signals.co2_gps, co2, options_.max_time_shift_s);
+      p.co2_time_shift_s = shift.shift_s;
+      p.measured_gps = shifted_signal(m.trip.time_s, co2, shift.shift_s);
+      p.measured_smooth = moving_mean(m.trip.time_s, p.measured_gps, options_.smoothing_s);
+      for (std::size_t k = 0; k + 1 < m.trip.size(); ++k) {
+        const double dt = m.trip.time_s[k + 1] - m.trip.time_s[k];
+        // The measured total from the unshifted signal: a delay moves grams, it does not add any.
+        if (std::isfinite(co2[k])) p.measured_g += co2[k] * dt;
+        p.distance_km += kmh_to_mps(0.5 * (m.trip.speed_kmh[k] + m.trip.speed_kmh[k + 1])) * dt / 1000.0;
+      }
+      trips_.push_back(std::move(p));
+    }
+    if (trips_.empty()) {
+      throw std::invalid_argument("no road trip measures co2_gps, fuel_gps, fuel_ccps or bags: there is no gap to diagnose");
+    }
+  }
+
+  DiagnosisResult run() {
+    DiagnosisResult result;
+    std::vector<Simulated> before;
+    for (const PreparedRoadTrip& p : trips_) before.push_back(simulate(base_, p));
+    result.before_mae_pct = mean_abs_error_pct(before);
+    locate(result, before);
+
+    std::vector<std::size_t> all(trips_.size());
+    for (std::size_t j = 0; j < all.size(); ++j) all[j] = j;
+    for (const EffectInfo& info : effect_catalogue()) {
+      CandidateEffect candidate;
+      candidate.effect = std::string(info.name);
+      candidate.unit = std::string(info.unit);
+      candidate.strength = fit_strength(info, all);
+      // Leave one trip out: fit on the others, score on it. With one trip, the fit is scored on it.
+      double held_out = 0.0, base_held_out = 0.0;
+      for (std::size_t j = 0; j < trips_.size(); ++j) {
+        std::vector<std::size_t> others;
+        for (std::size_t o = 0; o < trips_.size(); ++o) {
+          if (o != j || trips_.size() == 1) others.push_back(o);
+        }
+        const double s = fit_strength(info, others);
+        candidate.fold_strengths.push_back(s);
+        held_out += sse(with_effect(info, s), {j});
+        base_held_out += sse(base_, {j});
+      }
+      candidate.cv_score = base_held_out > 0.0 ? held_out / base_held_out : 1.0;
+      candidate.explained_share = 1.0 - candidate.cv_score;
+      result.candidates.push_back(std::move(candidate));
+    }
+    std::stable_sort(result.candidates.begin(), result.candidates.end(),
+                     [](const CandidateEffect& a, const CandidateEffect& b) { return a.cv_score < b.cv_score; });
+
+    const CandidateEffect& best = result.candidates.front();
+    const EffectInfo* info = find_effect(best.effect);
+    const StrengthRange range = strength_range(best.effect);
+    const bool at_bound = std::abs(best.strength - range.lower) < 1e-3 * (range.upper - range.lower) ||
+                          std::abs(best.strength - range.upper) < 1e-3 * (range.upper - range.lower);
+    const bool significant = best.explained_share >= options_.min_explained_share &&
+                             result.before_mae_pct >= options_.min_gap_pct && !at_bound;
+    result.model = base_;
+    if (significant) {
+      result.effect = best.effect;
+      result.strength = best.strength;
+      result.unit = best.unit;
+      result.model = with_effect(*info, best.strength);
+    }
+    std::vector<Simulated> after;
+    for (const PreparedRoadTrip& p : trips_) after.push_back(simulate(result.model, p));
+    result.after_mae_pct = mean_abs_error_pct(after);
+    fill_trips(result, before, after);
+    result.evidence = evidence(result, significant, at_bound);
+    return result;
+  }
+
+ private:
+  Simulated simulate(const VehicleParams& params, const PreparedRoadTrip& p) const {
+    SimulationOptions sim = options_.simulation;
+    sim.record_history = true;
+    VehicleState state = initial_state(params, start_coolant_c(*p.trip, sim));
+    Simulated out;
+    out.result = simulate_trip(params, state, *p.trip, sim);
+    out.signals = simulated_per_sample(*p.trip, out.result);
+    out.smooth = moving_mean(p.trip->time_s, out.signals.co2_gps, options_.smoothing_s);
+    return out;
+  }
+
+  VehicleParams with_effect(const EffectInfo& info, double strength) const {
+    VehicleParams params = base_;
+    params.effects.*(info.strength) += strength;
+    return params;
+  }
+
+  // Trapezoid-free: a sample's rate covers the interval it starts, as the simulation's steps do.
+  static double integral_g(const Trip& trip, const std::vector<double>& rate_gps, double from_s, double to_s) {
+    double g = 0.0;
+    for (std::size_t k = 0; k + 1 < trip.size(); ++k) {
+      const double t0 = std::max(trip.time_s[k], from_s), t1 = std::min(trip.time_s[k + 1], to_s);
+      if (t1 > t0 && std::isfinite(rate_gps[k])) g += rate_gps[k] * (t1 - t0);
+    }
+    return g;
+  }
+
+  PreparedRoadTrip prepare_bags(const MeasuredTrip& m) const {
+    PreparedRoadTrip p{&m.trip, m.bags, {}, {}, {}, {}, 0.0, 0.0, 0.0};
+    const Trip& trip = m.trip;
+    for (const Bag& bag : m.bags) {
+      double km = 0.0;
+      for (std::size_t k = 0; k + 1 < trip.size(); ++k) {
+        const double t0 = std::max(trip.time_s[k], bag.start_s), t1 = std::min(trip.time_s[k + 1], bag.end_s);
+        if (t1 > t0) km += kmh_to_mps(0.5 * (trip.speed_kmh[k] + trip.speed_kmh[k + 1])) * (t1 - t0) / 1000.0;
+      }
+      p.bag_distance_km.push_back(km);
+      p.bag_measured_g.push_back(bag.co2_gkm * km);
+      p.measured_g += bag.co2_gkm * km;
+      p.distance_km += km;
+    }
+    // Per sample, the phase's mean measured rate: what the bags say of the trip's course.
+    p.measured_gps.assign(trip.size(), kNaN);
+    for (std::size_t b = 0; b < m.bags.size(); ++b) {
+      for (std::size_t i = 0; i < trip.size(); ++i) {
+        if (trip.time_s[i] >= m.bags[b].start_s && trip.time_s[i] < m.bags[b].end_s) {
+          p.measured_gps[i] = p.bag_measured_g[b] / (m.bags[b].end_s - m.bags[b].start_s);
+        }
+      }
+    }
+    p.measured_smooth = p.measured_gps;
+    return p;
+  }
+
+  double sse(const VehicleParams& params, const std::vector<std::size_t>& which) const {
+    double sum = 0.0;
+    for (const std::size_t j : which) {
+      const PreparedRoadTrip& p = trips_[j];
+      const Simulated s = simulate(params, p);
+      if (!p.bags.empty()) {
+        // Each phase's mean-rate error, counted once per sample of the phase: the same units and
+        // weight as a per-second residual over that phase.
+        for (std::size_t b = 0; b < p.bags.size(); ++b) {
+          const double duration_s = p.bags[b].end_s - p.bags[b].start_s;
+          const double rate_error = (integral_g(*p.trip, s.signals.co2_gps, p.bags[b].start_s, p.bags[b].end_s) -
+                                     p.bag_measured_g[b]) / duration_s;
+          sum += duration_s * rate_error * rate_error;
+        }
+        continue;
+      }
+      for (std::size_t i = 0; i < s.smooth.size(); ++i) {
+        const double r = s.smooth[i] - p.measured_smooth[i];
+        if (std::isfinite(r)) sum += r * r;
+      }
+    }
+    return sum;
+  }
+
+  // A coarse scan of the effect's range (the residual need not have one valley: an electric load
+  // beyond the alternator's power drains the battery), then a golden-section search around the best
+  // point. No derivative needed. An effect that changes nothing on these trips (altitude on flat
+  // roads) gets strength 0.
+  double fit_strength(const EffectInfo& info, const std::vector<std::size_t>& which) const {
+    const StrengthRange range = strength_range(info.name);
+    constexpr int kScan = 16;
+    const double step = (range.upper - range.lower) / kScan;
+    const double at_zero = sse(base_, which);
+    double best_s = 0.0, best_f = at_zero, spread = 0.0;
+    for (int k = 0; k <= kScan; ++k) {
+      const double s = range.lower + step * k;
+      const double f = sse(with_effect(info, s), which);
+      spread = std::max(spread, std::abs(f - at_zero));
+      if (f < best_f) best_f = f, best_s = s;
+    }
+    if (spread <= 1e-9 * std::max(1.0, at_zero)) return 0.0;
+    const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
+    double a = std::max(range.lower, best_s - step), b = std::min(range.upper, best_s + step);
+    double c = b - ratio * (b - a), d = a + ratio * (b - a);
+    double fc = sse(with_effect(info, c), which), fd = sse(with_effect(info, d), which);
+    for (int k = 0; k < kGoldenIterations; ++k) {
+      if (fc < fd) {
+        b = d;
+        d = c;
+        fd = fc;
+        c = b - ratio * (b - a);
+        fc = sse(with_effect(info, c), which);
+      } else {
+        a = c;
+        c = d;
+        fc = fd;
+        d = a + ratio * (b - a);
+        fd = sse(with_effect(info, d), which);
+      }
+    }
+    const double found = 0.5 * (a + b);
+    return sse(with_effect(info, found), which) <= best_f ? found : best_s;
+  }
+
+  // Over the bags' phases where the trip is measured by bags, else over the trip.
+  static double simulated_gkm(const Simulated& s, const PreparedRoadTrip& p) {
+    if (p.bags.empty()) return s.result.co2_g / s.result.distance_km;
+    double g = 0.0;
+    for (const Bag& bag : p.bags) g += integral_g(*p.trip, s.signals.co2_gps, bag.start_s, bag.end_s);
+    return g / p.distance_km;
+  }
+
+  double error_pct(const Simulated& s, const PreparedRoadTrip& p) const {
+    const double measured_gkm = p.measured_g / p.distance_km;
+    return 100.0 * (simulated_gkm(s, p) / measured_gkm - 1.0);
+  }
+
+  double mean_abs_error_pct(const std::vector<Simulated>& sims) const {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < sims.size(); ++j) sum += std::abs(error_pct(sims[j], trips_[j]));
+    return sum / static_cast<double>(sims.size());
+  }
+
+  void fill_trips(DiagnosisResult& result, const std::vector<Simulated>& before, const std::vector<Simulated>& after) const {
+    for (std::size_t j = 0; j < trips_.size(); ++j) {
+      const PreparedRoadTrip& p = trips_[j];
+      const Trip& trip = *p.trip;
+      TripDiagnosis t;
+      t.file = trip.source;
+      t.distance_km = p.distance_km;
+      t.measured_gkm = p.measured_g / p.distance_km;
+      t.before_gkm = simulated_gkm(before[j], p);
+      t.after_gkm = simulated_gkm(after[j], p);
+      t.before_error_pct = error_pct(before[j], p);
+      t.after_error_pct = error_pct(after[j], p);
+      t.co2_time_shift_s = p.co2_time_shift_s;
+      t.time_s = trip.time_s;
+      t.speed_kmh = trip.speed_kmh;
+      per_sample_inputs(before[j], trip, t);
+      t.measured_gps = p.measured_smooth;
+      t.before_gps = before[j].smooth;
+      t.after_gps = after[j].smooth;
+      result.trips.push_back(std::move(t));
+    }
+  }
+
+  // The step inputs and outputs at each trip sample (the step starting there).
+  void per_sample_inputs(const Simulated& s, const Trip& trip, TripDiagnosis& t) const {
+    const std::size_t n = trip.size();
+    for (auto* v : {&t.accel_mps2, &t.grade_pct, &t.altitude_m, &t.ambient_c, &t.coolant_c, &t.engine_load}) v->assign(n, kNaN);
+    std::size_t k = 0;
+    for (const StepRecord& r : s.result.history) {
+      while (k + 1 < n && r.time_s >= trip.time_s[k + 1] - 1e-9) ++k;
+      if (std::isfinite(t.accel_mps2[k])) continue;  // the first step of the interval stands for it
+      t.accel_mps2[k] = r.input.accel_mps2;
+      t.grade_pct[k] = r.input.grade_pct;
+      t.altitude_m[k] = r.input.altitude_m;
+      t.ambient_c[k] = r.input.ambient_c;
+      t.coolant_c[k] = r.output.coolant_c;
+      t.engine_load[k] = r.output.engine_power_kw / base_.engine.rated_power_kw;
+    }
+  }
+
+  void locate(DiagnosisResult& result, const std::vector<Simulated>& before) const {
+    // Over operating conditions: the smoothed residual binned against each signal.
+    struct SignalBins {
+      const char* name;
+      const char* unit;
+      std::vector<double> edges;
+      std::vector<double> TripDiagnosis::*values;
+    };
+    static const SignalBins kSignals[] = {
+        {"speed_kmh", "km/h", {0, 1, 20, 40, 60, 80, 100, 120, 200}, &TripDiagnosis::speed_kmh},
+        {"accel_mps2", "m/s²", {-5, -1, -0.3, 0.3, 1, 5}, &TripDiagnosis::accel_mps2},
+        {"grade_pct", "%", {-30, -4, -1.5, 1.5, 4, 30}, &TripDiagnosis::grade_pct},
+        {"altitude_m", "m", {-500, 300, 600, 900, 1200, 1500, 2000, 5000}, &TripDiagnosis::altitude_m},
+        {"ambient_c", "°C", {-40, 0, 10, 20, 25, 30, 35, 60}, &TripDiagnosis::ambient_c},
+        {"coolant_c", "°C", {-40, 40, 60, 75, 85, 150}, &TripDiagnosis::coolant_c},
+        {"engine_load", "share of rated power", {-1, 0, 0.1, 0.2, 0.4, 0.6, 2}, &TripDiagnosis::engine_load},
+    };
+    std::vector<TripDiagnosis> signals(trips_.size());
+    for (std::size_t j = 0; j < trips_.size(); ++j) {
+      signals[j].speed_kmh = trips_[j].trip->speed_kmh;
+      per_sample_inputs(before[j], *trips_[j].trip, signals[j]);
+    }
+    for (const SignalBins& s : kSignals) {
+      ConditionAnalysis analysis{s.name, s.unit, 0.0, {}};
+      std::vector<double> bin_residual(s.edges.size() - 1, 0.0), bin_measured(s.edges.size() - 1, 0.0);
+      std::vector<std::size_t> bin_count(s.edges.size() - 1, 0);
+      double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+      for (std::size_t j = 0; j < trips_.size(); ++j) {
+        if (!trips_[j].bags.empty()) continue;  // bags say nothing per second
+        const std::vector<double>& x = signals[j].*(s.values);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          const double r = before[j].smooth[i] - trips_[j].measured_smooth[i];
+          if (!std::isfinite(r) || !std::isfinite(x[i])) continue;
+          n += 1, sx += x[i], sy += r, sxx += x[i] * x[i], syy += r * r, sxy += x[i] * r;
+          const auto it = std::upper_bound(s.edges.begin(), s.edges.end(), x[i]);
+          if (it == s.edges.begin() || it == s.edges.end()) continue;
+          const auto b = static_cast<std::size_t>(it - s.edges.begin()) - 1;
+          bin_residual[b] += r;
+          bin_measured[b] += trips_[j].measured_smooth[i];
+          ++bin_count[b];
+        }
+      }
+      const double vx = sxx - sx * sx / std::max(1.0, n), vy = syy - sy * sy / std::max(1.0, n);
+      analysis.correlation = vx > 0 && vy > 0 ? (sxy - sx * sy / n) / std::sqrt(vx * vy) : 0.0;
+      for (std::size_t b = 0; b + 1 < s.edges.size(); ++b) {
+        if (bin_count[b] == 0) continue;
+        analysis.bins.push_back({s.edges[b], s.edges[b + 1], bin_count[b], bin_residual[b] / double(bin_count[b]),
+                                 bin_measured[b] > 0 ? bin_residual[b] / bin_measured[b] : 0.0});
+      }
+      result.conditions.push_back(std::move(analysis));
+    }
+    std::stable_sort(result.conditions.begin(), result.conditions.end(), [](const auto& a, const auto& b) {
+      return std::abs(a.correlation) > std::abs(b.correlation);
+    });
+
+    // In time: the windows where the cumulative error grows most, at most one per trip and window.
+    std::vector<ErrorWindow> windows;
+    for (std::size_t j = 0; j < trips_.size(); ++j) {
+      const Trip& trip = *trips_[j].trip;
+      if (!trips_[j].bags.empty()) continue;
+      std::vector<double> cumulative(trip.size(), 0.0), measured(trip.size(), 0.0);
+      for (std::size_t i = 0; i + 1 < trip.size(); ++i) {
+        const double dt = trip.time_s[i + 1] - trip.time_s[i];
+        const double sim = before[j].signals.co2_gps[i], meas = trips_[j].measured_gps[i];
+        const double r = std::isfinite(sim) && std::isfinite(meas) ? sim - meas : 0.0;
+        cumulative[i + 1] = cumulative[i] + r * dt;
+        measured[i + 1] = measured[i] + (std::isfinite(meas) ? meas * dt : 0.0);
+      }
+      std::vector<ErrorWindow> own;
+      std::size_t end = 0;
+      for (std::size_t i = 0; i < trip.size(); ++i) {
+        while (end + 1 < trip.size() && trip.time_s[end] < trip.time_s[i] + options_.window_s) ++end;
+        if (end <= i) break;
+        own.push_back({trip.source, trip.time_s[i], trip.time_s[end], cumulative[end] - cumulative[i], measured[end] - measured[i]});
+      }
+      std::stable_sort(own.begin(), own.end(), [](const auto& a, const auto& b) { return std::abs(a.error_g) > std::abs(b.error_g); });
+      // Non-overlapping: the largest, then the largest not overlapping it, three per trip.
+      std::vector<ErrorWindow> kept;
+      for (const ErrorWindow& w : own) {
+        const bool overlaps = std::any_of(kept.begin(), kept.end(), [&](const ErrorWindow& k) {
+          return w.from_s < k.to_s && k.from_s < w.to_s;
+        });
+        if (!overlaps) kept.push_back(w);
+        if (kept.size() == 3) break;
+      }
+      windows.insert(windows.end(), kept.begin(), kept.end());
+    }
+    std::stable_sort(windows.begin(), windows.end(), [](const auto& a, const auto& b) { return std::abs(a.error_g) > std::abs(b.error_g); });
+    if (windows.size() > 5) windows.resize(5);
+    result.windows = std::move(windows);
+  }
+
+  std::string evidence(const DiagnosisResult& result, bool significant, bool at_bound) const {
+    double mean_error = 0.0;
+    for (const TripDiagnosis& t : result.trips) mean_error += t.before_error_pct;
+    mean_error /= static_cast<double>(result.trips.size());
+    std::string text = format("Over %zu road trips the model is %s by %.1f %% on average (mean absolute trip error %.1f %%).",
+                              result.trips.size(), mean_error < 0 ? "low" : "high", std::abs(mean_error),
+                              result.before_mae_pct);
+    if (!result.conditions.empty() && !result.conditions.front().bins.empty()) {
+      const ConditionAnalysis& c = result.conditions.front();
+      text += format(" The CO2-rate residual follows %s most (r = %+.2f).", c.signal.c_str(), c.correlation);
+    }
+    const CandidateEffect& best = result.candidates.front();
+    const std::string next = result.candidates.size() > 1
+                                 ? format("; next %s, %.0f %%", result.candidates[1].effect.c_str(),
+                                          100.0 * result.candidates[1].explained_share)
+                                 : std::string();
+    if (significant) {
+      text += format(" %s = %.4g %s explains %.0f %% of the residual %s%s; with it the mean absolute trip error goes "
+                     "from %.1f %% to %.1f %%.",
+                     best.effect.c_str(), best.strength, best.unit.c_str(), 100.0 * best.explained_share,
+                     trips_.size() > 1 ? "on trips it was not fitted on" : "(one trip: fitted and scored on it, not cross-validated)",
+                     next.c_str(), result.before_mae_pct, result.after_mae_pct);
+    } else if (result.before_mae_pct < options_.min_gap_pct) {
+      text += format(" That is within %.1f %%: no effect is named.", options_.min_gap_pct);
+    } else if (at_bound) {
+      text += format(" The best candidate, %s, ends at the bound of its range (%.4g %s): not a plausible cause; none "
+                     "is named.", best.effect.c_str(), best.strength, best.unit.c_str());
+    } else {
+      text += format(" No candidate explains enough of it: the best, %s, %.0f %% of the held-out residual (%.0f %% "
+                     "needed); none is named: the gap has a cause outside the catalogue.",
+                     best.effect.c_str(), 100.0 * best.explained_share, 100.0 * options_.min_explained_share);
+    }
+    return text;
+  }
+
+  const VehicleParams& base_;
+  DiagnosisOptions options_;
+  std::vector<PreparedRoadTrip> trips_;
+};
+
+}  // namespace
+
+StrengthRange strength_range(std::string_view effect) {
+  // Wide enough for any plausible cause, narrow enough that the end of the range means "not this".
+  if (effect == "payload_mass") return {-600.0, 1200.0};
+  if (effect == "rolling_resistance") return {-0.8, 2.0};
+  if (effect == "aero_drag") return {-0.8, 2.0};
+  if (effect == "auxiliary_load_ambient") return {-0.1, 0.5};
+  if (effect == "auxiliary_load_constant") return {-0.5, 5.0};
+  if (effect == "altitude_engine") return {-0.2, 0.5};
+  if (effect == "cold_start") return {-0.9, 6.0};
+  throw std::invalid_argument("unknown effect '" + std::string(effect) + "'; expected one of " + effect_names());
+}
+
+std::string driving_signal(std::string_view effect) {
+  if (effect == "payload_mass") return "accel_mps2";
+  if (effect == "rolling_resistance" || effect == "aero_drag") return "speed_kmh";
+  if (effect == "auxiliary_load_ambient") return "ambient_c";
+  if (effect == "altitude_engine") return "altitude_m";
+  if (effect == "cold_start") return "coolant_c";
+  return "engine_load";
+}
+
+DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips, const DiagnosisOptions& options) {
+  if (road_trips.empty()) throw std::invalid_argument("no road trips to diagnose");
+  return Diagnoser(base, road_trips, options).run();
+}
+
+}  // namespace lab2road

@@ -1,0 +1,93 @@
+// Diagnosis: where a calibrated model and measured road trips disagree, which effect of the
+// catalogue explains it, and how much of the gap it closes. The steps of `lab2road diagnose`:
+// measure the gap per trip; locate it in time (windows where the cumulative error grows) and over
+// operating conditions (the CO2-rate residual binned against speed, acceleration, grade, altitude,
+// ambient and coolant temperature, engine load); fit every candidate effect's one strength and score
+// it by leave-one-trip-out cross-validation, so that a parameter fitting noise is not rewarded; name
+// the best only when it explains a significant share of the residual, else `none`.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "validation.hpp"
+#include "vehicle_model.hpp"
+
+namespace lab2road {
+
+struct DiagnosisOptions {
+  SimulationOptions simulation;
+  double max_time_shift_s = 10.0;
+  double smoothing_s = 10.0;          // the CO2-rate residual is compared as a moving mean (lag, noise)
+  double min_explained_share = 0.5;   // of the cross-validated residual, for an effect to be named
+  double min_gap_pct = 1.0;           // below this mean absolute trip error there is nothing to explain
+  double window_s = 120.0;            // length of the windows the cumulative error is located in
+};
+
+struct TripDiagnosis {
+  std::string file;
+  double distance_km = 0.0;
+  double measured_gkm = 0.0;
+  double before_gkm = 0.0, after_gkm = 0.0;
+  double before_error_pct = 0.0, after_error_pct = 0.0;
+  double co2_time_shift_s = 0.0;
+  // Per trip sample: the signals the residual is binned against, and the smoothed residuals.
+  std::vector<double> time_s, speed_kmh, accel_mps2, grade_pct, altitude_m, ambient_c, coolant_c, engine_load;
+  std::vector<double> measured_gps, before_gps, after_gps;  // smoothed CO2 rates
+};
+
+struct ConditionBin {
+  double from = 0.0, to = 0.0;
+  std::size_t samples = 0;
+  double mean_residual_gps = 0.0;     // simulated − measured
+  double relative_residual = 0.0;     // Σ residual / Σ measured in the bin
+};
+
+struct ConditionAnalysis {
+  std::string signal, unit;
+  double correlation = 0.0;           // of the residual with the signal, over all samples
+  std::vector<ConditionBin> bins;
+};
+
+struct ErrorWindow {
+  std::string file;
+  double from_s = 0.0, to_s = 0.0;
+  double error_g = 0.0;               // growth of the cumulative error (simulated − measured) in it
+  double measured_g = 0.0;
+};
+
+struct CandidateEffect {
+  std::string effect, unit;
+  double strength = 0.0;              // fitted on all trips
+  double cv_score = 0.0;              // held-out residual sum of squares / the base model's
+  double explained_share = 0.0;       // 1 − cv_score
+  std::vector<double> fold_strengths; // fitted without each trip in turn
+};
+
+struct DiagnosisResult {
+  std::string effect = "none";
+  double strength = 0.0;
+  std::string unit;
+  std::string evidence;               // the finding in a sentence or two
+  std::vector<TripDiagnosis> trips;
+  std::vector<CandidateEffect> candidates;  // best first
+  std::vector<ConditionAnalysis> conditions;
+  std::vector<ErrorWindow> windows;   // largest growth first
+  double before_mae_pct = 0.0, after_mae_pct = 0.0;
+  VehicleParams model;                // the base model with the named effect added
+};
+
+// The range searched for each effect's strength (the unit of the catalogue).
+struct StrengthRange {
+  double lower, upper;
+};
+StrengthRange strength_range(std::string_view effect);
+
+// Throws std::invalid_argument when no road trip measures CO2 or fuel per second.
+DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips, const DiagnosisOptions& options);
+
+// The signal that drives an effect's disagreement, for plots: "speed_kmh" for rolling resistance, …
+std::string driving_signal(std::string_view effect);
+
+}  // namespace lab2road
