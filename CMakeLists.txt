@@ -111,6 +111,15 @@ if(LAB2ROAD_BUILD_BENCHMARKS)
   target_compile_definitions(model_bench PRIVATE
     LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
     LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # diagnose() on the independent test-data generator: its time per case, and the issue's goals per case.
+  add_executable(diagnose_bench tests/bench/diagnose_bench.cpp)
+  target_link_libraries(diagnose_bench PRIVATE lab2road_model benchmark::benchmark)
+  add_executable(diagnosis_goals tests/bench/diagnosis_goals.cpp)
+  target_link_libraries(diagnosis_goals PRIVATE lab2road_model)
+  foreach(target diagnose_bench diagnosis_goals)
+    target_include_directories(${target} PRIVATE tests/src)
+    target_compile_definitions(${target} PRIVATE LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}")
+  endforeach()
   add_executable(calibrate_bench tests/bench/calibrate_bench.cpp)  # calibrate() on a WLTP test and a UDDS
   target_link_libraries(calibrate_bench PRIVATE lab2road_model benchmark::benchmark)
   target_compile_definitions(calibrate_bench PRIVATE

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <numeric>
 
@@ -902,6 +903,7 @@ class Calibrator {
     solver.logging_type = ceres::SILENT;
     ceres::Solver::Summary summary;
     ceres::Solve(solver, &problem, &summary);
+    if (std::getenv("LAB2ROAD_DEBUG_CERES")) std::fprintf(stderr, "%s\n", summary.BriefReport().c_str());
   }
 
   // Per trip the fuelled steps of a simulation with the current model, for the Willans fit.
@@ -1120,6 +1122,29 @@ class Calibrator {
                                                    kMinFuelSamples));
           }
         }
+      }
+      // The trips' totals exactly: the least-squares fit can stall short of them (the robust
+      // per-second residuals, a parameter at its bound), and the g/km is what a calibration is for.
+      // The efficiency a scales the fuel of every step alike; solved by the secant method.
+      if (!trip_totals.empty()) {
+        const auto total_error = [&](double a) {
+          const double trial_line[2] = {a, line[1]};
+          double predicted = 0.0, measured = 0.0;
+          for (const BagResidual& t : trip_totals) {
+            for (const FuelSample& f : t.samples) {
+              predicted += willans_fuel_gps(trial_line, shape, cold, f.bmep_bar, f.cm_mps, f.tn, f.speed_rpm, capacity,
+                                            lhv) * f.duration_s * co2_per_fuel;
+            }
+            measured += t.measured_gkm * t.distance_km;
+          }
+          return predicted / measured - 1.0;
+        };
+        double a0 = line[0], a1 = line[0] * 1.01, e0 = total_error(a0), e1 = total_error(a1);
+        for (int k = 0; k < 20 && std::abs(e1) > 1e-6 && e1 != e0; ++k) {
+          const double a2_next = std::clamp(a1 - e1 * (a1 - a0) / (e1 - e0), kWillansLower[0], kWillansUpper[0]);
+          a0 = a1, e0 = e1, a1 = a2_next, e1 = total_error(a1);
+        }
+        if (std::abs(e1) < std::abs(total_error(line[0]))) line[0] = a1;
       }
       w.a = line[0];
       w.l = line[1];

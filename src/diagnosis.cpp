@@ -43,6 +43,17 @@ std::vector<double> moving_mean(const std::vector<double>& time_s, const std::ve
   return out;
 }
 
+constexpr int kFolds = 5;
+constexpr double kFoldMinute_s = 60.0;
+
+// Which samples a residual sum covers: all (fold < 0), the training minutes of a fold, or its
+// held-out minutes. Minute m of a trip belongs to fold m mod kFolds.
+struct Samples {
+  int fold = -1;
+  bool held_out = false;
+  bool includes(int unit) const { return fold < 0 || ((unit % kFolds) == fold) == held_out; }
+};
+
 struct PreparedRoadTrip {
   const Trip* trip;
   std::vector<Bag> bags;             // a lab test without per-second CO2: its phases are the residual
@@ -96,24 +107,19 @@ class Diagnoser {
     result.before_mae_pct = mean_abs_error_pct(before);
     locate(result, before);
 
-    std::vector<std::size_t> all(trips_.size());
-    for (std::size_t j = 0; j < all.size(); ++j) all[j] = j;
     for (const EffectInfo& info : effect_catalogue()) {
       CandidateEffect candidate;
       candidate.effect = std::string(info.name);
       candidate.unit = std::string(info.unit);
-      candidate.strength = fit_strength(info, all);
-      // Leave one trip out: fit on the others, score on it. With one trip, the fit is scored on it.
+      candidate.strength = fit_strength(info, Samples{});
+      // K-fold over interleaved minutes of every trip: each fold holds some of every condition (the
+      // mountain, the cold starts), the held-out minutes are scored with a strength fitted without them.
       double held_out = 0.0, base_held_out = 0.0;
-      for (std::size_t j = 0; j < trips_.size(); ++j) {
-        std::vector<std::size_t> others;
-        for (std::size_t o = 0; o < trips_.size(); ++o) {
-          if (o != j || trips_.size() == 1) others.push_back(o);
-        }
-        const double s = fit_strength(info, others);
+      for (int fold = 0; fold < kFolds; ++fold) {
+        const double s = fit_strength(info, Samples{fold, false});
         candidate.fold_strengths.push_back(s);
-        held_out += sse(with_effect(info, s), {j});
-        base_held_out += sse(base_, {j});
+        held_out += sse(with_effect(info, s), Samples{fold, true});
+        base_held_out += sse(base_, Samples{fold, true});
       }
       candidate.cv_score = base_held_out > 0.0 ? held_out / base_held_out : 1.0;
       candidate.explained_share = 1.0 - candidate.cv_score;
@@ -199,15 +205,15 @@ class Diagnoser {
     return p;
   }
 
-  double sse(const VehicleParams& params, const std::vector<std::size_t>& which) const {
+  double sse(const VehicleParams& params, const Samples& samples) const {
     double sum = 0.0;
-    for (const std::size_t j : which) {
-      const PreparedRoadTrip& p = trips_[j];
+    for (const PreparedRoadTrip& p : trips_) {
       const Simulated s = simulate(params, p);
       if (!p.bags.empty()) {
         // Each phase's mean-rate error, counted once per sample of the phase: the same units and
-        // weight as a per-second residual over that phase.
+        // weight as a per-second residual over that phase. A phase is its own unit of a fold.
         for (std::size_t b = 0; b < p.bags.size(); ++b) {
+          if (!samples.includes(static_cast<int>(b))) continue;
           const double duration_s = p.bags[b].end_s - p.bags[b].start_s;
           const double rate_error = (integral_g(*p.trip, s.signals.co2_gps, p.bags[b].start_s, p.bags[b].end_s) -
                                      p.bag_measured_g[b]) / duration_s;
@@ -215,7 +221,9 @@ class Diagnoser {
         }
         continue;
       }
+      const double t0 = p.trip->time_s.front();
       for (std::size_t i = 0; i < s.smooth.size(); ++i) {
+        if (!samples.includes(static_cast<int>((p.trip->time_s[i] - t0) / kFoldMinute_s))) continue;
         const double r = s.smooth[i] - p.measured_smooth[i];
         if (std::isfinite(r)) sum += r * r;
       }
@@ -227,7 +235,7 @@ class Diagnoser {
   // beyond the alternator's power drains the battery), then a golden-section search around the best
   // point. No derivative needed. An effect that changes nothing on these trips (altitude on flat
   // roads) gets strength 0.
-  double fit_strength(const EffectInfo& info, const std::vector<std::size_t>& which) const {
+  double fit_strength(const EffectInfo& info, const Samples& which) const {
     const StrengthRange range = strength_range(info.name);
     constexpr int kScan = 16;
     const double step = (range.upper - range.lower) / kScan;
@@ -434,7 +442,7 @@ class Diagnoser {
       text += format(" %s = %.4g %s explains %.0f %% of the residual %s%s; with it the mean absolute trip error goes "
                      "from %.1f %% to %.1f %%.",
                      best.effect.c_str(), best.strength, best.unit.c_str(), 100.0 * best.explained_share,
-                     trips_.size() > 1 ? "on trips it was not fitted on" : "(one trip: fitted and scored on it, not cross-validated)",
+                     "on the minutes it was not fitted on",
                      next.c_str(), result.before_mae_pct, result.after_mae_pct);
     } else if (result.before_mae_pct < options_.min_gap_pct) {
       text += format(" That is within %.1f %%: no effect is named.", options_.min_gap_pct);

@@ -19,7 +19,7 @@ namespace lab2road {
 struct DiagnosisOptions {
   SimulationOptions simulation;
   double max_time_shift_s = 10.0;
-  double smoothing_s = 10.0;          // the CO2-rate residual is compared as a moving mean (lag, noise)
+  double smoothing_s = 60.0;          // the CO2-rate residual is compared as a moving mean (lag, noise)
   double min_explained_share = 0.5;   // of the cross-validated residual, for an effect to be named
   double min_gap_pct = 1.0;           // below this mean absolute trip error there is nothing to explain
   double window_s = 120.0;            // length of the windows the cumulative error is located in

@@ -25,6 +25,8 @@ add_executable(model_tests
   src/validation_test.cpp
   src/calibration_test.cpp
   src/io/model_json_test.cpp
+  src/diagnosis_generator_test.cpp
+  src/diagnosis_test.cpp
 )
 target_link_libraries(model_tests PRIVATE lab2road_model GTest::gtest_main)
 target_compile_definitions(model_tests PRIVATE
@@ -50,3 +52,4 @@ gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60)
 
 # The plotting script of `validate --report`, on a synthetic report directory.
 add_test(NAME PlotValidation.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_validation_test.py)
+add_test(NAME PlotDiagnosis.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_diagnosis_test.py)

@@ -1,0 +1,125 @@
+// Diagnosis on data in which the effect is hidden: lab and road trips come from an independent
+// vehicle formulation (diagnosis_generator.hpp: indicated efficiency + friction engine, its own gear
+// strategy, thermal and auxiliaries, measurement noise and lag), one catalogue effect switched on in
+// the road trips only. Our model is calibrated on the lab trip, then asked which effect it is.
+#include "diagnosis.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "calibration.hpp"
+#include "diagnosis_generator.hpp"
+#include "generic_calibration.hpp"
+
+namespace lab2road {
+namespace {
+
+namespace truth = test::truth;
+
+// The strengths the road trips hide (the catalogue's units), each clearly above the noise.
+const std::map<std::string, double> kHiddenStrength = {
+    {"payload_mass", 250.0},          {"rolling_resistance", 0.3},      {"aero_drag", 0.3},
+    {"auxiliary_load_ambient", 0.12}, {"auxiliary_load_constant", 1.0}, {"altitude_engine", 0.08},
+    {"cold_start", 1.0},
+};
+
+truth::TrueCar car_named(const std::string& name) {
+  if (name == "gasoline_manual") return truth::gasoline_manual();
+  if (name == "diesel_automatic") return truth::diesel_automatic();
+  return truth::gasoline_automatic();
+}
+
+// The base model as a user builds it: the car's public spec, calibrated on its lab test.
+VehicleParams calibrated_on_lab(const truth::TrueCar& car) {
+  const VehicleParams generic = generic_calibration(car.spec).params;
+  const std::vector<MeasuredTrip> lab{{truth::lab_test(car, 1), {}}};
+  CalibrationOptions options;
+  options.trust_spec_ratios = !car.spec.transmission.ratios.empty();
+  options.spec_gear_count = car.spec.transmission.gears.value_or(0);
+  return calibrate(generic, lab, options).params;
+}
+
+DiagnosisResult diagnose_hidden(const truth::TrueCar& car, const truth::HiddenEffect& hidden) {
+  std::vector<MeasuredTrip> road;
+  for (Trip& trip : truth::road_trips(car, hidden, 7)) road.push_back({std::move(trip), {}});
+  return diagnose(calibrated_on_lab(car), road, {});
+}
+
+struct Case {
+  std::string car, effect;
+};
+void PrintTo(const Case& c, std::ostream* out) { *out << c.car << "/" << c.effect; }
+
+class HiddenEffectTest : public ::testing::TestWithParam<Case> {};
+
+// What holds for every case: the hidden effect is the best candidate, nothing else is named, and a
+// named effect narrows the gap. The stricter goals (named, strength within 30 %, the gap
+// down by 70 %) are measured for all cases by `diagnosis_goals` and reported in docs/validation.md:
+// they are not all met (the base model's own error on the road trips is too large a share of the gap).
+TEST_P(HiddenEffectTest, IsTheBestCandidateAndNothingElseIsNamed) {
+  const Case& c = GetParam();
+  const double strength = kHiddenStrength.at(c.effect);
+  const DiagnosisResult result = diagnose_hidden(car_named(c.car), {c.effect, strength});
+  ASSERT_EQ(result.trips.size(), 5u);
+  EXPECT_EQ(result.candidates.front().effect, c.effect) << result.evidence;
+  EXPECT_TRUE(result.effect == c.effect || result.effect == "none") << result.evidence;
+  if (result.effect == c.effect) {
+    EXPECT_LT(result.after_mae_pct, 0.8 * result.before_mae_pct) << result.evidence;
+    EXPECT_EQ(result.model.effects.*(find_effect(c.effect)->strength), result.strength);
+    EXPECT_GT(result.strength * strength, 0.0) << "the sign of the effect";
+  }
+}
+
+std::vector<Case> all_cases() {
+  std::vector<Case> cases;
+  for (const char* car : {"gasoline_manual", "diesel_automatic"}) {
+    for (const auto& [effect, strength] : kHiddenStrength) cases.push_back({car, effect});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Diagnosis, HiddenEffectTest, ::testing::ValuesIn(all_cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.car + "_" + info.param.effect; });
+
+class NoHiddenEffectTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NoHiddenEffectTest, AnswersNone) {
+  const DiagnosisResult result = diagnose_hidden(car_named(GetParam()), {"none", 0.0});
+  EXPECT_EQ(result.effect, "none") << result.evidence;
+  EXPECT_EQ(result.after_mae_pct, result.before_mae_pct);  // nothing added, nothing changed
+}
+
+INSTANTIATE_TEST_SUITE_P(Diagnosis, NoHiddenEffectTest,
+                         ::testing::Values("gasoline_manual", "diesel_automatic", "gasoline_automatic"));
+
+TEST(Diagnosis, LocatesTheGapWhereTheEffectActs) {
+  // A hot-weather A/C load: the residual follows the ambient temperature, and the largest
+  // cumulative-error windows lie on the hot trips.
+  const DiagnosisResult result = diagnose_hidden(truth::gasoline_manual(), {"auxiliary_load_ambient", 0.12});
+  ASSERT_FALSE(result.conditions.empty());
+  const auto ambient = std::find_if(result.conditions.begin(), result.conditions.end(),
+                                    [](const ConditionAnalysis& c) { return c.signal == "ambient_c"; });
+  ASSERT_NE(ambient, result.conditions.end());
+  EXPECT_LT(ambient->correlation, -0.2);  // the model is low where it is hot
+  ASSERT_FALSE(result.windows.empty());
+  EXPECT_LT(result.windows.front().error_g, 0.0);
+  // The candidates are ranked, and the named one's held-out score beats doing nothing.
+  for (std::size_t k = 1; k < result.candidates.size(); ++k) {
+    EXPECT_LE(result.candidates[k - 1].cv_score, result.candidates[k].cv_score);
+  }
+  EXPECT_LT(result.candidates.front().cv_score, 1.0);
+}
+
+TEST(Diagnosis, RefusesTripsWithoutMeasuredCo2) {
+  std::vector<MeasuredTrip> road;
+  for (Trip& trip : truth::road_trips(truth::gasoline_manual(), {"none", 0.0}, 3)) {
+    trip.co2_gps.clear();
+    road.push_back({std::move(trip), {}});
+  }
+  EXPECT_THROW(diagnose(generic_calibration(truth::gasoline_manual().spec).params, road, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lab2road
