@@ -1,0 +1,87 @@
+// `lab2road diagnose` run as a user runs it, on the real CO2MPAS demo car and the Camry.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace lab2road::test {
+namespace {
+
+const std::string kDemo = std::string(LAB2ROAD_SHARED_DATA_DIR) + "/co2mpas_demo/";
+const std::string kCamry = std::string(LAB2ROAD_SHARED_DATA_DIR) + "/real/anl_d3_2018_toyota_camry/";
+const std::string kModelH = source_path("calibrations/co2mpas_demo_wltp_h.model.json");
+const std::string kWltpL = "--trip " + kDemo + "conventional_wltp_l.csv --trip-bags " +
+                           source_path("calibrations/co2mpas_demo_wltp_l.bags.csv");
+
+double cycle_gkm(const std::string& vehicle) {
+  const CliRun r = run_cli("cycle --vehicle " + vehicle + " --cycle wltc3b --json", false);
+  EXPECT_EQ(r.status, 0) << r.out;
+  return nlohmann::json::parse(r.out)["co2_gkm"].get<double>();
+}
+
+TEST(Diagnose, TheLighterWltpLCarIsFoundAsLessMassAndTheGapCloses) {
+  // The WLTP-H model on the WLTP-L test at the WLTP-H conditions: the L car is 360 kg lighter.
+  const auto dir = temp_path("diagnose_demo");
+  std::filesystem::remove_all(dir);
+  const CliRun r = run_cli("diagnose --model " + kModelH + " " + kWltpL + " --report " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto report = nlohmann::json::parse(read_file(dir / "report.json"));
+  EXPECT_EQ(report["effect"], "payload_mass") << report["evidence"];
+  EXPECT_LT(report["strength"].get<double>(), -200.0);
+  const auto& trip = report["trips"][0];
+  EXPECT_GT(trip["before_error_pct"].get<double>(), 5.0);
+  EXPECT_LT(std::abs(trip["after_error_pct"].get<double>()), 0.3 * trip["before_error_pct"].get<double>());
+  EXPECT_EQ(report["candidates"].size(), 7u);
+  for (const char* key : {"measured_gkm", "before_gkm", "after_gkm", "before_error_pct", "after_error_pct"}) {
+    EXPECT_TRUE(trip.contains(key)) << key;
+  }
+  for (const char* file : {"report.md", "residuals.csv", "model.json", "cumulative_error.png", "candidates.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+  }
+  // model.json is a model file with the effect: lighter, so less CO2 on any cycle.
+  const auto model = nlohmann::json::parse(read_file(dir / "model.json"));
+  EXPECT_LT(model["effects"]["payload_mass"].get<double>(), -200.0);
+  EXPECT_LT(cycle_gkm((dir / "model.json").string()), cycle_gkm(kModelH));
+}
+
+TEST(Diagnose, AtTheTestsOwnConditionsThereIsNothingToName) {
+  const auto dir = temp_path("diagnose_demo_conditions");
+  const CliRun r = run_cli("diagnose --model " + kModelH + " " + kWltpL +
+                           " --mass-kg 1455 --road-load 103.9578375,0.879,0.04175625 --report " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto report = nlohmann::json::parse(read_file(dir / "report.json"));
+  EXPECT_EQ(report["effect"], "none") << report["evidence"];
+  EXPECT_LT(std::abs(report["trips"][0]["before_error_pct"].get<double>()), 1.0);
+}
+
+TEST(Diagnose, CalibratesOnTheLabTripWhenGivenASpec) {
+  const auto dir = temp_path("diagnose_camry");
+  const CliRun r = run_cli("diagnose --vehicle " + source_path("calibrations/camry_2018_xle.vehicle.json") +
+                           " --calibration-trip " + kCamry + "61811012_udds_warm.trip.csv --trip " + kCamry +
+                           "61811013_hwfet_x2.trip.csv --report " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto model = nlohmann::json::parse(read_file(dir / "model.json"));
+  EXPECT_TRUE(model["format"].get<std::string>().starts_with("lab2road.model"));
+  EXPECT_TRUE(model["fitted"].contains("willans"));
+  const auto report = nlohmann::json::parse(read_file(dir / "report.json"));
+  EXPECT_LT(std::abs(report["trips"][0]["before_error_pct"].get<double>()), 3.0);  // the calibration's own goal
+}
+
+TEST(Diagnose, BadArgumentsExitTwoAndSayWhy) {
+  const std::string out = " --report " + temp_path("diagnose_bad").string();
+  const std::string trip = " --trip " + kCamry + "61811013_hwfet_x2.trip.csv";
+  CliRun r = run_cli("diagnose --model " + kModelH + " --vehicle x.vehicle.json" + trip + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("either --model"), std::string::npos) << r.out;
+  r = run_cli("diagnose --vehicle " + source_path("calibrations/camry_2018_xle.vehicle.json") + trip + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("--calibration-trip"), std::string::npos) << r.out;
+  // A road trip without any CO2 measurement: nothing to diagnose.
+  r = run_cli("diagnose --model " + kModelH + " --trip " + kDemo + "conventional_wltp_l.csv" + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("no road trip measures"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace lab2road::test
