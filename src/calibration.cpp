@@ -316,16 +316,19 @@ void collect_shifts(const Trip& trip, const std::vector<int>& gear, std::size_t 
   obs.up.resize(gear_count);
   obs.down.resize(gear_count);
   int last_gear = 0;
-  double last_time = -1e9;
+  double last_time = -1e9, last_speed_kmh = 0.0;
   for (std::size_t i = 0; i < gear.size(); ++i) {
     if (gear[i] == 0) continue;
     if (last_gear != 0 && gear[i] != last_gear && trip.time_s[i] - last_time <= kShiftMaxGap_s) {
-      const double v = kmh_to_mps(trip.speed_kmh[i]);
+      // The shift happened between the old gear's last sample and the new one's first: the midpoint.
+      // The new gear's first sample alone comes a second or more late, and the speeds out too high.
+      const double v = kmh_to_mps(0.5 * (trip.speed_kmh[i] + last_speed_kmh));
       auto& list = gear[i] > last_gear ? obs.up : obs.down;
       list[static_cast<std::size_t>(last_gear - 1)].push_back(v);
     }
     last_gear = gear[i];
     last_time = trip.time_s[i];
+    last_speed_kmh = trip.speed_kmh[i];
   }
 }
 

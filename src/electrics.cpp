@@ -8,7 +8,9 @@ double alternator_power_w(const ElectricsParams& electrics, double soc, double l
   if (!engine_on) return 0.0;
   if (overrun && electrics.brake_energy_recuperation && soc < 1.0) return electrics.alternator_max_power_w;
   const double wanted_w = load_w + electrics.soc_gain_w * (electrics.balance_soc - soc);
-  return std::clamp(wanted_w, 0.0, electrics.alternator_max_power_w);
+  // The cap limits charging beyond the consumers, not the consumers themselves: a car's alternator is
+  // sized for its consumers, and a load the battery served for free would leak energy from the balance.
+  return std::clamp(wanted_w, 0.0, std::max(electrics.alternator_max_power_w, load_w));
 }
 
 double next_soc(const ElectricsParams& electrics, double soc, double alternator_w, double load_w, double dt_s) {

@@ -31,10 +31,20 @@ TEST(Electrics, AlternatorChargesHarderTheEmptierTheBattery) {
             alternator_power_w(electrics, 0.78, kLoad_w, true, false));
 }
 
-TEST(Electrics, AlternatorNeverExceedsItsMaximum) {
+TEST(Electrics, AlternatorChargesNoMoreThanItsMaximum) {
   const ElectricsParams electrics;
-  EXPECT_LE(alternator_power_w(electrics, 0.0, 5000.0, true, false), electrics.alternator_max_power_w);
   EXPECT_LE(alternator_power_w(electrics, 0.1, kLoad_w, true, false), electrics.alternator_max_power_w);
+}
+
+TEST(Electrics, ConsumersBeyondTheMaximumAreStillPaidForByTheEngine) {
+  // Energy balance: a load above the alternator's rating is served by it, not by an endless battery.
+  const ElectricsParams electrics;
+  EXPECT_DOUBLE_EQ(alternator_power_w(electrics, electrics.balance_soc, 5000.0, true, false), 5000.0);
+  double soc = electrics.balance_soc;
+  for (int i = 0; i < 3600; ++i) {
+    soc = next_soc(electrics, soc, alternator_power_w(electrics, soc, 5000.0, true, false), 5000.0, 1.0);
+  }
+  EXPECT_NEAR(soc, electrics.balance_soc, 1e-9);
 }
 
 TEST(Electrics, AlternatorRecuperatesAtMaximumOnOverrun) {
