@@ -81,7 +81,7 @@ std::vector<Case> all_cases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Diagnosis, HiddenEffectTest, ::testing::ValuesIn(all_cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.car + "_" + info.param.effect; });
+                         [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.car + "_" + param_info.param.effect; });
 
 class NoHiddenEffectTest : public ::testing::TestWithParam<std::string> {};
 
