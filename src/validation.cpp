@@ -10,6 +10,7 @@ namespace lab2road {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMinCorrelationGain = 0.01;  // over no shift at all
 
 double mean(std::span<const double> values) {
   double sum = 0.0;
@@ -91,7 +92,8 @@ TimeShift estimate_time_shift(const std::vector<double>& time_s, const std::vect
     const double vx = sxx - sx * sx / n, vy = syy - sy * sy / n;
     return vx > 0 && vy > 0 ? (sxy - sx * sy / n) / std::sqrt(vx * vy) : 0.0;
   };
-  best.correlation = correlation_at(0.0);
+  const double at_zero = correlation_at(0.0);
+  best.correlation = at_zero;
   // Ties go to the smaller shift: lags are tried outward from zero.
   for (long lag = 1; lag <= max_lag; ++lag) {
     for (const long signed_lag : {lag, -lag}) {
@@ -100,7 +102,11 @@ TimeShift estimate_time_shift(const std::vector<double>& time_s, const std::vect
       if (r > best.correlation + 1e-9) best = {shift_s, r};
     }
   }
-  if (best.correlation < min_correlation) best.shift_s = 0.0;
+  // A shift must earn its place: the reference is a model, whose own differences (another gear
+  // strategy) can move the peak by a sample where the signals have no delay at all.
+  if (best.correlation < min_correlation || best.correlation - at_zero < kMinCorrelationGain) {
+    best = {0.0, at_zero};
+  }
   return best;
 }
 

@@ -31,7 +31,8 @@ std::string measured_co2_source(const Trip& trip);
 std::vector<double> shifted_signal(const std::vector<double>& time_s, const std::vector<double>& values, double shift_s);
 
 // The delay of `measured` behind `reference` (s, within ±max_shift_s, at the trip's sample interval),
-// the shift that maximises their correlation. 0 when the signals do not correlate (below min_correlation).
+// the shift that maximises their correlation. 0 when the signals do not correlate (below min_correlation)
+// or the best shift correlates hardly better (by less than 0.01) than none.
 struct TimeShift {
   double shift_s = 0.0;
   double correlation = 0.0;  // at the chosen shift
