@@ -15,7 +15,11 @@ Every file is written atomically (a temporary file in REPORT_DIR, then a rename)
 Exit code 2, with a message naming the file (and the key or line), when report.json or residuals.csv is missing
 or malformed.
 """
-import argparse, bisect, csv, json, math, os, sys, tempfile, textwrap
+import argparse, bisect, csv, json, math, os, sys, textwrap
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_common  # noqa: E402  (beside this script)
+from plot_common import BadInput, is_number  # noqa: E402
 
 try:
     import matplotlib
@@ -26,7 +30,6 @@ except ImportError:
     sys.exit("plot_diagnosis.py: needs matplotlib (try /usr/bin/python3 scripts/plot_diagnosis.py)")
 
 PROG = "plot_diagnosis.py"
-EXIT_BAD_INPUT = 2
 # The signals the residual is binned against (src/diagnosis.cpp, locate), with what to call them on an axis.
 SIGNALS = {"speed_kmh": ("speed", "km/h"), "accel_mps2": ("acceleration", "m/s²"), "grade_pct": ("grade", "%"),
            "altitude_m": ("altitude", "m"), "ambient_c": ("ambient temperature", "°C"),
@@ -42,19 +45,12 @@ BEFORE_COLOR, AFTER_COLOR = "tab:red", "tab:blue"
 DPI = 120
 
 
-class BadInput(Exception):
-    """A report file that cannot be used: the message starts with the file."""
-
-
 def fail(message):
-    print(f"{PROG}: {message}", file=sys.stderr)
-    sys.exit(EXIT_BAD_INPUT)
+    plot_common.fail(PROG, message)
 
 
 # --- reading -----------------------------------------------------------------------------------------------------
 
-def is_number(value):
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
 def get_number(obj, key, where, path):
@@ -455,22 +451,7 @@ def plot_candidates(report):
 # --- writing -----------------------------------------------------------------------------------------------------
 
 def save_atomically(fig, path):
-    directory, name = os.path.split(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory or ".")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png", dpi=DPI)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-    finally:
-        plt.close(fig)
-    print(path, flush=True)
+    plot_common.save_atomically(fig, path, DPI)
 
 
 def main():

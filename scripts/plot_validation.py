@@ -14,7 +14,11 @@ Every file is written atomically (a temporary file in REPORT_DIR, then a rename)
 Exit code 2, with a message naming the file, when validation.json is missing or malformed or a timeseries
 file is missing or malformed.
 """
-import argparse, csv, json, math, os, sys, tempfile
+import argparse, csv, json, math, os, sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_common  # noqa: E402  (beside this script)
+from plot_common import BadInput, is_number  # noqa: E402
 
 try:
     import matplotlib
@@ -24,7 +28,6 @@ except ImportError:
     sys.exit("plot_validation.py: needs matplotlib (try /usr/bin/python3 scripts/plot_validation.py)")
 
 PROG = "plot_validation.py"
-EXIT_BAD_INPUT = 2
 TIMESERIES_COLUMNS = ("time_s", "speed_kmh", "co2_gps_measured", "co2_gps_simulated", "engine_speed_rpm_measured",
                       "engine_speed_rpm_simulated", "coolant_c_measured", "coolant_c_simulated")
 # The cumulative error in % of the measured cumulative is noise while the measured total is small: it is drawn
@@ -36,19 +39,12 @@ SIMULATED_STYLE = dict(color="tab:red", linewidth=0.9, alpha=0.85, label="simula
 DPI = 120
 
 
-class BadInput(Exception):
-    """A report file that cannot be used: the message starts with the file."""
-
-
 def fail(message):
-    print(f"{PROG}: {message}", file=sys.stderr)
-    sys.exit(EXIT_BAD_INPUT)
+    plot_common.fail(PROG, message)
 
 
 # --- reading -----------------------------------------------------------------------------------------------------
 
-def is_number(value):
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
 def get_number(obj, key, where, path, nullable):
@@ -383,22 +379,7 @@ def plot_bags(vehicle, trip):
 # --- writing -----------------------------------------------------------------------------------------------------
 
 def save_atomically(fig, path):
-    directory, name = os.path.split(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory or ".")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png", dpi=DPI)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-    finally:
-        plt.close(fig)
-    print(path, flush=True)
+    plot_common.save_atomically(fig, path, DPI)
 
 
 def main():

@@ -19,17 +19,17 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // OBD against dyno or PEMS: delays of a few seconds are common; more is a different problem.
 constexpr double kGearMinSpeed_mps = 5.0 / 3.6;
-constexpr double kGearClusterTolerance = 0.04;    // a sample belongs to a gear within ±4 % of its ratio
-constexpr double kGearMinSeparation = 0.12;       // neighbouring gear ratios differ by more than 12 % (9-speeds: ~15 %)
-constexpr double kGearMinShare = 0.02;            // a gear holds at least 2 % of the moving samples
+constexpr double kGearClusterTolerance = 0.04;  // a sample belongs to a gear within ±4 % of its ratio
+constexpr double kGearMinSeparation = 0.12;     // neighbouring gear ratios differ by more than 12 % (9-speeds: ~15 %)
+constexpr double kGearMinShare = 0.02;          // a gear holds at least 2 % of the moving samples
 constexpr std::size_t kGearMinSamples = 15;
-constexpr double kShiftMaxGap_s = 3.0;            // unknown gear between two known ones: a shift
+constexpr double kShiftMaxGap_s = 3.0;  // unknown gear between two known ones: a shift
 constexpr double kStandstillMin_s = 5.0;
 constexpr double kEngineOff_rpm = 100.0;
-constexpr double kWarmIdleCoolant_c = 70.0;       // idle is read on a warm engine (cold idle is raised)
+constexpr double kWarmIdleCoolant_c = 70.0;  // idle is read on a warm engine (cold idle is raised)
 constexpr std::size_t kMinIdleSamples = 20;
-constexpr double kSystemVoltage_v = 14.0;         // the regulated on-board voltage with the alternator running
-constexpr double kMinWarmUp_c = 15.0;             // a coolant rise that shows the engine's heat capacity
+constexpr double kSystemVoltage_v = 14.0;  // the regulated on-board voltage with the alternator running
+constexpr double kMinWarmUp_c = 15.0;      // a coolant rise that shows the engine's heat capacity
 constexpr std::size_t kMinFuelSamples = 60;
 // Physical bounds of the Willans line's efficiency a and friction l (bar), and the cold exponent.
 constexpr double kWillansLower[2] = {0.25, -6.0}, kWillansUpper[2] = {0.7, -0.8};
@@ -114,9 +114,9 @@ struct BagResidual {
   bool operator()(const T* line, const T* shape, const T* cold, T* residual) const {
     T fuel_g(0.0);
     for (const FuelSample& s : samples) {
-      fuel_g += willans_fuel_gps(line, shape, cold, s.bmep_bar, s.cm_mps, s.tn, s.speed_rpm, capacity_cc,
-                                 lhv_kj_per_kg) *
-                s.duration_s;
+      fuel_g +=
+          willans_fuel_gps(line, shape, cold, s.bmep_bar, s.cm_mps, s.tn, s.speed_rpm, capacity_cc, lhv_kj_per_kg) *
+          s.duration_s;
     }
     residual[0] = weight * (fuel_g * co2_per_fuel / distance_km - measured_gkm) / (0.01 * measured_gkm);
     return true;
@@ -137,8 +137,8 @@ struct PriorResidual {
 // ---------------------------------------------------------------------------------------------
 struct PreparedTrip {
   const MeasuredTrip* source;
-  Trip trip;                       // measured signals shifted into line with the speed
-  std::vector<double> co2_gps;     // measured CO2 rate (aligned), empty if none
+  Trip trip;                    // measured signals shifted into line with the speed
+  std::vector<double> co2_gps;  // measured CO2 rate (aligned), empty if none
   bool co2_usable = false;
   bool engine_speed_usable = false;
   bool gear_usable = false;
@@ -220,13 +220,15 @@ GearIdentification identify_gears(const Trip& trip, double k_rpm_per_mps, double
     for (std::size_t b = 0; b < bins; ++b) {
       for (int d = -3; d <= 3; ++d) {
         const auto j = static_cast<std::ptrdiff_t>(b) + d;
-        if (j >= 0 && j < static_cast<std::ptrdiff_t>(bins)) smooth[b] += (4.0 - std::abs(d)) * counts[static_cast<std::size_t>(j)];
+        if (j >= 0 && j < static_cast<std::ptrdiff_t>(bins))
+          smooth[b] += (4.0 - std::abs(d)) * counts[static_cast<std::size_t>(j)];
       }
     }
     const double min_count = std::max<double>(kGearMinSamples, kGearMinShare * static_cast<double>(moving));
     std::vector<std::pair<double, double>> peaks;  // (height, log ratio)
     for (std::size_t b = 1; b + 1 < bins; ++b) {
-      if (smooth[b] >= smooth[b - 1] && smooth[b] > smooth[b + 1]) peaks.push_back({smooth[b], kLow + (double(b) + 0.5) * kBin});
+      if (smooth[b] >= smooth[b - 1] && smooth[b] > smooth[b + 1])
+        peaks.push_back({smooth[b], kLow + (double(b) + 0.5) * kBin});
     }
     std::sort(peaks.rbegin(), peaks.rend());
     const auto bin_of = [&](double lr) { return static_cast<std::size_t>((lr - kLow) / kBin); };
@@ -269,7 +271,8 @@ GearIdentification identify_gears(const Trip& trip, double k_rpm_per_mps, double
     for (std::size_t i = 1; i < n; ++i) {
       if (!(trip.speed_kmh[i - 1] <= 0.0 && trip.speed_kmh[i] > 0.0)) continue;
       for (std::size_t j = i; j < n && trip.time_s[j] - trip.time_s[i] <= 6.0; ++j) {
-        if (trip.speed_kmh[j] >= 8.0 && trip.speed_kmh[j] <= 20.0 && std::isfinite(log_ratio[j])) launch.push_back(log_ratio[j]);
+        if (trip.speed_kmh[j] >= 8.0 && trip.speed_kmh[j] <= 20.0 && std::isfinite(log_ratio[j]))
+          launch.push_back(log_ratio[j]);
       }
     }
     // A slipping clutch spreads the ratios seen (the engine runs ahead of the gearbox), a quick shift
@@ -489,7 +492,8 @@ class Calibrator {
         all.engine_speed_rpm.push_back(p.trip.engine_speed_rpm[i]);
       }
     }
-    const bool measured_gear = std::any_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.gear_usable; });
+    const bool measured_gear =
+        std::any_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.gear_usable; });
     if (all.time_s.empty() && !measured_gear) {
       refuse("gears", "no usable engine_speed_rpm or gear signal");
       return;
@@ -507,7 +511,8 @@ class Calibrator {
       }
       if (top > kMaxGears || (!p_has_engine_speed() && top > params_.gearbox.gear_count)) {
         refuse("gears", format("the gear signal reaches gear %d; the model has %d gears and no engine speed to tell "
-                               "the ratios of the others", top, params_.gearbox.gear_count));
+                               "the ratios of the others",
+                               top, params_.gearbox.gear_count));
         return;
       }
       for (int g = 1; g <= top; ++g) {
@@ -516,12 +521,15 @@ class Calibrator {
           if (!p.gear_usable || !p.engine_speed_usable) continue;
           for (std::size_t i = 0; i < p.trip.size(); ++i) {
             const double v_mps = kmh_to_mps(p.trip.speed_kmh[i]), rpm = p.trip.engine_speed_rpm[i];
-            if (std::lround(p.trip.gear[i]) != g || v_mps < kGearMinSpeed_mps || !(rpm > 1.05 * params_.engine.idle_speed_rpm)) continue;
+            if (std::lround(p.trip.gear[i]) != g || v_mps < kGearMinSpeed_mps ||
+                !(rpm > 1.05 * params_.engine.idle_speed_rpm))
+              continue;
             log_ratios.push_back(std::log(rpm / (v_mps * k)));
           }
         }
-        found.ratios.push_back(log_ratios.size() >= kGearMinSamples ? std::exp(median(log_ratios))
-                                                                    : params_.gearbox.ratios[static_cast<std::size_t>(g - 1)]);
+        found.ratios.push_back(log_ratios.size() >= kGearMinSamples
+                                   ? std::exp(median(log_ratios))
+                                   : params_.gearbox.ratios[static_cast<std::size_t>(g - 1)]);
       }
     } else {
       found = identify_gears(all, k, params_.engine.idle_speed_rpm, known);
@@ -535,7 +543,8 @@ class Calibrator {
     std::size_t extrapolated = 0;
     // The spec says how many gears there are; gears the trips never show (1st on a motorway trip)
     // continue the lowest steps geometrically, as the generic ratios do, and the record says so.
-    while (options_.spec_gear_count > 0 && completed.ratios.size() < static_cast<std::size_t>(options_.spec_gear_count) &&
+    while (options_.spec_gear_count > 0 &&
+           completed.ratios.size() < static_cast<std::size_t>(options_.spec_gear_count) &&
            completed.ratios.size() >= 2) {
       const double step = completed.ratios[0] / completed.ratios[1];
       completed.ratios.insert(completed.ratios.begin(), completed.ratios[0] * step);
@@ -560,7 +569,8 @@ class Calibrator {
     generic_box.gear_count = static_cast<int>(gears);
     for (std::size_t g = 0; g < gears; ++g) generic_box.ratios[g] = completed.ratios[g];
     const EngineParams& engine = params_.engine;
-    set_generic_shift_speeds(generic_box, k, engine.idle_speed_rpm + 0.15 * (engine.rated_speed_rpm - engine.idle_speed_rpm),
+    set_generic_shift_speeds(generic_box, k,
+                             engine.idle_speed_rpm + 0.15 * (engine.rated_speed_rpm - engine.idle_speed_rpm),
                              engine.idle_speed_rpm * 1.1);
     GearStrategy strategy;
     strategy.ratios = completed.ratios;
@@ -598,7 +608,8 @@ class Calibrator {
       strategy.upshift_speed_mps[g] = std::max(strategy.upshift_speed_mps[g], 1.05 * strategy.upshift_speed_mps[g - 1]);
     }
     for (std::size_t g = 1; g < gears; ++g) {
-      strategy.downshift_speed_mps[g] = std::min(strategy.downshift_speed_mps[g], 0.9 * strategy.upshift_speed_mps[g - 1]);
+      strategy.downshift_speed_mps[g] =
+          std::min(strategy.downshift_speed_mps[g], 0.9 * strategy.upshift_speed_mps[g - 1]);
     }
     // The observed shift speeds hold the load the car was driven with (no load gain). A rule may
     // still reproduce the engine speed better, above all in steady driving, where nobody shifts:
@@ -617,19 +628,22 @@ class Calibrator {
         candidate.manual_min_drive_share = share;
       } else {
         GearboxParams box = params_.gearbox;
-        set_generic_shift_speeds(box, k, engine.idle_speed_rpm + share * (engine.rated_speed_rpm - engine.idle_speed_rpm),
+        set_generic_shift_speeds(box, k,
+                                 engine.idle_speed_rpm + share * (engine.rated_speed_rpm - engine.idle_speed_rpm),
                                  engine.idle_speed_rpm * 1.1);
         candidate.upshift_speed_mps.assign(box.upshift_speed_mps.begin(), box.upshift_speed_mps.begin() + long(gears));
-        candidate.downshift_speed_mps.assign(box.downshift_speed_mps.begin(), box.downshift_speed_mps.begin() + long(gears));
+        candidate.downshift_speed_mps.assign(box.downshift_speed_mps.begin(),
+                                             box.downshift_speed_mps.begin() + long(gears));
         candidate.shift_load_gain = generic_.gearbox.shift_load_gain;
       }
       const double mae = engine_speed_mae(candidate);
       if (mae < rule_mae - 1e-9) {
         rule_mae = mae;
         best_rule = candidate;
-        rule_how = params_.gearbox.type == TransmissionType::manual
-                  ? format("the manual rule with the minimum drive speed at idle + %.2f of the range to rated", share)
-                  : format("upshift at idle + %.2f of the range to rated speed, with the load gain", share);
+        rule_how =
+            params_.gearbox.type == TransmissionType::manual
+                ? format("the manual rule with the minimum drive speed at idle + %.2f of the range to rated", share)
+                : format("upshift at idle + %.2f of the range to rated speed, with the load gain", share);
       }
     }
     const bool rule = rule_mae <= 1.1 * table_mae;
@@ -637,24 +651,29 @@ class Calibrator {
     const double best_mae = rule ? rule_mae : table_mae;
     const std::string how =
         rule ? rule_how
-             : format("speed table from the observed shifts (%zu shift speeds from the generic rule, never observed)", filled);
+             : format("speed table from the observed shifts (%zu shift speeds from the generic rule, never observed)",
+                      filled);
     std::string ratios;
     for (const double r : best.ratios) ratios += format("%s%.3f", ratios.empty() ? "" : ", ", r);
     result_.values.gears = best;
     CalibratedValues only_gears;
     only_gears.gears = best;
     apply_calibration(only_gears, params_);
-    result_.fitted.push_back({"gears", "gearbox ratios and shift strategy",
-                              format("%s (%zu samples in gear, %zu shifts)",
-                                     measured_gear ? "the measured gear" : "engine_speed_rpm / speed", identified, shifts),
-                              format("%zu gears: %s%s; %s%s", best.ratios.size(), ratios.c_str(),
-                                     extrapolated > 0 ? format(" (the lowest %zu not in the data: extrapolated to the "
-                                                               "spec's gear count)", extrapolated).c_str() : "",
-                                     how.c_str(),
-                                     p_has_engine_speed()
-                                         ? format(": engine speed MAE %.0f rpm moving (speed table %.0f, rule %.0f)",
-                                                  best_mae, table_mae, rule_mae).c_str()
-                                         : " (no engine speed: ratios from the spec or generic)")});
+    result_.fitted.push_back(
+        {"gears", "gearbox ratios and shift strategy",
+         format("%s (%zu samples in gear, %zu shifts)",
+                measured_gear ? "the measured gear" : "engine_speed_rpm / speed", identified, shifts),
+         format("%zu gears: %s%s; %s%s", best.ratios.size(), ratios.c_str(),
+                extrapolated > 0 ? format(" (the lowest %zu not in the data: extrapolated to the "
+                                          "spec's gear count)",
+                                          extrapolated)
+                                       .c_str()
+                                 : "",
+                how.c_str(),
+                p_has_engine_speed() ? format(": engine speed MAE %.0f rpm moving (speed table %.0f, rule %.0f)",
+                                              best_mae, table_mae, rule_mae)
+                                           .c_str()
+                                     : " (no engine speed: ratios from the spec or generic)")});
   }
 
   bool p_has_engine_speed() const {
@@ -674,7 +693,9 @@ class Calibrator {
       const SimulatedSignals s = simulated_per_sample(p.trip, simulate(params, p.trip, options_.simulation, true));
       for (std::size_t i = 0; i < p.trip.size(); ++i) {
         // Moving samples: the standstill is idle or start-stop, not the gear strategy.
-        if (p.trip.speed_kmh[i] <= 0.0 || !std::isfinite(s.engine_speed_rpm[i]) || !std::isfinite(p.trip.engine_speed_rpm[i])) continue;
+        if (p.trip.speed_kmh[i] <= 0.0 || !std::isfinite(s.engine_speed_rpm[i]) ||
+            !std::isfinite(p.trip.engine_speed_rpm[i]))
+          continue;
         sum += std::abs(s.engine_speed_rpm[i] - p.trip.engine_speed_rpm[i]);
         ++n;
       }
@@ -690,7 +711,8 @@ class Calibrator {
       const Trip& t = p.trip;
       const bool alternator = has(t.alternator_current_a), battery = has(t.battery_current_a);
       used = alternator && battery ? "alternator_current_a and battery_current_a"
-                                   : alternator ? "alternator_current_a" : "battery_current_a";
+             : alternator          ? "alternator_current_a"
+                                   : "battery_current_a";
       for (std::size_t i = 0; i < t.size(); ++i) {
         // Trip convention: charging negative. The consumers take what the alternator gives and the
         // battery does not take (I_battery − I_alternator).
@@ -707,14 +729,15 @@ class Calibrator {
     const double load_w = mean_a * kSystemVoltage_v;
     if (load_w <= 0.0 || load_w > 5000.0) {
       refuse("electrics", format("the currents give a consumer load of %.0f W; expected 0 to 5000 W (charging "
-                                 "negative, as the trip format says: is a sign flipped?)", load_w));
+                                 "negative, as the trip format says: is a sign flipped?)",
+                                 load_w));
       return;
     }
     result_.values.electric_load_w = load_w;
     params_.electrics.electric_load_w = load_w;
-    result_.fitted.push_back({"electrics", "electrics.electric_load_w", used + format(" (%zu samples)", load_a.size()),
-                              format("%.0f W at %.0f V (generic %.0f W)", load_w, kSystemVoltage_v,
-                                     generic_.electrics.electric_load_w)});
+    result_.fitted.push_back(
+        {"electrics", "electrics.electric_load_w", used + format(" (%zu samples)", load_a.size()),
+         format("%.0f W at %.0f V (generic %.0f W)", load_w, kSystemVoltage_v, generic_.electrics.electric_load_w)});
   }
 
   void fit_start_stop() {
@@ -786,20 +809,20 @@ class Calibrator {
       if (!coolant_seen) bounds += "; coolant threshold only bounded (generic where lower)";
     } else if (standstills < 3) {
       refuse("start_stop", format("%zu standstills of %.0f s or more with the engine running; expected at least 3 to "
-                                  "tell whether the engine stops", standstills, kStandstillMin_s));
+                                  "tell whether the engine stops",
+                                  standstills, kStandstillMin_s));
       return;
     }
     result_.values.start_stop = fit;
     CalibratedValues only_start_stop;
     only_start_stop.start_stop = fit;
     apply_calibration(only_start_stop, params_);
-    result_.fitted.push_back(
-        {"start_stop", "electrics.start_stop, start_stop_activation_s, start_stop_min_coolant_c",
-         format("engine_speed_rpm below %.0f rpm at standstill (%zu of %zu standstills)", kEngineOff_rpm, engine_off,
-                standstills),
-         fit.enabled ? format("on: from %.0f s after start, coolant from %.1f °C%s", fit.activation_s, fit.min_coolant_c,
-                              bounds.c_str())
-                     : std::string("off: the engine never stopped")});
+    result_.fitted.push_back({"start_stop", "electrics.start_stop, start_stop_activation_s, start_stop_min_coolant_c",
+                              format("engine_speed_rpm below %.0f rpm at standstill (%zu of %zu standstills)",
+                                     kEngineOff_rpm, engine_off, standstills),
+                              fit.enabled ? format("on: from %.0f s after start, coolant from %.1f °C%s",
+                                                   fit.activation_s, fit.min_coolant_c, bounds.c_str())
+                                          : std::string("off: the engine never stopped")});
   }
 
   // Coolant residuals of all trips with a usable coolant trace, for thermal parameters
@@ -858,12 +881,15 @@ class Calibrator {
     params_.willans.target_coolant_c = thermal.thermostat_c;
     if (rise_c < kMinWarmUp_c) {
       if (what.empty()) {
-        refuse("thermal", format("the coolant varies by %.1f °C and never reaches a warm plateau; expected a warm-up of "
-                                 "at least %.0f °C or a warm engine", rise_c, kMinWarmUp_c));
+        refuse("thermal",
+               format("the coolant varies by %.1f °C and never reaches a warm plateau; expected a warm-up of "
+                      "at least %.0f °C or a warm engine",
+                      rise_c, kMinWarmUp_c));
         return;
       }
-      refuse("thermal.warm_up", format("the coolant rises by only %.1f °C: heat capacity and heat share need a warm-up "
-                                       "of at least %.0f °C", rise_c, kMinWarmUp_c));
+      refuse("thermal.warm_up", format("the coolant rises by only %.1f °C: the heat capacity needs a warm-up "
+                                       "of at least %.0f °C",
+                                       rise_c, kMinWarmUp_c));
     } else {
       // Coolant alone shows the warm-up rate, heat share / heat capacity, not the two apart: the share
       // stays generic and the capacity carries the rate; the block loss shapes the curve.
@@ -887,7 +913,8 @@ class Calibrator {
       // A value at its bound is the data pushing beyond physics (or another component's error): said.
       const char* names[2] = {"heat capacity", "block loss"};
       for (int i = 0; i < 2; ++i) {
-        if (std::abs(x[i] - lower[i]) < 1e-6 * (1.0 + std::abs(lower[i])) || std::abs(x[i] - upper[i]) < 1e-6 * (1.0 + upper[i])) {
+        if (std::abs(x[i] - lower[i]) < 1e-6 * (1.0 + std::abs(lower[i])) ||
+            std::abs(x[i] - upper[i]) < 1e-6 * (1.0 + upper[i])) {
           what += format(" (%s at its bound)", names[i]);
         }
       }
@@ -995,7 +1022,9 @@ class Calibrator {
             }
             for (std::size_t k = 0; k + 1 < p.trip.size(); ++k) {
               const double t0 = std::max(p.trip.time_s[k], bag.start_s), t1 = std::min(p.trip.time_s[k + 1], bag.end_s);
-              if (t1 > t0) residual.distance_km += kmh_to_mps(0.5 * (p.trip.speed_kmh[k] + p.trip.speed_kmh[k + 1])) * (t1 - t0) / 1000.0;
+              if (t1 > t0)
+                residual.distance_km +=
+                    kmh_to_mps(0.5 * (p.trip.speed_kmh[k] + p.trip.speed_kmh[k + 1])) * (t1 - t0) / 1000.0;
             }
             if (residual.distance_km > 0.0) bag_residuals.push_back(std::move(residual));
           }
@@ -1005,8 +1034,9 @@ class Calibrator {
       cold_samples = cold_part.size();
       bag_count = bag_residuals.size();
       if (pass == 0 && bag_residuals.empty() && hot.size() < kMinFuelSamples) {
-        refuse("willans", format("%zu fuelled samples with a warm engine; expected at least %zu to fit the Willans line",
-                                 hot.size(), kMinFuelSamples));
+        refuse("willans",
+               format("%zu fuelled samples with a warm engine; expected at least %zu to fit the Willans line",
+                      hot.size(), kMinFuelSamples));
         return;
       }
       // Friction (l) is seen at idle and light load; a trip with little of either (a motorway run)
@@ -1024,8 +1054,9 @@ class Calibrator {
                                   std::max(0.001, 0.5 * std::abs(w.a2)), std::max(0.001, 0.5 * std::abs(w.l2))};
         const double targets[4] = {generic_.willans.b, generic_.willans.c, generic_.willans.a2, generic_.willans.l2};
         for (int i = 0; i < 4; ++i) {
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 1, 4>(new PriorResidual{i, targets[i], sigmas[i]}),
-                                   nullptr, shape);
+          problem.AddResidualBlock(
+              new ceres::AutoDiffCostFunction<PriorResidual, 1, 4>(new PriorResidual{i, targets[i], sigmas[i]}),
+              nullptr, shape);
         }
       };
       const auto bounds = [&](ceres::Problem& problem) {
@@ -1048,25 +1079,25 @@ class Calibrator {
       };
       const auto add_totals = [&](ceres::Problem& problem) {
         for (const BagResidual& t : trip_totals) {
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 1>(new BagResidual(t)), nullptr,
-                                   line, shape, cold);
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 1>(new BagResidual(t)),
+                                   nullptr, line, shape, cold);
         }
       };
       const auto add_rates = [&](ceres::Problem& problem, const std::vector<FuelSample>& samples) {
         for (const FuelSample& f : samples) {
           // Noise of a per-second fuel measurement: a floor plus a share of the rate.
           const double noise = 0.02 + 0.05 * std::abs(f.measured_fuel_gps);
-          problem.AddResidualBlock(
-              new ceres::AutoDiffCostFunction<FuelRateResidual, 1, 2, 4, 1>(new FuelRateResidual{f, capacity, lhv, noise}),
-              new ceres::HuberLoss(2.0), line, shape, cold);
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FuelRateResidual, 1, 2, 4, 1>(
+                                       new FuelRateResidual{f, capacity, lhv, noise}),
+                                   new ceres::HuberLoss(2.0), line, shape, cold);
         }
       };
       if (!bag_residuals.empty() && hot.empty() && cold_part.empty()) {
         // Bags: a handful of values. a and l with 2+ bags, the cold exponent with 3+ and a cold part.
         ceres::Problem problem;
         for (BagResidual& b : bag_residuals) {
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 1>(new BagResidual(b)), nullptr,
-                                   line, shape, cold);
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 1>(new BagResidual(b)),
+                                   nullptr, line, shape, cold);
         }
         problem.SetParameterBlockConstant(shape);
         bool cold_in_bags = false;
@@ -1080,11 +1111,12 @@ class Calibrator {
         bounds(problem);
         solve(problem, 100);
         if (pass == 1) {
-          stages = format("bags (%zu phases): a%s%s; b, c, a2, l2 held (%zu values cannot tell them)", bag_count,
-                          bag_count >= 2 ? ", l" : "", bag_count >= 3 && cold_in_bags ? ", cold exponent" : "",
-                          bag_count);
+          stages =
+              format("bags (%zu phases): a%s%s; b, c, a2, l2 held (%zu values cannot tell them)", bag_count,
+                     bag_count >= 2 ? ", l" : "", bag_count >= 3 && cold_in_bags ? ", cold exponent" : "", bag_count);
           if (bag_count < 2) refuse("willans.l", "one bag value fits only the efficiency a");
-          if (bag_count < 3 || !cold_in_bags) refuse("willans.cold_exponent", "the bags show no cold part to fit it on");
+          if (bag_count < 3 || !cold_in_bags)
+            refuse("willans.cold_exponent", "the bags show no cold part to fit it on");
         }
       } else {
         // Per-second: hot part (a, b, c, a2, l, l2), then the cold part (the exponent), then all.
@@ -1121,8 +1153,8 @@ class Calibrator {
             stages += format("; cold part (%zu samples): cold exponent; then all together", cold_samples);
           } else {
             refuse("willans.cold_exponent", format("%zu fuelled samples with a cold engine (coolant below %.0f °C); "
-                                                   "expected at least %zu", cold_samples, kColdEngineCoolant_c,
-                                                   kMinFuelSamples));
+                                                   "expected at least %zu",
+                                                   cold_samples, kColdEngineCoolant_c, kMinFuelSamples));
           }
         }
       }
@@ -1135,8 +1167,9 @@ class Calibrator {
           double predicted = 0.0, measured = 0.0;
           for (const BagResidual& t : trip_totals) {
             for (const FuelSample& f : t.samples) {
-              predicted += willans_fuel_gps(trial_line, shape, cold, f.bmep_bar, f.cm_mps, f.tn, f.speed_rpm, capacity,
-                                            lhv) * f.duration_s * co2_per_fuel;
+              predicted +=
+                  willans_fuel_gps(trial_line, shape, cold, f.bmep_bar, f.cm_mps, f.tn, f.speed_rpm, capacity, lhv) *
+                  f.duration_s * co2_per_fuel;
             }
             measured += t.measured_gkm * t.distance_km;
           }
@@ -1181,7 +1214,8 @@ class Calibrator {
   // The overrun fuel cut-off's delay, from per-second CO2 or fuel: the delay (0 to 3 s) whose
   // refitted Willans line reproduces the measured rate best. Bags cannot tell it.
   void fit_fuel_cut_delay() {
-    if (!result_.values.willans || std::none_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.co2_usable; })) {
+    if (!result_.values.willans ||
+        std::none_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.co2_usable; })) {
       refuse("fuel_cut", "no per-second co2_gps, fuel_gps or fuel_ccps: the cut-off delay needs the rate");
       return;
     }
@@ -1222,9 +1256,10 @@ class Calibrator {
     std::erase_if(result_.not_fitted, [](const NotFitted& r) { return r.component.rfind("willans", 0) == 0; });
     fit_willans();
     result_.values.fuel_cut_delay_s = best_delay;
-    result_.fitted.push_back({"fuel_cut", "engine.fuel_cut_delay_s", "the measured CO2 rate on overrun",
-                              format("%.0f s of overrun before the cut (CO2 rate MAE %.3f g/s; %.3f g/s without a delay)",
-                                     best_delay, best_mae, zero_mae)});
+    result_.fitted.push_back(
+        {"fuel_cut", "engine.fuel_cut_delay_s", "the measured CO2 rate on overrun",
+         format("%.0f s of overrun before the cut (CO2 rate MAE %.3f g/s; %.3f g/s without a delay)", best_delay,
+                best_mae, zero_mae)});
   }
 
   void compute_quality() {
@@ -1239,7 +1274,8 @@ class Calibrator {
         if (cal_mae && gen_mae) result_.quality.push_back({name, signal, unit, *cal_mae, *gen_mae});
       };
       if (p.co2_usable) add("co2_gps", "g/s", c.co2_gps, g.co2_gps, p.co2_gps);
-      if (p.engine_speed_usable) add("engine_speed_rpm", "rpm", c.engine_speed_rpm, g.engine_speed_rpm, p.trip.engine_speed_rpm);
+      if (p.engine_speed_usable)
+        add("engine_speed_rpm", "rpm", c.engine_speed_rpm, g.engine_speed_rpm, p.trip.engine_speed_rpm);
       if (p.coolant_usable) add("coolant_temp_c", "°C", c.coolant_c, g.coolant_c, p.trip.coolant_temp_c);
       if (!p.source->bags.empty()) {
         ValidationOptions vo;

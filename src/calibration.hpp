@@ -21,9 +21,9 @@ namespace lab2road {
 // manual gearbox, the WLTP-style rule with a fitted minimum drive speed share; whichever reproduces
 // the measured engine speed better.
 struct GearStrategy {
-  std::vector<double> ratios;                 // gearbox ratios, 1st to top (overall ÷ final drive)
-  std::vector<double> upshift_speed_mps;      // g → g+1, per gear (top gear: none, a large number)
-  std::vector<double> downshift_speed_mps;    // g → g−1, per gear (1st: 0)
+  std::vector<double> ratios;               // gearbox ratios, 1st to top (overall ÷ final drive)
+  std::vector<double> upshift_speed_mps;    // g → g+1, per gear (top gear: none, a large number)
+  std::vector<double> downshift_speed_mps;  // g → g−1, per gear (1st: 0)
   double shift_load_gain = 0.0;
   std::optional<double> manual_min_drive_share;  // set: the manual rule, the tables unused
 };

@@ -56,7 +56,7 @@ struct Samples {
 
 struct PreparedRoadTrip {
   const Trip* trip;
-  std::vector<Bag> bags;             // a lab test without per-second CO2: its phases are the residual
+  std::vector<Bag> bags;  // a lab test without per-second CO2: its phases are the residual
   std::vector<double> bag_distance_km, bag_measured_g;
   std::vector<double> measured_gps;  // aligned, per sample
   std::vector<double> measured_smooth;
@@ -96,7 +96,8 @@ class Diagnoser {
       trips_.push_back(std::move(p));
     }
     if (trips_.empty()) {
-      throw std::invalid_argument("no road trip measures co2_gps, fuel_gps, fuel_ccps or bags: there is no gap to diagnose");
+      throw std::invalid_argument(
+          "no road trip measures co2_gps, fuel_gps, fuel_ccps or bags: there is no gap to diagnose");
     }
   }
 
@@ -215,8 +216,9 @@ class Diagnoser {
         for (std::size_t b = 0; b < p.bags.size(); ++b) {
           if (!samples.includes(static_cast<int>(b))) continue;
           const double duration_s = p.bags[b].end_s - p.bags[b].start_s;
-          const double rate_error = (integral_g(*p.trip, s.signals.co2_gps, p.bags[b].start_s, p.bags[b].end_s) -
-                                     p.bag_measured_g[b]) / duration_s;
+          const double rate_error =
+              (integral_g(*p.trip, s.signals.co2_gps, p.bags[b].start_s, p.bags[b].end_s) - p.bag_measured_g[b]) /
+              duration_s;
           sum += duration_s * rate_error * rate_error;
         }
         continue;
@@ -290,7 +292,8 @@ class Diagnoser {
     return sum / static_cast<double>(sims.size());
   }
 
-  void fill_trips(DiagnosisResult& result, const std::vector<Simulated>& before, const std::vector<Simulated>& after) const {
+  void fill_trips(DiagnosisResult& result, const std::vector<Simulated>& before,
+                  const std::vector<Simulated>& after) const {
     for (std::size_t j = 0; j < trips_.size(); ++j) {
       const PreparedRoadTrip& p = trips_[j];
       const Trip& trip = *p.trip;
@@ -316,7 +319,8 @@ class Diagnoser {
   // The step inputs and outputs at each trip sample (the step starting there).
   void per_sample_inputs(const Simulated& s, const Trip& trip, TripDiagnosis& t) const {
     const std::size_t n = trip.size();
-    for (auto* v : {&t.accel_mps2, &t.grade_pct, &t.altitude_m, &t.ambient_c, &t.coolant_c, &t.engine_load}) v->assign(n, kNaN);
+    for (auto* v : {&t.accel_mps2, &t.grade_pct, &t.altitude_m, &t.ambient_c, &t.coolant_c, &t.engine_load})
+      v->assign(n, kNaN);
     std::size_t k = 0;
     for (const StepRecord& r : s.result.history) {
       while (k + 1 < n && r.time_s >= trip.time_s[k + 1] - 1e-9) ++k;
@@ -381,9 +385,8 @@ class Diagnoser {
       }
       result.conditions.push_back(std::move(analysis));
     }
-    std::stable_sort(result.conditions.begin(), result.conditions.end(), [](const auto& a, const auto& b) {
-      return std::abs(a.correlation) > std::abs(b.correlation);
-    });
+    std::stable_sort(result.conditions.begin(), result.conditions.end(),
+                     [](const auto& a, const auto& b) { return std::abs(a.correlation) > std::abs(b.correlation); });
 
     // In time: the windows where the cumulative error grows most, at most one per trip and window.
     std::vector<ErrorWindow> windows;
@@ -403,21 +406,23 @@ class Diagnoser {
       for (std::size_t i = 0; i < trip.size(); ++i) {
         while (end + 1 < trip.size() && trip.time_s[end] < trip.time_s[i] + options_.window_s) ++end;
         if (end <= i) break;
-        own.push_back({trip.source, trip.time_s[i], trip.time_s[end], cumulative[end] - cumulative[i], measured[end] - measured[i]});
+        own.push_back({trip.source, trip.time_s[i], trip.time_s[end], cumulative[end] - cumulative[i],
+                       measured[end] - measured[i]});
       }
-      std::stable_sort(own.begin(), own.end(), [](const auto& a, const auto& b) { return std::abs(a.error_g) > std::abs(b.error_g); });
+      std::stable_sort(own.begin(), own.end(),
+                       [](const auto& a, const auto& b) { return std::abs(a.error_g) > std::abs(b.error_g); });
       // Non-overlapping: the largest, then the largest not overlapping it, three per trip.
       std::vector<ErrorWindow> kept;
       for (const ErrorWindow& w : own) {
-        const bool overlaps = std::any_of(kept.begin(), kept.end(), [&](const ErrorWindow& k) {
-          return w.from_s < k.to_s && k.from_s < w.to_s;
-        });
+        const bool overlaps = std::any_of(kept.begin(), kept.end(),
+                                          [&](const ErrorWindow& k) { return w.from_s < k.to_s && k.from_s < w.to_s; });
         if (!overlaps) kept.push_back(w);
         if (kept.size() == 3) break;
       }
       windows.insert(windows.end(), kept.begin(), kept.end());
     }
-    std::stable_sort(windows.begin(), windows.end(), [](const auto& a, const auto& b) { return std::abs(a.error_g) > std::abs(b.error_g); });
+    std::stable_sort(windows.begin(), windows.end(),
+                     [](const auto& a, const auto& b) { return std::abs(a.error_g) > std::abs(b.error_g); });
     if (windows.size() > 5) windows.resize(5);
     result.windows = std::move(windows);
   }
@@ -426,9 +431,9 @@ class Diagnoser {
     double mean_error = 0.0;
     for (const TripDiagnosis& t : result.trips) mean_error += t.before_error_pct;
     mean_error /= static_cast<double>(result.trips.size());
-    std::string text = format("Over %zu road trips the model is %s by %.1f %% on average (mean absolute trip error %.1f %%).",
-                              result.trips.size(), mean_error < 0 ? "low" : "high", std::abs(mean_error),
-                              result.before_mae_pct);
+    std::string text =
+        format("Over %zu road trips the model is %s by %.1f %% on average (mean absolute trip error %.1f %%).",
+               result.trips.size(), mean_error < 0 ? "low" : "high", std::abs(mean_error), result.before_mae_pct);
     if (!result.conditions.empty() && !result.conditions.front().bins.empty()) {
       const ConditionAnalysis& c = result.conditions.front();
       text += format(" The CO2-rate residual follows %s most (r = %+.2f).", c.signal.c_str(), c.correlation);
@@ -439,22 +444,26 @@ class Diagnoser {
                                           100.0 * result.candidates[1].explained_share)
                                  : std::string();
     if (significant) {
-      text += format(" %s = %.4g %s explains %.0f %% of the residual %s%s; with it the mean absolute trip error goes "
-                     "from %.1f %% to %.1f %%.",
-                     best.effect.c_str(), best.strength, best.unit.c_str(), 100.0 * best.explained_share,
-                     std::all_of(trips_.begin(), trips_.end(), [](const PreparedRoadTrip& p) { return !p.bags.empty(); })
-                         ? "on the bag phases it was not fitted on"
-                         : "on the minutes it was not fitted on",
-                     next.c_str(), result.before_mae_pct, result.after_mae_pct);
+      text += format(
+          " %s = %.4g %s explains %.0f %% of the residual %s%s; with it the mean absolute trip error goes "
+          "from %.1f %% to %.1f %%.",
+          best.effect.c_str(), best.strength, best.unit.c_str(), 100.0 * best.explained_share,
+          std::all_of(trips_.begin(), trips_.end(), [](const PreparedRoadTrip& p) { return !p.bags.empty(); })
+              ? "on the bag phases it was not fitted on"
+              : "on the minutes it was not fitted on",
+          next.c_str(), result.before_mae_pct, result.after_mae_pct);
     } else if (result.before_mae_pct < options_.min_gap_pct) {
       text += format(" That is within %.1f %%: no effect is named.", options_.min_gap_pct);
     } else if (at_bound && best.explained_share >= options_.min_explained_share) {
-      text += format(" The best candidate, %s, ends at the bound of its range (%.4g %s): not a plausible cause; none "
-                     "is named.", best.effect.c_str(), best.strength, best.unit.c_str());
+      text += format(
+          " The best candidate, %s, ends at the bound of its range (%.4g %s): not a plausible cause; none "
+          "is named.",
+          best.effect.c_str(), best.strength, best.unit.c_str());
     } else {
-      text += format(" No candidate explains enough of it: the best, %s, %.0f %% of the held-out residual (%.0f %% "
-                     "needed); none is named: the gap has a cause outside the catalogue.",
-                     best.effect.c_str(), 100.0 * best.explained_share, 100.0 * options_.min_explained_share);
+      text += format(
+          " No candidate explains enough of it: the best, %s, %.0f %% of the held-out residual (%.0f %% "
+          "needed); none is named: the gap has a cause outside the catalogue.",
+          best.effect.c_str(), 100.0 * best.explained_share, 100.0 * options_.min_explained_share);
     }
     return text;
   }
@@ -487,7 +496,8 @@ std::string driving_signal(std::string_view effect) {
   return "engine_load";
 }
 
-DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips, const DiagnosisOptions& options) {
+DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips,
+                         const DiagnosisOptions& options) {
   if (road_trips.empty()) throw std::invalid_argument("no road trips to diagnose");
   return Diagnoser(base, road_trips, options).run();
 }

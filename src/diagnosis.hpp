@@ -19,10 +19,10 @@ namespace lab2road {
 struct DiagnosisOptions {
   SimulationOptions simulation;
   double max_time_shift_s = 10.0;
-  double smoothing_s = 60.0;          // the CO2-rate residual is compared as a moving mean (lag, noise)
-  double min_explained_share = 0.5;   // of the cross-validated residual, for an effect to be named
-  double min_gap_pct = 1.0;           // below this mean absolute trip error there is nothing to explain
-  double window_s = 120.0;            // length of the windows the cumulative error is located in
+  double smoothing_s = 60.0;         // the CO2-rate residual is compared as a moving mean (lag, noise)
+  double min_explained_share = 0.5;  // of the cross-validated residual, for an effect to be named
+  double min_gap_pct = 1.0;          // below this mean absolute trip error there is nothing to explain
+  double window_s = 120.0;           // length of the windows the cumulative error is located in
 };
 
 struct TripDiagnosis {
@@ -40,42 +40,42 @@ struct TripDiagnosis {
 struct ConditionBin {
   double from = 0.0, to = 0.0;
   std::size_t samples = 0;
-  double mean_residual_gps = 0.0;     // simulated − measured
-  double relative_residual = 0.0;     // Σ residual / Σ measured in the bin
+  double mean_residual_gps = 0.0;  // simulated − measured
+  double relative_residual = 0.0;  // Σ residual / Σ measured in the bin
 };
 
 struct ConditionAnalysis {
   std::string signal, unit;
-  double correlation = 0.0;           // of the residual with the signal, over all samples
+  double correlation = 0.0;  // of the residual with the signal, over all samples
   std::vector<ConditionBin> bins;
 };
 
 struct ErrorWindow {
   std::string file;
   double from_s = 0.0, to_s = 0.0;
-  double error_g = 0.0;               // growth of the cumulative error (simulated − measured) in it
+  double error_g = 0.0;  // growth of the cumulative error (simulated − measured) in it
   double measured_g = 0.0;
 };
 
 struct CandidateEffect {
   std::string effect, unit;
-  double strength = 0.0;              // fitted on all trips
-  double cv_score = 0.0;              // held-out residual sum of squares / the base model's
-  double explained_share = 0.0;       // 1 − cv_score
-  std::vector<double> fold_strengths; // fitted without each trip in turn
+  double strength = 0.0;               // fitted on all trips
+  double cv_score = 0.0;               // held-out residual sum of squares / the base model's
+  double explained_share = 0.0;        // 1 − cv_score
+  std::vector<double> fold_strengths;  // fitted without each trip in turn
 };
 
 struct DiagnosisResult {
   std::string effect = "none";
   double strength = 0.0;
   std::string unit;
-  std::string evidence;               // the finding in a sentence or two
+  std::string evidence;  // the finding in a sentence or two
   std::vector<TripDiagnosis> trips;
   std::vector<CandidateEffect> candidates;  // best first
   std::vector<ConditionAnalysis> conditions;
-  std::vector<ErrorWindow> windows;   // largest growth first
+  std::vector<ErrorWindow> windows;  // largest growth first
   double before_mae_pct = 0.0, after_mae_pct = 0.0;
-  VehicleParams model;                // the base model with the named effect added
+  VehicleParams model;  // the base model with the named effect added
 };
 
 // The range searched for each effect's strength (the unit of the catalogue).
@@ -85,7 +85,8 @@ struct StrengthRange {
 StrengthRange strength_range(std::string_view effect);
 
 // Throws std::invalid_argument when no road trip measures CO2 or fuel per second.
-DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips, const DiagnosisOptions& options);
+DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips,
+                         const DiagnosisOptions& options);
 
 // The signal that drives an effect's disagreement, for plots: "speed_kmh" for rolling resistance, …
 std::string driving_signal(std::string_view effect);

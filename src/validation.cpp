@@ -48,7 +48,8 @@ std::vector<double> measured_co2_gps(const Trip& trip, const FuelProperties& fue
   return co2;
 }
 
-std::vector<double> shifted_signal(const std::vector<double>& time_s, const std::vector<double>& values, double shift_s) {
+std::vector<double> shifted_signal(const std::vector<double>& time_s, const std::vector<double>& values,
+                                   double shift_s) {
   std::vector<double> out(values.size(), kNaN);
   if (values.empty()) return out;
   std::size_t j = 0;
@@ -62,9 +63,12 @@ std::vector<double> shifted_signal(const std::vector<double>& time_s, const std:
       continue;
     }
     const double w = (t - time_s[j]) / (time_s[j + 1] - time_s[j]);
-    if (w <= 0.0) out[i] = values[j];
-    else if (w >= 1.0) out[i] = values[j + 1];
-    else out[i] = (1.0 - w) * values[j] + w * values[j + 1];  // NaN propagates
+    if (w <= 0.0)
+      out[i] = values[j];
+    else if (w >= 1.0)
+      out[i] = values[j + 1];
+    else
+      out[i] = (1.0 - w) * values[j] + w * values[j + 1];  // NaN propagates
   }
   return out;
 }
@@ -165,7 +169,8 @@ Integral integrate(const Trip& trip, const std::vector<double>& co2_gps, double 
 }
 }  // namespace
 
-TripValidation validate_trip(const VehicleParams& params, const MeasuredTrip& measured, const ValidationOptions& options) {
+TripValidation validate_trip(const VehicleParams& params, const MeasuredTrip& measured,
+                             const ValidationOptions& options) {
   const Trip& trip = measured.trip;
   TripValidation result;
   result.file = trip.source;
@@ -204,7 +209,8 @@ TripValidation validate_trip(const VehicleParams& params, const MeasuredTrip& me
   if (!trip.engine_speed_rpm.empty()) {
     result.engine_speed_mae_rpm = mean_absolute_error(simulated.engine_speed_rpm, trip.engine_speed_rpm);
   }
-  if (!trip.coolant_temp_c.empty()) result.coolant_mae_c = mean_absolute_error(simulated.coolant_c, trip.coolant_temp_c);
+  if (!trip.coolant_temp_c.empty())
+    result.coolant_mae_c = mean_absolute_error(simulated.coolant_c, trip.coolant_temp_c);
   return result;
 }
 

@@ -28,7 +28,8 @@ std::string measured_co2_source(const Trip& trip);
 
 // `values` delayed by shift_s on the trip's time axis: result(t) = values(t + shift_s), linearly
 // interpolated; NaN where t + shift_s leaves the trip or meets an unmeasured sample.
-std::vector<double> shifted_signal(const std::vector<double>& time_s, const std::vector<double>& values, double shift_s);
+std::vector<double> shifted_signal(const std::vector<double>& time_s, const std::vector<double>& values,
+                                   double shift_s);
 
 // The delay of `measured` behind `reference` (s, within ±max_shift_s, at the trip's sample interval),
 // the shift that maximises their correlation. 0 when the signals do not correlate (below min_correlation)
@@ -50,13 +51,13 @@ struct TripValidation {
   double distance_km = 0.0;
   std::optional<double> measured_gkm;  // none: the trip measures no CO2 or fuel
   double simulated_gkm = 0.0;
-  std::optional<double> error_pct;     // simulated / measured − 1, in percent
+  std::optional<double> error_pct;  // simulated / measured − 1, in percent
   std::optional<double> co2_rate_mae_gps;
   std::optional<double> engine_speed_mae_rpm;
   std::optional<double> coolant_mae_c;
-  double co2_time_shift_s = 0.0;       // applied to the measured CO2 rate before its MAE
+  double co2_time_shift_s = 0.0;  // applied to the measured CO2 rate before its MAE
   std::vector<BagComparison> bags;
-  TripResult simulation;               // with history
+  TripResult simulation;                         // with history
   std::vector<double> measured_co2_gps_aligned;  // per trip sample, after the time shift
 };
 
@@ -70,7 +71,8 @@ struct ValidationOptions {
   double max_time_shift_s = 10.0;
 };
 
-TripValidation validate_trip(const VehicleParams& params, const MeasuredTrip& measured, const ValidationOptions& options);
+TripValidation validate_trip(const VehicleParams& params, const MeasuredTrip& measured,
+                             const ValidationOptions& options);
 ValidationSummary summarize(std::span<const TripValidation> trips);
 
 // Mean absolute difference over the trip samples where both are finite; none if there are none.

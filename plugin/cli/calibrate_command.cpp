@@ -73,24 +73,29 @@ int calibrate_command(int argc, const char* const* argv) {
   std::string vehicle_path, out_path, report_dir;
   std::vector<std::string> trip_files, bags_files;
   CalibrationOptions calibration;
-  options.add_options()
-      ("help,h", "show this help")
-      ("vehicle", po::value(&vehicle_path)->required(), "vehicle spec (*.vehicle.json), or a model file (its spec is used)")
-      ("trip", po::value(&trip_files)->composing()->required(), "a measured trip CSV (trip format, or CO2MPAS time-series columns); repeatable")
-      ("bags", po::value(&bags_files)->composing(), "per-phase CO2 of a lab test, phase,start_s,end_s,co2_gkm; the k-th --bags belongs to the k-th --trip")
-      ("out", po::value(&out_path)->required(), "the calibrated model file to write (*.model.json)")
-      ("report", po::value(&report_dir), "also validate the calibrated model on its trips into this directory (plots)")
-      ("step-s", po::value(&calibration.simulation.step_s)->default_value(0.0), "step length, s (0: one step per sample)")
-      ("max-time-shift-s", po::value(&calibration.max_time_shift_s)->default_value(10.0), "largest delay between signals searched, s")
-      ("json", "print the model file's content on stdout instead of the summary");
+  options.add_options()("help,h", "show this help")(
+      "vehicle", po::value(&vehicle_path)->required(),
+      "vehicle spec (*.vehicle.json), or a model file (its spec is used)")(
+      "trip", po::value(&trip_files)->composing()->required(),
+      "a measured trip CSV (trip format, or CO2MPAS time-series columns); repeatable")(
+      "bags", po::value(&bags_files)->composing(),
+      "per-phase CO2 of a lab test, phase,start_s,end_s,co2_gkm; the k-th --bags belongs to the k-th --trip")(
+      "out", po::value(&out_path)->required(), "the calibrated model file to write (*.model.json)")(
+      "report", po::value(&report_dir), "also validate the calibrated model on its trips into this directory (plots)")(
+      "step-s", po::value(&calibration.simulation.step_s)->default_value(0.0),
+      "step length, s (0: one step per sample)")("max-time-shift-s",
+                                                 po::value(&calibration.max_time_shift_s)->default_value(10.0),
+                                                 "largest delay between signals searched, s")(
+      "json", "print the model file's content on stdout instead of the summary");
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, options), vm);
   if (vm.count("help")) {
-    std::cout << options
-              << "\nFits what the data supports, in this order: time shifts (cross-correlation), idle speed and gears\n"
-                 "(engine_speed_rpm), electric load (currents), start-stop (engine-off at standstill), thermal model\n"
-                 "(coolant_temp_c), then the Willans line on the hot part, the cold-start exponent on the cold part and\n"
-                 "all together (co2_gps, fuel_gps, fuel_ccps or bags). What is not fitted is said, with the reason.\n";
+    std::cout
+        << options
+        << "\nFits what the data supports, in this order: time shifts (cross-correlation), idle speed and gears\n"
+           "(engine_speed_rpm), electric load (currents), start-stop (engine-off at standstill), thermal model\n"
+           "(coolant_temp_c), then the Willans line on the hot part, the cold-start exponent on the cold part and\n"
+           "all together (co2_gps, fuel_gps, fuel_ccps or bags). What is not fitted is said, with the reason.\n";
     return kExitOk;
   }
   po::notify(vm);

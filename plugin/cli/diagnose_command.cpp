@@ -1,8 +1,8 @@
 // `lab2road diagnose`: calibrates on a lab trip (or takes a model), measures the gap to road trips,
 // locates it, names the catalogue effect that explains it (or none), adds it to the model and shows
 // the gap shrink. Writes report.json, report.md, residuals.csv, model.json and the plots into DIR.
-#include <boost/program_options.hpp>
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -40,68 +40,88 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
-std::string stem_of(const std::string& file) {
-  std::string stem = std::filesystem::path(file).filename().string();
-  for (const std::string suffix : {".csv", ".trip"}) {
-    if (stem.size() > suffix.size() && stem.ends_with(suffix)) stem.resize(stem.size() - suffix.size());
-  }
-  return stem;
-}
-
-std::string cell(double value, const char* format) {
-  if (!std::isfinite(value)) return "";
-  char text[48];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
-
 json report_json(const DiagnosisResult& d, const std::vector<std::string>& names, double min_explained_share) {
   json trips = json::array();
   for (std::size_t j = 0; j < d.trips.size(); ++j) {
     const TripDiagnosis& t = d.trips[j];
-    trips.push_back({{"file", t.file}, {"name", names[j]}, {"distance_km", t.distance_km}, {"measured_gkm", t.measured_gkm},
-                     {"before_gkm", t.before_gkm}, {"after_gkm", t.after_gkm}, {"before_error_pct", t.before_error_pct},
-                     {"after_error_pct", t.after_error_pct}, {"co2_time_shift_s", t.co2_time_shift_s}});
+    trips.push_back({{"file", t.file},
+                     {"name", names[j]},
+                     {"distance_km", t.distance_km},
+                     {"measured_gkm", t.measured_gkm},
+                     {"before_gkm", t.before_gkm},
+                     {"after_gkm", t.after_gkm},
+                     {"before_error_pct", t.before_error_pct},
+                     {"after_error_pct", t.after_error_pct},
+                     {"co2_time_shift_s", t.co2_time_shift_s}});
   }
   json candidates = json::array();
   for (const CandidateEffect& c : d.candidates) {
-    candidates.push_back({{"effect", c.effect}, {"strength", c.strength}, {"unit", c.unit}, {"score", c.cv_score},
-                          {"explained_share", c.explained_share}, {"fold_strengths", c.fold_strengths}});
+    candidates.push_back({{"effect", c.effect},
+                          {"strength", c.strength},
+                          {"unit", c.unit},
+                          {"score", c.cv_score},
+                          {"explained_share", c.explained_share},
+                          {"fold_strengths", c.fold_strengths}});
   }
   json conditions = json::array();
   for (const ConditionAnalysis& c : d.conditions) {
     json bins = json::array();
     for (const ConditionBin& b : c.bins) {
-      bins.push_back({{"from", b.from}, {"to", b.to}, {"samples", b.samples}, {"mean_residual_gps", b.mean_residual_gps},
+      bins.push_back({{"from", b.from},
+                      {"to", b.to},
+                      {"samples", b.samples},
+                      {"mean_residual_gps", b.mean_residual_gps},
                       {"relative_residual", b.relative_residual}});
     }
     conditions.push_back({{"signal", c.signal}, {"unit", c.unit}, {"correlation", c.correlation}, {"bins", bins}});
   }
   json windows = json::array();
   for (const ErrorWindow& w : d.windows) {
-    windows.push_back({{"file", w.file}, {"from_s", w.from_s}, {"to_s", w.to_s}, {"error_g", w.error_g}, {"measured_g", w.measured_g}});
+    windows.push_back({{"file", w.file},
+                       {"from_s", w.from_s},
+                       {"to_s", w.to_s},
+                       {"error_g", w.error_g},
+                       {"measured_g", w.measured_g}});
   }
   const std::string signal = d.effect == "none" ? (d.conditions.empty() ? "speed_kmh" : d.conditions.front().signal)
                                                 : driving_signal(d.effect);
-  return {{"effect", d.effect},         {"strength", d.strength},       {"unit", d.unit},
+  return {{"effect", d.effect},
+          {"strength", d.strength},
+          {"unit", d.unit},
           {"min_explained_share", min_explained_share},
-          {"driving_signal", signal},   {"evidence", d.evidence},       {"before_mae_pct", d.before_mae_pct},
-          {"after_mae_pct", d.after_mae_pct}, {"trips", trips},         {"candidates", candidates},
-          {"conditions", conditions},   {"windows", windows}};
+          {"driving_signal", signal},
+          {"evidence", d.evidence},
+          {"before_mae_pct", d.before_mae_pct},
+          {"after_mae_pct", d.after_mae_pct},
+          {"trips", trips},
+          {"candidates", candidates},
+          {"conditions", conditions},
+          {"windows", windows}};
 }
 
 std::string residuals_csv(const DiagnosisResult& d, const std::vector<std::string>& names) {
   std::ostringstream csv;
-  csv << "trip,time_s,speed_kmh,accel_mps2,grade_pct,altitude_m,ambient_c,coolant_c,engine_load,measured_gps,before_gps,"
+  csv << "trip,time_s,speed_kmh,accel_mps2,grade_pct,altitude_m,ambient_c,coolant_c,engine_load,measured_gps,before_"
+         "gps,"
          "after_gps\n";
   for (std::size_t j = 0; j < d.trips.size(); ++j) {
     const TripDiagnosis& t = d.trips[j];
     for (std::size_t i = 0; i < t.time_s.size(); ++i) {
-      csv << names[j] << ',' << cell(t.time_s[i], "%.2f") << ',' << cell(t.speed_kmh[i], "%.2f") << ','
-          << cell(t.accel_mps2[i], "%.3f") << ',' << cell(t.grade_pct[i], "%.2f") << ',' << cell(t.altitude_m[i], "%.1f")
-          << ',' << cell(t.ambient_c[i], "%.1f") << ',' << cell(t.coolant_c[i], "%.1f") << ','
-          << cell(t.engine_load[i], "%.4f") << ',' << cell(t.measured_gps[i], "%.4f") << ','
-          << cell(t.before_gps[i], "%.4f") << ',' << cell(t.after_gps[i], "%.4f") << '\n';
+      csv << names[j];
+      for (const auto& [values, format] : {std::pair{&t.time_s, "%.2f"},
+                                           {&t.speed_kmh, "%.2f"},
+                                           {&t.accel_mps2, "%.3f"},
+                                           {&t.grade_pct, "%.2f"},
+                                           {&t.altitude_m, "%.1f"},
+                                           {&t.ambient_c, "%.1f"},
+                                           {&t.coolant_c, "%.1f"},
+                                           {&t.engine_load, "%.4f"},
+                                           {&t.measured_gps, "%.4f"},
+                                           {&t.before_gps, "%.4f"},
+                                           {&t.after_gps, "%.4f"}}) {
+        csv << ',' << csv_number((*values)[i], format);
+      }
+      csv << '\n';
     }
   }
   return csv.str();
@@ -124,15 +144,16 @@ std::string report_markdown(const DiagnosisResult& d, const std::vector<std::str
         "|---|---|---|---|---|---|\n";
   for (std::size_t j = 0; j < d.trips.size(); ++j) {
     const TripDiagnosis& t = d.trips[j];
-    std::snprintf(line, sizeof line, "| %s | %.1f | %.1f | %.1f | %+.2f %% | %+.2f %% |\n", names[j].c_str(), t.measured_gkm,
-                  t.before_gkm, t.after_gkm, t.before_error_pct, t.after_error_pct);
+    std::snprintf(line, sizeof line, "| %s | %.1f | %.1f | %.1f | %+.2f %% | %+.2f %% |\n", names[j].c_str(),
+                  t.measured_gkm, t.before_gkm, t.after_gkm, t.before_error_pct, t.after_error_pct);
     md << line;
   }
   std::snprintf(line, sizeof line, "\nMean absolute trip error: %.2f %% before, %.2f %% after.\n\n", d.before_mae_pct,
                 d.after_mae_pct);
   md << line;
   md << "## Candidates (leave-one-trip-out)\n\nExplained share: how much of the CO2-rate residual on a trip the effect "
-        "removes when its strength is fitted on the other trips.\n\n| effect | strength (all trips) | explained share |\n"
+        "removes when its strength is fitted on the other trips.\n\n| effect | strength (all trips) | explained share "
+        "|\n"
         "|---|---|---|\n";
   for (const CandidateEffect& c : d.candidates) {
     std::snprintf(line, sizeof line, "| %s | %.4g %s | %.0f %% |\n", c.effect.c_str(), c.strength, c.unit.c_str(),
@@ -151,7 +172,8 @@ std::string report_markdown(const DiagnosisResult& d, const std::vector<std::str
     std::snprintf(line, sizeof line, "| %s (%s) | %+.2f | ", c.signal.c_str(), c.unit.c_str(), c.correlation);
     md << line << bins << " |\n";
   }
-  md << "\nWindows where the cumulative error grows most (" << "simulated − measured):\n\n";
+  md << "\nWindows where the cumulative error grows most ("
+     << "simulated − measured):\n\n";
   for (const ErrorWindow& w : d.windows) {
     std::snprintf(line, sizeof line, "- %s, %.0f–%.0f s: %+.1f g of %.1f g measured\n",
                   std::filesystem::path(w.file).filename().string().c_str(), w.from_s, w.to_s, w.error_g, w.measured_g);
@@ -178,30 +200,36 @@ int diagnose_command(int argc, const char* const* argv) {
   std::vector<std::string> trip_files, trip_bags;
   DiagnosisOptions diagnosis;
   RoadLoadArguments road_load_arguments;
-  options.add_options()
-      ("help,h", "show this help")
-      ("vehicle", po::value(&vehicle_path), "vehicle spec (*.vehicle.json), calibrated on --calibration-trip")
-      ("calibration-trip", po::value(&calibration_trip), "the lab trip the base model is calibrated on")
-      ("bags", po::value(&bags), "bag values of the calibration trip, phase,start_s,end_s,co2_gkm")
-      ("trip-bags", po::value(&trip_bags)->composing(), "bag values of a road trip without per-second CO2 (a lab test as the 'road'); the k-th belongs to the k-th --trip")
-      ("model", po::value(&model_path), "a calibrated model (*.model.json) instead of --vehicle and --calibration-trip")
-      ("trip", po::value(&trip_files)->composing()->required(), "a road trip with measured CO2 or fuel per second; repeatable")
-      ("report", po::value(&report_dir)->required(), "output directory: report.json, report.md, residuals.csv, model.json, plots")
-      ("min-explained-share", po::value(&diagnosis.min_explained_share)->default_value(0.5), "share of the held-out residual an effect must explain to be named")
-      ("step-s", po::value(&diagnosis.simulation.step_s)->default_value(0.0), "step length, s (0: one step per sample)");
+  options.add_options()("help,h", "show this help")("vehicle", po::value(&vehicle_path),
+                                                    "vehicle spec (*.vehicle.json), calibrated on --calibration-trip")(
+      "calibration-trip", po::value(&calibration_trip), "the lab trip the base model is calibrated on")(
+      "bags", po::value(&bags), "bag values of the calibration trip, phase,start_s,end_s,co2_gkm")(
+      "trip-bags", po::value(&trip_bags)->composing(),
+      "bag values of a road trip without per-second CO2 (a lab test as the 'road'); the k-th belongs to the k-th "
+      "--trip")("model", po::value(&model_path),
+                "a calibrated model (*.model.json) instead of --vehicle and --calibration-trip")(
+      "trip", po::value(&trip_files)->composing()->required(),
+      "a road trip with measured CO2 or fuel per second; repeatable")(
+      "report", po::value(&report_dir)->required(),
+      "output directory: report.json, report.md, residuals.csv, model.json, plots")(
+      "min-explained-share", po::value(&diagnosis.min_explained_share)->default_value(0.5),
+      "share of the held-out residual an effect must explain to be named")(
+      "step-s", po::value(&diagnosis.simulation.step_s)->default_value(0.0), "step length, s (0: one step per sample)");
   add_road_load_options(options, road_load_arguments);
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, options), vm);
   if (vm.count("help")) {
-    std::cout << options << "\nCandidates: " << effect_names()
-              << ".\nEach is fitted (one strength) and scored by leave-one-trip-out cross-validation; the best is named "
-                 "when it explains at least --min-explained-share of the held-out CO2-rate residual, else none.\n"
-                 "--mass-kg and --road-load set the road trips' conditions (the PEMS equipment's mass, say).\n";
+    std::cout
+        << options << "\nCandidates: " << effect_names()
+        << ".\nEach is fitted (one strength) and scored by leave-one-trip-out cross-validation; the best is named "
+           "when it explains at least --min-explained-share of the held-out CO2-rate residual, else none.\n"
+           "--mass-kg and --road-load set the road trips' conditions (the PEMS equipment's mass, say).\n";
     return kExitOk;
   }
   po::notify(vm);
   if (model_path.empty() == vehicle_path.empty()) {
-    throw std::invalid_argument("give either --model M.model.json, or --vehicle V.vehicle.json with --calibration-trip");
+    throw std::invalid_argument(
+        "give either --model M.model.json, or --vehicle V.vehicle.json with --calibration-trip");
   }
   if (!vehicle_path.empty() && calibration_trip.empty()) {
     throw std::invalid_argument("--vehicle needs --calibration-trip (the lab trip to calibrate on), or use --model");
@@ -258,17 +286,17 @@ int diagnose_command(int argc, const char* const* argv) {
   }
   const DiagnosisResult result = diagnose(base, road, diagnosis);
 
-  std::vector<std::string> names;
-  for (const TripDiagnosis& t : result.trips) {
-    std::string name = stem_of(t.file);
-    for (int k = 2; std::find(names.begin(), names.end(), name) != names.end(); ++k) name = stem_of(t.file) + "_" + std::to_string(k);
-    names.push_back(name);
-  }
+  std::vector<std::string> files;
+  for (const TripDiagnosis& t : result.trips) files.push_back(t.file);
+  const std::vector<std::string> names = unique_trip_names(files);
   std::filesystem::create_directories(report_dir);
   const std::filesystem::path dir(report_dir);
   document["effects"] = effects_json(result.model.effects);
-  document["diagnosis"] = {{"effect", result.effect}, {"strength", result.strength}, {"unit", result.unit},
-                           {"evidence", result.evidence}, {"road_trips", trip_files}};
+  document["diagnosis"] = {{"effect", result.effect},
+                           {"strength", result.strength},
+                           {"unit", result.unit},
+                           {"evidence", result.evidence},
+                           {"road_trips", trip_files}};
   write_file_atomically(dir / "model.json", document.dump(2) + "\n");
   write_file_atomically(dir / "report.json", report_json(result, names, diagnosis.min_explained_share).dump(2) + "\n");
   write_file_atomically(dir / "residuals.csv", residuals_csv(result, names));

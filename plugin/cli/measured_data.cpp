@@ -44,29 +44,16 @@ std::string stem_of(const std::string& file) {
   std::string stem = std::filesystem::path(file).filename().string();
   for (const char* suffix : {".csv", ".trip"}) {
     const std::string s(suffix);
-    if (stem.size() > s.size() && stem.compare(stem.size() - s.size(), s.size(), s) == 0) stem.resize(stem.size() - s.size());
+    if (stem.size() > s.size() && stem.compare(stem.size() - s.size(), s.size(), s) == 0)
+      stem.resize(stem.size() - s.size());
   }
   return stem;
 }
 
-// Unique stems: two trips of the same name in different directories get _2, _3.
 std::vector<std::string> trip_stems(const std::vector<TripValidation>& trips) {
-  std::vector<std::string> stems;
-  for (const TripValidation& t : trips) {
-    std::string stem = stem_of(t.file);
-    int n = 1;
-    std::string candidate = stem;
-    while (std::find(stems.begin(), stems.end(), candidate) != stems.end()) candidate = stem + "_" + std::to_string(++n);
-    stems.push_back(candidate);
-  }
-  return stems;
-}
-
-std::string cell(double value, const char* format) {
-  if (!std::isfinite(value)) return "";
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
+  std::vector<std::string> files;
+  for (const TripValidation& t : trips) files.push_back(t.file);
+  return unique_trip_names(files);
 }
 
 double at(const std::vector<double>& values, std::size_t i) {
@@ -74,6 +61,25 @@ double at(const std::vector<double>& values, std::size_t i) {
 }
 
 }  // namespace
+
+std::vector<std::string> unique_trip_names(const std::vector<std::string>& files) {
+  std::vector<std::string> stems;
+  for (const std::string& file : files) {
+    const std::string stem = stem_of(file);
+    std::string candidate = stem;
+    for (int n = 2; std::find(stems.begin(), stems.end(), candidate) != stems.end(); ++n)
+      candidate = stem + "_" + std::to_string(n);
+    stems.push_back(candidate);
+  }
+  return stems;
+}
+
+std::string csv_number(double value, const char* format) {
+  if (!std::isfinite(value)) return "";
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
 
 nlohmann::json validation_json(const ValidationReport& report, bool with_report_files) {
   const std::vector<std::string> stems = trip_stems(report.trips);
@@ -131,10 +137,10 @@ std::vector<std::string> write_validation_report(const std::filesystem::path& di
     csv << "time_s,speed_kmh,co2_gps_measured,co2_gps_simulated,engine_speed_rpm_measured,engine_speed_rpm_simulated,"
            "coolant_c_measured,coolant_c_simulated\n";
     for (std::size_t i = 0; i < trip.size(); ++i) {
-      csv << cell(trip.time_s[i], "%.3f") << ',' << cell(trip.speed_kmh[i], "%.3f") << ','
-          << cell(at(t.measured_co2_gps_aligned, i), "%.5f") << ',' << cell(s.co2_gps[i], "%.5f") << ','
-          << cell(at(trip.engine_speed_rpm, i), "%.1f") << ',' << cell(s.engine_speed_rpm[i], "%.1f") << ','
-          << cell(at(trip.coolant_temp_c, i), "%.2f") << ',' << cell(s.coolant_c[i], "%.2f") << '\n';
+      csv << csv_number(trip.time_s[i], "%.3f") << ',' << csv_number(trip.speed_kmh[i], "%.3f") << ','
+          << csv_number(at(t.measured_co2_gps_aligned, i), "%.5f") << ',' << csv_number(s.co2_gps[i], "%.5f") << ','
+          << csv_number(at(trip.engine_speed_rpm, i), "%.1f") << ',' << csv_number(s.engine_speed_rpm[i], "%.1f") << ','
+          << csv_number(at(trip.coolant_temp_c, i), "%.2f") << ',' << csv_number(s.coolant_c[i], "%.2f") << '\n';
     }
     write_file_atomically(dir / (stems[k] + ".timeseries.csv"), csv.str());
   }

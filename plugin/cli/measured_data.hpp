@@ -29,6 +29,13 @@ nlohmann::json validation_json(const ValidationReport& report, bool with_report_
 std::vector<std::string> write_validation_report(const std::filesystem::path& dir, const ValidationReport& report,
                                                  const std::vector<MeasuredTrip>& measured);
 
+// A trip's name for report files: the file name without .trip.csv / .csv; unique within the list
+// (a second trip of the same name gets _2, _3).
+std::vector<std::string> unique_trip_names(const std::vector<std::string>& files);
+
+// A CSV cell: the number in the format, empty when not finite (not measured).
+std::string csv_number(double value, const char* format);
+
 // scripts/ beside the executable's tree, or $LAB2ROAD_SCRIPTS_DIR.
 std::filesystem::path scripts_dir();
 

@@ -32,7 +32,8 @@ void print_table(const ValidationReport& report) {
     std::printf("%-40s %9.2f %9s %9.1f %9s %10s %9s %9s\n", name.c_str(), t.distance_km,
                 number_or_dash(t.measured_gkm, "%.1f").c_str(), t.simulated_gkm,
                 number_or_dash(t.error_pct, "%+.2f").c_str(), number_or_dash(t.co2_rate_mae_gps, "%.3f").c_str(),
-                number_or_dash(t.engine_speed_mae_rpm, "%.0f").c_str(), number_or_dash(t.coolant_mae_c, "%.1f").c_str());
+                number_or_dash(t.engine_speed_mae_rpm, "%.0f").c_str(),
+                number_or_dash(t.coolant_mae_c, "%.1f").c_str());
     for (const BagComparison& b : t.bags) {
       std::printf("  bag %-34s %9s %9.1f %9.1f %9s\n", b.phase.c_str(), "", b.measured_gkm, b.simulated_gkm,
                   number_or_dash(100.0 * (b.simulated_gkm / b.measured_gkm - 1.0), "%+.2f").c_str());
@@ -40,8 +41,9 @@ void print_table(const ValidationReport& report) {
   }
   const ValidationSummary& s = report.summary;
   std::printf("\nover %zu trips with measured CO2: mean error %s %%, std %s %%, mean absolute error %s %%, std %s %%\n",
-              s.trips, number_or_dash(s.mean_error_pct, "%+.2f").c_str(), number_or_dash(s.std_error_pct, "%.2f").c_str(),
-              number_or_dash(s.mae_pct, "%.2f").c_str(), number_or_dash(s.std_abs_error_pct, "%.2f").c_str());
+              s.trips, number_or_dash(s.mean_error_pct, "%+.2f").c_str(),
+              number_or_dash(s.std_error_pct, "%.2f").c_str(), number_or_dash(s.mae_pct, "%.2f").c_str(),
+              number_or_dash(s.std_abs_error_pct, "%.2f").c_str());
 }
 
 }  // namespace
@@ -55,29 +57,35 @@ int validate_command(int argc, const char* const* argv) {
   std::vector<std::string> trip_files, bags_files;
   double step_s = 0.0;
   RoadLoadArguments road_load_arguments;
-  options.add_options()
-      ("help,h", "show this help")
-      ("vehicle", po::value(&vehicle_path)->required(), "vehicle spec (*.vehicle.json) or calibrated model (*.model.json)")
-      ("trip", po::value(&trip_files)->composing()->required(), "a measured trip CSV (trip format, or CO2MPAS time-series columns); repeatable")
-      ("bags", po::value(&bags_files)->composing(), "per-phase CO2 of a lab test, phase,start_s,end_s,co2_gkm; the k-th --bags belongs to the k-th --trip")
-      ("ambient-c", po::value<double>(), "ambient temperature, °C (default: the trip's, else 23)")
-      ("start-coolant-c", po::value<double>(), "coolant at the start, °C (default: the trip's first measured value, else ambient)")
-      ("step-s", po::value(&step_s)->default_value(0.0), "step length, s (0: one step per sample)")
-      ("max-time-shift-s", po::value<double>()->default_value(10.0), "largest delay of the measured CO2 rate searched for its MAE, s")
-      ("report", po::value(&report_dir), "write validation.json, per-trip time series and PNG plots into this directory")
-      ("json", "print one JSON object on stdout instead of the table");
+  options.add_options()("help,h", "show this help")("vehicle", po::value(&vehicle_path)->required(),
+                                                    "vehicle spec (*.vehicle.json) or calibrated model (*.model.json)")(
+      "trip", po::value(&trip_files)->composing()->required(),
+      "a measured trip CSV (trip format, or CO2MPAS time-series columns); repeatable")(
+      "bags", po::value(&bags_files)->composing(),
+      "per-phase CO2 of a lab test, phase,start_s,end_s,co2_gkm; the k-th --bags belongs to the k-th --trip")(
+      "ambient-c", po::value<double>(), "ambient temperature, °C (default: the trip's, else 23)")(
+      "start-coolant-c", po::value<double>(),
+      "coolant at the start, °C (default: the trip's first measured value, else ambient)")(
+      "step-s", po::value(&step_s)->default_value(0.0), "step length, s (0: one step per sample)")(
+      "max-time-shift-s", po::value<double>()->default_value(10.0),
+      "largest delay of the measured CO2 rate searched for its MAE, s")(
+      "report", po::value(&report_dir),
+      "write validation.json, per-trip time series and PNG plots into this directory")(
+      "json", "print one JSON object on stdout instead of the table");
   add_road_load_options(options, road_load_arguments);
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, options), vm);
   if (vm.count("help")) {
-    std::cout << options
-              << "\nError = simulated / measured − 1. Measured CO2: co2_gps, else fuel_gps or fuel_ccps with the fuel's\n"
-                 "constants, else the bags. Summary: mean error, its standard deviation, mean absolute error and its\n"
-                 "standard deviation over the trips (Tsiakmakis et al. 2019, Table 5).\n";
+    std::cout
+        << options
+        << "\nError = simulated / measured − 1. Measured CO2: co2_gps, else fuel_gps or fuel_ccps with the fuel's\n"
+           "constants, else the bags. Summary: mean error, its standard deviation, mean absolute error and its\n"
+           "standard deviation over the trips (Tsiakmakis et al. 2019, Table 5).\n";
     return kExitOk;
   }
   po::notify(vm);
-  if (step_s < 0.0 || step_s > 10.0) throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
+  if (step_s < 0.0 || step_s > 10.0)
+    throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
 
   const RoadLoadOverride road_load = road_load_override(vm, road_load_arguments);
   LoadedVehicle vehicle = load_vehicle(vehicle_path);

@@ -18,13 +18,14 @@ struct RoadLoadArguments {
 
 inline void add_road_load_options(boost::program_options::options_description& options, RoadLoadArguments& arguments) {
   namespace po = boost::program_options;
-  options.add_options()
-      ("mass-kg", po::value<double>(), "replace the model's simulated (test) mass, kg")
-      ("road-load", po::value(&arguments.road_load), "replace the model's road load: F0,F1,F2 in N, N/(km/h), N/(km/h)²");
+  options.add_options()("mass-kg", po::value<double>(), "replace the model's simulated (test) mass, kg")(
+      "road-load", po::value(&arguments.road_load),
+      "replace the model's road load: F0,F1,F2 in N, N/(km/h), N/(km/h)²");
 }
 
 // Throws std::invalid_argument naming the option and what was expected.
-inline RoadLoadOverride road_load_override(const boost::program_options::variables_map& vm, const RoadLoadArguments& arguments) {
+inline RoadLoadOverride road_load_override(const boost::program_options::variables_map& vm,
+                                           const RoadLoadArguments& arguments) {
   RoadLoadOverride result;
   if (vm.count("mass-kg")) {
     const double mass_kg = vm["mass-kg"].as<double>();
@@ -45,8 +46,9 @@ inline RoadLoadOverride road_load_override(const boost::program_options::variabl
     if (f[0] < 0.0 || f[0] > 2000.0) throw std::invalid_argument("--road-load: F0 expected 0 to 2000 N");
     if (f[1] < -10.0 || f[1] > 10.0) throw std::invalid_argument("--road-load: F1 expected -10 to 10 N/(km/h)");
     if (f[2] < 0.0 || f[2] > 0.3) {
-      throw std::invalid_argument("--road-load: F2 expected 0 to 0.3 N/(km/h)² (a value above 0.3 looks like N/(m/s)²: "
-                                  "divide by 12.96)");
+      throw std::invalid_argument(
+          "--road-load: F2 expected 0 to 0.3 N/(km/h)² (a value above 0.3 looks like N/(m/s)²: "
+          "divide by 12.96)");
     }
     result.coefficients = RoadLoadCoefficients{f[0], f[1], f[2]};
   }

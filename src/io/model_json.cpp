@@ -42,8 +42,14 @@ json fitted_json(const CalibratedValues& v) {
   json fitted = json::object();
   if (v.willans) {
     const WillansParams& w = *v.willans;
-    fitted["willans"] = {{"a", w.a}, {"b", w.b}, {"c", w.c}, {"a2", w.a2}, {"l", w.l}, {"l2", w.l2},
-                         {"cold_exponent", w.cold_exponent}, {"target_coolant_c", w.target_coolant_c}};
+    fitted["willans"] = {{"a", w.a},
+                         {"b", w.b},
+                         {"c", w.c},
+                         {"a2", w.a2},
+                         {"l", w.l},
+                         {"l2", w.l2},
+                         {"cold_exponent", w.cold_exponent},
+                         {"target_coolant_c", w.target_coolant_c}};
   }
   if (v.idle_speed_rpm) fitted["idle_speed_rpm"] = *v.idle_speed_rpm;
   if (v.gears) {
@@ -105,9 +111,12 @@ class FittedReader {
     }
     std::vector<double> out;
     for (const json& v : obj.at(key)) {
-      if (v.is_null()) out.push_back(missing_mps);
-      else if (v.is_number() && v.get<double>() >= 0.0 && v.get<double>() < 500.0) out.push_back(kmh_to_mps(v.get<double>()));
-      else fail(full, "expected speeds in km/h between 0 and 500, or null, got " + v.dump());
+      if (v.is_null())
+        out.push_back(missing_mps);
+      else if (v.is_number() && v.get<double>() >= 0.0 && v.get<double>() < 500.0)
+        out.push_back(kmh_to_mps(v.get<double>()));
+      else
+        fail(full, "expected speeds in km/h between 0 and 500, or null, got " + v.dump());
     }
     return out;
   }
@@ -129,14 +138,17 @@ std::string calibrated_model_json(const json& spec, const std::string& spec_file
   document["fitted"] = fitted_json(calibration.values);
   json fitted_from = json::array();
   for (const FitRecord& r : calibration.fitted) {
-    fitted_from.push_back({{"component", r.component}, {"parameters", r.parameters}, {"signals", r.signals}, {"values", r.detail}});
+    fitted_from.push_back(
+        {{"component", r.component}, {"parameters", r.parameters}, {"signals", r.signals}, {"values", r.detail}});
   }
   document["fitted_from"] = fitted_from;
   json not_fitted = json::array();
-  for (const NotFitted& n : calibration.not_fitted) not_fitted.push_back({{"component", n.component}, {"reason", n.reason}});
+  for (const NotFitted& n : calibration.not_fitted)
+    not_fitted.push_back({{"component", n.component}, {"reason", n.reason}});
   document["not_fitted"] = not_fitted;
   json files = json::array();
-  for (const DataFileRecord& d : data) files.push_back({{"role", d.role}, {"file", d.file}, {"fnv1a64", d.fnv1a64}, {"rows", d.rows}});
+  for (const DataFileRecord& d : data)
+    files.push_back({{"role", d.role}, {"file", d.file}, {"fnv1a64", d.fnv1a64}, {"rows", d.rows}});
   document["data"] = files;
   json shifts = json::array();
   for (const TripShift& s : calibration.time_shifts) {
@@ -145,7 +157,10 @@ std::string calibrated_model_json(const json& spec, const std::string& spec_file
   document["time_shifts"] = shifts;
   json quality = json::array();
   for (const SignalFitQuality& q : calibration.quality) {
-    quality.push_back({{"trip", q.trip}, {"signal", q.signal}, {"unit", q.unit}, {"mae", q.calibrated_mae},
+    quality.push_back({{"trip", q.trip},
+                       {"signal", q.signal},
+                       {"unit", q.unit},
+                       {"mae", q.calibrated_mae},
                        {"generic_mae", q.generic_mae}});
   }
   document["quality"] = quality;
@@ -187,8 +202,9 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
   for (const auto& [key, value] : fitted.items()) {
     if (key != "willans" && key != "idle_speed_rpm" && key != "gears" && key != "thermal" && key != "electric_load_w" &&
         key != "start_stop" && key != "fuel_cut_delay_s") {
-      reader.fail(key, "unknown; expected willans, idle_speed_rpm, gears, thermal, electric_load_w, start_stop or "
-                       "fuel_cut_delay_s");
+      reader.fail(key,
+                  "unknown; expected willans, idle_speed_rpm, gears, thermal, electric_load_w, start_stop or "
+                  "fuel_cut_delay_s");
     }
   }
   if (fitted.contains("willans")) {
@@ -205,7 +221,8 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
     willans.target_coolant_c = reader.number(w, p, "target_coolant_c", 40.0, 130.0);
     values.willans = willans;
   }
-  if (fitted.contains("idle_speed_rpm")) values.idle_speed_rpm = reader.number(fitted, "", "idle_speed_rpm", 300.0, 1500.0);
+  if (fitted.contains("idle_speed_rpm"))
+    values.idle_speed_rpm = reader.number(fitted, "", "idle_speed_rpm", 300.0, 1500.0);
   if (fitted.contains("gears")) {
     const json& g = reader.object(fitted, "gears");
     GearStrategy gears;
@@ -240,12 +257,15 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
     thermal.thermostat_c = reader.number(t, p, "thermostat_c", 40.0, 130.0);
     values.thermal = thermal;
   }
-  if (fitted.contains("electric_load_w")) values.electric_load_w = reader.number(fitted, "", "electric_load_w", 0.0, 1e4);
-  if (fitted.contains("fuel_cut_delay_s")) values.fuel_cut_delay_s = reader.number(fitted, "", "fuel_cut_delay_s", 0.0, 30.0);
+  if (fitted.contains("electric_load_w"))
+    values.electric_load_w = reader.number(fitted, "", "electric_load_w", 0.0, 1e4);
+  if (fitted.contains("fuel_cut_delay_s"))
+    values.fuel_cut_delay_s = reader.number(fitted, "", "fuel_cut_delay_s", 0.0, 30.0);
   if (fitted.contains("start_stop")) {
     const json& s = reader.object(fitted, "start_stop");
     StartStopFit fit;
-    if (!s.contains("enabled") || !s.at("enabled").is_boolean()) reader.fail("start_stop.enabled", "expected true or false");
+    if (!s.contains("enabled") || !s.at("enabled").is_boolean())
+      reader.fail("start_stop.enabled", "expected true or false");
     fit.enabled = s.at("enabled").get<bool>();
     fit.activation_s = reader.number(s, "start_stop.", "activation_s", 0.0, 1e5);
     fit.min_coolant_c = reader.number(s, "start_stop.", "min_coolant_c", -50.0, 130.0);

@@ -15,8 +15,8 @@ namespace lab2road {
 inline constexpr const char* kModelFormat = "lab2road.model/1";
 
 struct DataFileRecord {
-  std::string role;   // "trip", "bags"
-  std::string file;   // as the user named it
+  std::string role;  // "trip", "bags"
+  std::string file;  // as the user named it
   std::string fnv1a64;
   std::size_t rows = 0;
 };

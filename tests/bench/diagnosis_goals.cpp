@@ -28,12 +28,17 @@ DiagnosisResult run(const truth::TrueCar& car, const truth::HiddenEffect& hidden
 }  // namespace
 
 int main() {
-  const std::map<std::string, double> hidden = {
-      {"payload_mass", 250.0},          {"rolling_resistance", 0.3},      {"aero_drag", 0.3},
-      {"auxiliary_load_ambient", 0.12}, {"auxiliary_load_constant", 1.0}, {"altitude_engine", 0.08},
-      {"cold_start", 1.0}};
+  const std::map<std::string, double> hidden = {{"payload_mass", 250.0},
+                                                {"rolling_resistance", 0.3},
+                                                {"aero_drag", 0.3},
+                                                {"auxiliary_load_ambient", 0.12},
+                                                {"auxiliary_load_constant", 1.0},
+                                                {"altitude_engine", 0.08},
+                                                {"cold_start", 1.0}};
   int met = 0, cases = 0;
-  std::printf("| car | hidden | best candidate (held-out share) | rank of the hidden | named | strength / truth | trip MAE before → after | gap shrinks | all three goals |\n");
+  std::printf(
+      "| car | hidden | best candidate (held-out share) | rank of the hidden | named | strength / truth | trip MAE "
+      "before → after | gap shrinks | all three goals |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& car : {truth::gasoline_manual(), truth::diesel_automatic()}) {
     for (const auto& [effect, strength] : hidden) {
@@ -47,8 +52,8 @@ int main() {
       std::size_t rank = 1;
       while (rank <= r.candidates.size() && r.candidates[rank - 1].effect != effect) ++rank;
       std::printf("| %s | %s | %s (%.0f %%) | %zu | %s | %s | %.1f %% → %.1f %% | %.0f %% | %s |\n", car.name.c_str(),
-                  effect.c_str(), r.candidates.front().effect.c_str(), 100.0 * r.candidates.front().explained_share, rank,
-                  r.effect.c_str(), named ? std::to_string(ratio).substr(0, 4).c_str() : "–", r.before_mae_pct,
+                  effect.c_str(), r.candidates.front().effect.c_str(), 100.0 * r.candidates.front().explained_share,
+                  rank, r.effect.c_str(), named ? std::to_string(ratio).substr(0, 4).c_str() : "–", r.before_mae_pct,
                   r.after_mae_pct, 100.0 * shrink, goals ? "yes" : "**no**");
     }
   }
@@ -60,8 +65,8 @@ int main() {
     met += goals;
     ++cases;
     std::printf("| %s | none | %s (%.0f %%) | – | %s | – | %.1f %% | – | %s (%.1f s) |\n", car.name.c_str(),
-                r.candidates.front().effect.c_str(), 100.0 * r.candidates.front().explained_share, r.effect.c_str(), r.before_mae_pct,
-                goals ? "yes" : "**no**", seconds);
+                r.candidates.front().effect.c_str(), 100.0 * r.candidates.front().explained_share, r.effect.c_str(),
+                r.before_mae_pct, goals ? "yes" : "**no**", seconds);
   }
   std::printf("\n%d of %d cases meet every goal.\n", met, cases);
   return 0;

@@ -51,8 +51,8 @@ Trip measured_wltc(const VehicleParams& truth, const Noise& noise, double co2_de
   const auto delay = static_cast<std::size_t>(co2_delay_s);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const std::size_t source = i >= delay ? i - delay : 0;
-    trip.co2_gps[i] = std::max(0.0, s.co2_gps[source] * (1.0 + noise.co2_relative * unit(random)) +
-                                        noise.co2_absolute_gps * unit(random));
+    trip.co2_gps[i] = std::max(
+        0.0, s.co2_gps[source] * (1.0 + noise.co2_relative * unit(random)) + noise.co2_absolute_gps * unit(random));
     trip.engine_speed_rpm[i] = s.engine_speed_rpm[i] + noise.engine_speed_rpm * unit(random);
     trip.coolant_temp_c[i] = s.coolant_c[i] + noise.coolant_c * unit(random);
   }
@@ -117,11 +117,13 @@ TEST(Calibration, RecoversIdleGearsThermostatAndWarmUp) {
   EXPECT_NEAR(*result.values.idle_speed_rpm, truth.engine.idle_speed_rpm, 15.0);
   const GearStrategy& gears = *result.values.gears;
   ASSERT_EQ(gears.ratios.size(), static_cast<std::size_t>(truth.gearbox.gear_count));
-  for (std::size_t g = 0; g < gears.ratios.size(); ++g) EXPECT_NEAR(gears.ratios[g] / truth.gearbox.ratios[g], 1.0, 0.02) << g;
+  for (std::size_t g = 0; g < gears.ratios.size(); ++g)
+    EXPECT_NEAR(gears.ratios[g] / truth.gearbox.ratios[g], 1.0, 0.02) << g;
   EXPECT_NEAR(result.values.thermal->thermostat_c, truth.thermal.thermostat_c, 1.0);
   // The warm-up rate is share / heat capacity; the two trade against each other, the rate does not.
   const double true_rate = truth.thermal.heat_to_coolant_share / truth.thermal.heat_capacity_j_per_k;
-  const double fitted_rate = result.values.thermal->heat_to_coolant_share / result.values.thermal->heat_capacity_j_per_k;
+  const double fitted_rate =
+      result.values.thermal->heat_to_coolant_share / result.values.thermal->heat_capacity_j_per_k;
   EXPECT_NEAR(fitted_rate / true_rate, 1.0, 0.15);
   for (const SignalFitQuality& q : result.quality) {
     EXPECT_LE(q.calibrated_mae, q.generic_mae) << q.signal;
@@ -157,7 +159,8 @@ TEST(Calibration, FromBagsFitsOnlyWhatFourValuesSupport) {
   sim.start_coolant_c = 23.0;
   const ProcedureResult measured = simulate_procedure(truth, wltc, sim);
   std::vector<Bag> bags;
-  for (const PhaseResult& phase : measured.phases) bags.push_back({phase.name, phase.start_s, phase.end_s, phase.co2_gkm()});
+  for (const PhaseResult& phase : measured.phases)
+    bags.push_back({phase.name, phase.start_s, phase.end_s, phase.co2_gkm()});
   ASSERT_EQ(bags.size(), 4u);
   const std::vector<MeasuredTrip> trips{{trip, bags}};
   const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
@@ -276,7 +279,8 @@ TEST(Calibration, AMeasuredGearGivesTheRatiosAndTheShifts) {
   const GearStrategy& gears = *result.values.gears;
   ASSERT_EQ(gears.ratios.size(), static_cast<std::size_t>(truth.gearbox.gear_count));
   // 2nd gear up: enough samples above walking pace for the ratio; 1st keeps the generic one.
-  for (std::size_t g = 1; g < gears.ratios.size(); ++g) EXPECT_NEAR(gears.ratios[g] / truth.gearbox.ratios[g], 1.0, 0.01) << g;
+  for (std::size_t g = 1; g < gears.ratios.size(); ++g)
+    EXPECT_NEAR(gears.ratios[g] / truth.gearbox.ratios[g], 1.0, 0.01) << g;
 
   // The gear alone, without engine speed: the shifts still come from it.
   trip.engine_speed_rpm.clear();

@@ -20,8 +20,12 @@ namespace truth = test::truth;
 
 // The strengths the road trips hide (the catalogue's units), each clearly above the noise.
 const std::map<std::string, double> kHiddenStrength = {
-    {"payload_mass", 250.0},          {"rolling_resistance", 0.3},      {"aero_drag", 0.3},
-    {"auxiliary_load_ambient", 0.12}, {"auxiliary_load_constant", 1.0}, {"altitude_engine", 0.08},
+    {"payload_mass", 250.0},
+    {"rolling_resistance", 0.3},
+    {"aero_drag", 0.3},
+    {"auxiliary_load_ambient", 0.12},
+    {"auxiliary_load_constant", 1.0},
+    {"altitude_engine", 0.08},
     {"cold_start", 1.0},
 };
 
@@ -55,9 +59,9 @@ void PrintTo(const Case& c, std::ostream* out) { *out << c.car << "/" << c.effec
 class HiddenEffectTest : public ::testing::TestWithParam<Case> {};
 
 // What holds for every case: the hidden effect is among the two best candidates (the best in 12 of the
-// 14), nothing else is named, and a named effect narrows the gap. The stricter goals (named, strength within 30 %, the gap
-// down by 70 %) are measured for all cases by `diagnosis_goals` and reported in docs/validation.md:
-// they are not all met (the base model's own error on the road trips is too large a share of the gap).
+// 14), nothing else is named, and a named effect narrows the gap. The stricter goals (named, strength within 30
+// %, the gap down by 70 %) are measured for all cases by `diagnosis_goals` and reported in docs/validation.md: they are
+// not all met (the base model's own error on the road trips is too large a share of the gap).
 TEST_P(HiddenEffectTest, IsAmongTheTwoBestCandidatesAndNothingElseIsNamed) {
   const Case& c = GetParam();
   const double strength = kHiddenStrength.at(c.effect);
@@ -82,7 +86,9 @@ std::vector<Case> all_cases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Diagnosis, HiddenEffectTest, ::testing::ValuesIn(all_cases()),
-                         [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.car + "_" + param_info.param.effect; });
+                         [](const ::testing::TestParamInfo<Case>& param_info) {
+                           return param_info.param.car + "_" + param_info.param.effect;
+                         });
 
 class NoHiddenEffectTest : public ::testing::TestWithParam<std::string> {};
 

@@ -28,7 +28,8 @@ TEST(MeasuredCo2, ConvertsFuelMassAndVolumeWithTheFuelsConstants) {
   EXPECT_NEAR(measured_co2_gps(trip, gasoline)[1], 2.0 * gasoline.co2_g_per_fuel_g, 1e-12);
   trip.fuel_gps.clear();
   trip.fuel_ccps = {1.0, 1.0, 1.0};
-  EXPECT_NEAR(measured_co2_gps(trip, gasoline)[0], gasoline.density_g_per_l / 1000.0 * gasoline.co2_g_per_fuel_g, 1e-12);
+  EXPECT_NEAR(measured_co2_gps(trip, gasoline)[0], gasoline.density_g_per_l / 1000.0 * gasoline.co2_g_per_fuel_g,
+              1e-12);
   trip.co2_gps = {5.0, 5.0, 5.0};  // a CO2 signal wins over fuel
   EXPECT_EQ(measured_co2_source(trip), "co2_gps");
   EXPECT_EQ(measured_co2_gps(trip, gasoline)[2], 5.0);
@@ -97,7 +98,9 @@ TEST(ValidateTrip, BagsGiveTheDistanceWeightedMeasurement) {
   const VehicleParams car = test::small_gasoline();
   Trip trip = test::cycle("wltc3b").segments.front().trip;
   trip.phases.clear();
-  const std::vector<Bag> bags{{"low", 0, 589, 200.0}, {"medium", 589, 1022, 150.0}, {"high", 1022, 1477, 140.0},
+  const std::vector<Bag> bags{{"low", 0, 589, 200.0},
+                              {"medium", 589, 1022, 150.0},
+                              {"high", 1022, 1477, 140.0},
                               {"extra_high", 1477, 1800, 170.0}};
   const TripValidation v = validate_trip(car, {trip, bags}, {});
   ASSERT_EQ(v.bags.size(), 4u);

@@ -3,12 +3,12 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <unistd.h>
+#include <fstream>
 
+#include "../test_vehicles.hpp"
 #include "io/input_error.hpp"
 #include "io/vehicle_json.hpp"
-#include "../test_vehicles.hpp"
 
 namespace lab2road {
 namespace {
@@ -43,7 +43,8 @@ CalibrationResult some_calibration(const VehicleParams& generic) {
 }
 
 std::filesystem::path write_model(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("lab2road_model_json_" + std::to_string(::getpid()) + name);
+  const auto path =
+      std::filesystem::temp_directory_path() / ("lab2road_model_json_" + std::to_string(::getpid()) + name);
   std::ofstream(path) << text;
   return path;
 }
@@ -54,8 +55,8 @@ TEST(ModelJson, RoundTripsTheFittedValues) {
   std::ifstream in(spec_file);
   const json spec = json::parse(in);
   const CalibrationResult calibration = some_calibration(generic.params);
-  const std::string text = calibrated_model_json(spec, spec_file, calibration,
-                                                 {{"trip", "x.csv", fnv1a64_hex("abc"), 3}}, "9.9.9");
+  const std::string text =
+      calibrated_model_json(spec, spec_file, calibration, {{"trip", "x.csv", fnv1a64_hex("abc"), 3}}, "9.9.9");
   const json document = json::parse(text);
   EXPECT_TRUE(is_model_document(document));
   EXPECT_EQ(document["program"], "lab2road 9.9.9");
@@ -100,8 +101,8 @@ TEST(ModelJson, TheManualRuleRoundTrips) {
 TEST(ModelJson, BadFittedValuesNameTheKey) {
   const std::string spec_file = test::source_file("calibrations/paper_vehicle_4.vehicle.json");
   std::ifstream in(spec_file);
-  json document = json::parse(calibrated_model_json(json::parse(in), spec_file,
-                                                    some_calibration(load_vehicle(spec_file).params), {}, "1"));
+  json document = json::parse(
+      calibrated_model_json(json::parse(in), spec_file, some_calibration(load_vehicle(spec_file).params), {}, "1"));
   const auto expect_error = [&](json doc, const std::string& key) {
     const auto path = write_model("bad.model.json", doc.dump());
     try {
