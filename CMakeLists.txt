@@ -67,6 +67,8 @@ add_library(lab2road_coupling
   plugin/network_geometry.cpp
   plugin/replay.cpp
   plugin/run_outputs.cpp
+  plugin/study.cpp
+  plugin/speed_limits.cpp
 )
 target_include_directories(lab2road_coupling PUBLIC plugin)
 target_link_libraries(lab2road_coupling PUBLIC lab2road_model pugixml::pugixml)
@@ -89,6 +91,7 @@ add_executable(lab2road
   plugin/cli/calibrate_command.cpp
   plugin/cli/validate_command.cpp
   plugin/cli/diagnose_command.cpp
+  plugin/cli/study_command.cpp
   plugin/cli/measured_data.cpp
 )
 target_include_directories(lab2road PRIVATE plugin)

@@ -146,7 +146,9 @@ FleetModel Fleet::model_for(const std::string& vehicle_id, const std::string& vt
       return {&load(it->second), it->second};
     }
   }
-  for (const auto* files : {&vtype_files_, &mapped_files_}) {
+  // The run's --fleet mapping before the scenario's vType params: a what-if (a fleet renewal)
+  // replaces the scenario's cars without editing it. A vehicle's own param still wins.
+  for (const auto* files : {&mapped_files_, &vtype_files_}) {
     if (const auto it = files->find(vtype); it != files->end()) return {&load(it->second), it->second};
   }
   if (on_missing_ == OnMissingModel::generic && is_passenger_class(vclass)) {

@@ -21,5 +21,6 @@ int replay_command(int argc, const char* const* argv);
 int calibrate_command(int argc, const char* const* argv);
 int validate_command(int argc, const char* const* argv);
 int diagnose_command(int argc, const char* const* argv);
+int study_command(int argc, const char* const* argv);
 
 }  // namespace lab2road::cli

@@ -44,6 +44,7 @@ constexpr Subcommand kSubcommands[] = {
     {"calibrate", lab2road::cli::calibrate_command, "fit a vehicle's model to measured trips (lab test or road)"},
     {"validate", lab2road::cli::validate_command, "a model over measured trips, beside the measurement"},
     {"diagnose", lab2road::cli::diagnose_command, "which effect explains where a model and road trips disagree"},
+    {"study", lab2road::cli::study_command, "a baseline and variants of a scenario, side by side, with seeds"},
 };
 
 void print_usage(std::ostream& out) {

@@ -45,6 +45,8 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
       ("step-length", po::value<double>(), "SUMO step length, s (default: the scenario's)")
       ("end", po::value<double>(), "stop at this simulation time, s (default: the scenario's end, or when all vehicles arrived)")
       ("seed", po::value<int>(), "SUMO's random seed")
+      ("demand-scale", po::value<double>(), "the scenario's demand times this (SUMO's --scale)")
+      ("speed-limit", po::value(&run.speed_limits)->composing(), "a speed limit, km/h: edge:ID=KMH, type:TYPE=KMH or all=KMH; repeatable")
       ("config", po::value(&config_file), "read options from this file (KEY = VALUE per line, the long option names)")
       ("compare-sumo", po::value(&run.compare_sumo_class), "also evaluate SUMO's own model of this emission class (e.g. HBEFA4/PC_petrol_Euro-4) for every vehicle: sumo_co2_g beside co2_g in every output")
       ("quiet", "no progress line, no SUMO warnings");
@@ -71,6 +73,10 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
   if (vm.count("step-length")) run.step_length_s = vm["step-length"].as<double>();
   if (vm.count("end")) run.end_s = vm["end"].as<double>();
   if (vm.count("seed")) run.seed = vm["seed"].as<int>();
+  if (vm.count("demand-scale")) {
+    run.demand_scale = vm["demand-scale"].as<double>();
+    if (!(*run.demand_scale > 0.0 && *run.demand_scale <= 100.0)) throw std::invalid_argument("--demand-scale: expected a factor above 0 (1: the scenario's demand)");
+  }
   apply_environment_options(vm, environment, run.environment);
   run.quiet = vm.count("quiet") > 0;
   if (gui && vm.count("screenshot")) run.screenshot = std::filesystem::absolute(vm["screenshot"].as<std::string>());

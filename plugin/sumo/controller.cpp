@@ -23,6 +23,7 @@
 #include "network_geometry.hpp"
 #include "run_outputs.hpp"
 #include "simulation.hpp"
+#include "speed_limits.hpp"
 #include "vehicle_model.hpp"
 
 namespace lab2road {
@@ -66,6 +67,7 @@ std::vector<std::string> sumo_command(const RunOptions& options) {
   if (kOverTraci) command.insert(command.end(), {"--start", "true", "--quit-on-end", "true", "--window-size", "1200,800"});
   if (options.step_length_s) command.insert(command.end(), {"--step-length", std::to_string(*options.step_length_s)});
   if (options.seed) command.insert(command.end(), {"--seed", std::to_string(*options.seed)});
+  if (options.demand_scale) command.insert(command.end(), {"--scale", std::to_string(*options.demand_scale)});
   if (options.quiet) command.insert(command.end(), {"--no-warnings", "true"});
   return command;
 }
@@ -80,6 +82,8 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   fleet.load_all_named();  // a bad model file fails before SUMO starts
   const auto net_files = sumocfg_inputs(options.sumocfg, "net-file");
   const NetworkGeometry geometry = net_files.empty() ? NetworkGeometry() : NetworkGeometry(net_files.front());
+  const std::vector<EdgeSpeedLimit> speed_limits =
+      net_files.empty() ? std::vector<EdgeSpeedLimit>{} : resolve_speed_limits(net_files.front(), options.speed_limits);
 
   try {
     S::Simulation::start(sumo_command(options));
@@ -87,6 +91,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
     // SUMO has printed its own message on stderr already; this says which file and that we stop.
     throw InputError(options.sumocfg.string(), "", std::string("SUMO could not load the scenario: ") + error.what());
   }
+  for (const EdgeSpeedLimit& limit : speed_limits) S::Edge::setMaxSpeed(limit.edge, limit.speed_mps);
   const double dt_s = S::Simulation::getDeltaT();
   const bool ballistic = S::Simulation::getOption("step-method.ballistic") == "true";
   // The run's end is kept here, not passed to SUMO: SUMO closes its network at its own end time.
@@ -223,6 +228,8 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   summary["parameters"]["step_length_s"] = dt_s;
   summary["parameters"]["end_s"] = end_s;
   summary["parameters"]["seed"] = options.seed ? nlohmann::json(*options.seed) : nlohmann::json(nullptr);
+  summary["parameters"]["speed_limits"] = options.speed_limits;
+  summary["parameters"]["demand_scale"] = options.demand_scale ? nlohmann::json(*options.demand_scale) : nlohmann::json(1.0);
   summary["parameters"]["compare_sumo"] = options.compare_sumo_class;
   write_run_outputs(options.out_dir, accounting, summary, report, fleet.generic_vehicle_count(), comparing);
   return report;

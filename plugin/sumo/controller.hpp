@@ -21,6 +21,8 @@ struct RunOptions {
   RunEnvironment environment;
   std::optional<double> end_s;
   std::optional<int> seed;
+  std::optional<double> demand_scale;  // SUMO's --scale: the scenario's demand times this
+  std::vector<std::string> speed_limits;  // "edge:ID=KMH", "type:TYPE=KMH", "all=KMH" (speed_limits.hpp)
   bool quiet = false;
   std::string compare_sumo_class;  // e.g. HBEFA4/PC_petrol_Euro-4: SUMO's CO2 beside ours
   std::filesystem::path screenshot;  // gui only: a PNG of the view at the end

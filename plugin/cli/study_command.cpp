@@ -1,0 +1,143 @@
+// `lab2road study STUDY.json --out DIR [--jobs N]`: every variant × seed of a study as its own
+// `lab2road run` process (libsumo holds one simulation per process), N at a time; then the comparison.
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "commands.hpp"
+#include "effects.hpp"
+#include "fleet.hpp"
+#include "io/atomic_file.hpp"
+#include "study.hpp"
+
+namespace lab2road::cli {
+
+namespace po = boost::program_options;
+
+namespace {
+
+// Starts `lab2road run ARGS` with its output in run_dir/run.log; returns the child's pid.
+pid_t start_run(const StudyRun& run) {
+  std::filesystem::create_directories(run.out_dir);
+  const std::string log = (run.out_dir / "run.log").string();
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    close(fd);
+  }
+  std::vector<std::string> words{"lab2road", "run"};
+  words.insert(words.end(), run.arguments.begin(), run.arguments.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  execv("/proc/self/exe", argv.data());
+  _exit(127);
+}
+
+std::string last_line(const std::filesystem::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+}  // namespace
+
+int study_command(int argc, const char* const* argv) {
+  po::options_description options(
+      "lab2road study: a baseline and variants of a SUMO scenario, side by side, with seeds\n\n"
+      "usage: lab2road study STUDY.json --out DIR [--jobs N]\n\noptions");
+  std::string study_file, out_dir;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  options.add_options()("help,h", "show this help")("study", po::value(&study_file)->required(),
+                                                    "the study file (JSON); also the first positional argument")(
+      "out", po::value(&out_dir)->required(),
+      "output directory: VARIANT/seed_N/ per run, comparison.csv, comparison.md, diff_VARIANT.xml")(
+      "jobs", po::value(&jobs), "runs at a time (default: the number of cores)");
+  po::positional_options_description positional;
+  positional.add("study", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
+  if (vm.count("help")) {
+    std::cout << options
+              << "\nA run already complete in DIR (its summary.json, not partial) is not run again; a failed run is\n"
+                 "reported with its error and the rest goes on. Study file: docs/study.md.\n";
+    return kExitOk;
+  }
+  po::notify(vm);
+  if (jobs < 1 || jobs > 256) throw std::invalid_argument("--jobs: expected 1 to 256");
+
+  // Everything that can be wrong is found before any run starts: the study, and every model it names.
+  const Study study = read_study(study_file);
+  std::set<std::string> fleets;
+  for (const StudyVariant& v : study.variants) fleets.insert(v.changes.fleet ? v.changes.fleet->string() : "");
+  for (const std::string& fleet : fleets) {
+    Fleet check(study.scenario, fleet, OnMissingModel::error, Effects{});
+    check.load_all_named();
+  }
+  const std::vector<StudyRun> runs = study_runs(study, out_dir);
+
+  const auto& stop = stop_on_interrupt();
+  std::size_t done = 0, skipped = 0;
+  std::vector<std::string> failed;
+  std::map<pid_t, const StudyRun*> running;
+  std::size_t next = 0;
+  const auto progress = [&] {
+    std::fprintf(stderr, "\rlab2road study: %zu of %zu runs done (%zu resumed), %zu running, %zu failed   ", done,
+                 runs.size(), skipped, running.size(), failed.size());
+  };
+  while (next < runs.size() || !running.empty()) {
+    while (!stop.load() && next < runs.size() && running.size() < jobs) {
+      const StudyRun& run = runs[next++];
+      if (run_complete(run.out_dir)) {
+        ++done, ++skipped;
+        continue;
+      }
+      running[start_run(run)] = &run;
+    }
+    progress();
+    if (running.empty()) break;
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) continue;  // interrupted by the signal: wait again
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const StudyRun& run = *it->second;
+    running.erase(it);
+    ++done;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !run_complete(run.out_dir)) {
+      failed.push_back(run.variant + " seed " + std::to_string(run.seed) + ": " + last_line(run.out_dir / "run.log"));
+    }
+  }
+  std::fprintf(stderr, "\n");
+
+  const std::vector<VariantComparison> comparison = compare_study(study, runs);
+  const std::filesystem::path dir(out_dir);
+  write_file_atomically(dir / "comparison.csv", comparison_csv(comparison));
+  write_file_atomically(dir / "comparison.md", comparison_markdown(study, comparison, failed));
+  for (std::size_t k = 1; k < study.variants.size(); ++k) {
+    const std::string& name = study.variants[k].name;
+    write_file_atomically(dir / ("diff_" + name + ".xml"), edge_difference_xml(runs, "baseline", name));
+  }
+  for (const std::string& f : failed) std::cerr << "lab2road study: failed: " << f << "\n";
+  std::cout << comparison_markdown(study, comparison, failed);
+  if (stop.load()) {
+    std::cerr << "lab2road study: stopped; the complete runs are compared, the rest resumes with the same command\n";
+  }
+  return failed.empty() && !stop.load() ? kExitOk : kExitFailure;
+}
+
+}  // namespace lab2road::cli

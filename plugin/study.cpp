@@ -1,0 +1,369 @@
+#include "study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "effects.hpp"
+#include "io/input_error.hpp"
+
+namespace lab2road {
+
+namespace {
+
+using nlohmann::json;
+
+std::string format(const char* pattern, auto... values) {
+  char text[512];
+  std::snprintf(text, sizeof text, pattern, values...);
+  return text;
+}
+
+std::filesystem::path resolve(const std::filesystem::path& study_file, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  return p.is_absolute() ? p : std::filesystem::absolute(study_file.parent_path() / p).lexically_normal();
+}
+
+double number(const json& obj, const std::string& where, const char* key, double min, double max,
+              const std::string& source) {
+  const json& value = obj.at(key);
+  if (!value.is_number() || !std::isfinite(value.get<double>())) {
+    throw InputError(source, "key '" + where + key + "'", "expected a number");
+  }
+  const double x = value.get<double>();
+  if (x < min || x > max) {
+    throw InputError(source, "key '" + where + key + "'", format("expected %g to %g, got %g", min, max, x));
+  }
+  return x;
+}
+
+RunChanges read_changes(const json& obj, const std::string& where, const std::filesystem::path& file) {
+  const std::string source = file.string();
+  if (!obj.is_object()) throw InputError(source, "key '" + where + "'", "expected an object of changes");
+  static const std::set<std::string> kKeys = {
+      "name", "ambient_c", "altitude_offset_m", "start_coolant_c", "demand_scale", "effects", "fleet", "speed_limits"};
+  for (const auto& [key, value] : obj.items()) {
+    if (!kKeys.count(key)) {
+      throw InputError(source, "key '" + where + "." + key + "'",
+                       "unknown; expected name, ambient_c, altitude_offset_m, start_coolant_c, demand_scale, effects, "
+                       "fleet or speed_limits");
+    }
+  }
+  RunChanges c;
+  const std::string prefix = where + ".";
+  if (obj.contains("ambient_c")) c.ambient_c = number(obj, prefix, "ambient_c", -40, 60, source);
+  if (obj.contains("altitude_offset_m"))
+    c.altitude_offset_m = number(obj, prefix, "altitude_offset_m", -500, 5000, source);
+  if (obj.contains("start_coolant_c")) c.start_coolant_c = number(obj, prefix, "start_coolant_c", -40, 120, source);
+  if (obj.contains("demand_scale")) c.demand_scale = number(obj, prefix, "demand_scale", 0.01, 100, source);
+  if (obj.contains("effects")) {
+    const json& effects = obj.at("effects");
+    if (!effects.is_object()) throw InputError(source, "key '" + prefix + "effects'", "expected {effect: strength}");
+    for (const auto& [name, value] : effects.items()) {
+      if (find_effect(name) == nullptr) {
+        throw InputError(source, "key '" + prefix + "effects." + name + "'",
+                         "unknown effect; expected one of: " + effect_names());
+      }
+      if (!value.is_number() || !std::isfinite(value.get<double>())) {
+        throw InputError(source, "key '" + prefix + "effects." + name + "'", "expected a number (the strength)");
+      }
+      c.effects[name] = value.get<double>();
+    }
+  }
+  if (obj.contains("speed_limits")) {
+    const json& limits = obj.at("speed_limits");
+    if (!limits.is_object()) {
+      throw InputError(source, "key '" + prefix + "speed_limits'",
+                       "expected {\"edge:ID\" | \"type:TYPE\" | \"all\": km/h}");
+    }
+    for (const auto& [target, value] : limits.items()) {
+      const bool known = target == "all" || target.rfind("edge:", 0) == 0 || target.rfind("type:", 0) == 0;
+      if (!known || !value.is_number() || !(value.get<double>() > 0.0 && value.get<double>() <= 300.0)) {
+        throw InputError(source, "key '" + prefix + "speed_limits." + target + "'",
+                         "expected edge:ID, type:TYPE or all, with a limit of 0 to 300 km/h");
+      }
+      c.speed_limits_kmh[target] = value.get<double>();
+    }
+  }
+  if (obj.contains("fleet")) {
+    if (!obj.at("fleet").is_string()) throw InputError(source, "key '" + prefix + "fleet'", "expected a file name");
+    c.fleet = resolve(file, obj.at("fleet").get<std::string>());
+    if (!std::filesystem::exists(*c.fleet)) {
+      throw InputError(source, "key '" + prefix + "fleet'", "no such fleet mapping file: " + c.fleet->string());
+    }
+  }
+  return c;
+}
+
+RunChanges on_top(RunChanges base, const RunChanges& variant) {
+  if (variant.ambient_c) base.ambient_c = variant.ambient_c;
+  if (variant.altitude_offset_m) base.altitude_offset_m = variant.altitude_offset_m;
+  if (variant.start_coolant_c) base.start_coolant_c = variant.start_coolant_c;
+  if (variant.demand_scale) base.demand_scale = variant.demand_scale;
+  for (const auto& [name, strength] : variant.effects) base.effects[name] = strength;
+  if (variant.fleet) base.fleet = variant.fleet;
+  for (const auto& [target, kmh] : variant.speed_limits_kmh) base.speed_limits_kmh[target] = kmh;
+  return base;
+}
+
+bool same(const RunChanges& a, const RunChanges& b) {
+  return a.ambient_c == b.ambient_c && a.altitude_offset_m == b.altitude_offset_m &&
+         a.start_coolant_c == b.start_coolant_c && a.demand_scale == b.demand_scale && a.effects == b.effects &&
+         a.fleet == b.fleet && a.speed_limits_kmh == b.speed_limits_kmh;
+}
+
+std::string number_text(double x) {
+  std::ostringstream out;
+  out.precision(10);
+  out << x;
+  return out.str();
+}
+
+}  // namespace
+
+Study parse_study(const std::string& text, const std::filesystem::path& path) {
+  const std::string source = path.string();
+  const json root = json::parse(text, nullptr, false);
+  if (root.is_discarded() || !root.is_object()) throw InputError(source, "", "not a JSON object (a study file)");
+  static const std::set<std::string> kKeys = {"scenario", "seeds", "end_s", "baseline", "variants", "description"};
+  for (const auto& [key, value] : root.items()) {
+    if (!kKeys.count(key)) {
+      throw InputError(source, "key '" + key + "'",
+                       "unknown; expected scenario, seeds, end_s, baseline, variants or description");
+    }
+  }
+  Study study;
+  study.file = std::filesystem::absolute(path);
+  if (!root.contains("scenario") || !root.at("scenario").is_string()) {
+    throw InputError(source, "key 'scenario'", "missing; expected the sumocfg, relative to the study file");
+  }
+  study.scenario = resolve(study.file, root.at("scenario").get<std::string>());
+  if (!std::filesystem::exists(study.scenario)) {
+    throw InputError(source, "key 'scenario'", "no such SUMO configuration: " + study.scenario.string());
+  }
+  if (root.contains("seeds")) {
+    const json& seeds = root.at("seeds");
+    if (!seeds.is_array() || seeds.empty()) throw InputError(source, "key 'seeds'", "expected a list of integers");
+    for (const json& s : seeds) {
+      if (!s.is_number_integer()) throw InputError(source, "key 'seeds'", "expected integers, got " + s.dump());
+      study.seeds.push_back(s.get<int>());
+    }
+    if (std::set<int>(study.seeds.begin(), study.seeds.end()).size() != study.seeds.size()) {
+      throw InputError(source, "key 'seeds'", "a seed appears twice");
+    }
+  } else {
+    study.seeds = {1};
+  }
+  if (root.contains("end_s")) study.end_s = number(root, "", "end_s", 1, 1e7, source);
+  const RunChanges baseline =
+      root.contains("baseline") ? read_changes(root.at("baseline"), "baseline", study.file) : RunChanges{};
+  study.variants.push_back({"baseline", baseline});
+  if (!root.contains("variants") || !root.at("variants").is_array() || root.at("variants").empty()) {
+    throw InputError(source, "key 'variants'", "missing; expected a list of variants, each with a name and changes");
+  }
+  std::set<std::string> names{"baseline"};
+  for (std::size_t k = 0; k < root.at("variants").size(); ++k) {
+    const json& v = root.at("variants")[k];
+    const std::string where = "variants[" + std::to_string(k) + "]";
+    if (!v.is_object() || !v.contains("name") || !v.at("name").is_string() || v.at("name").get<std::string>().empty()) {
+      throw InputError(source, "key '" + where + ".name'", "missing; every variant has a name");
+    }
+    const std::string name = v.at("name").get<std::string>();
+    if (name.find_first_of("/\\ ") != std::string::npos) {
+      throw InputError(source, "key '" + where + ".name'",
+                       "'" + name + "': expected no spaces or slashes (a directory name)");
+    }
+    if (!names.insert(name).second)
+      throw InputError(source, "key '" + where + ".name'", "'" + name + "' appears twice");
+    const RunChanges changes = on_top(baseline, read_changes(v, where, study.file));
+    if (same(changes, baseline)) {
+      throw InputError(source, "key '" + where + "'", "variant '" + name + "' changes nothing against the baseline");
+    }
+    study.variants.push_back({name, changes});
+  }
+  return study;
+}
+
+Study read_study(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", "cannot open the study file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_study(text.str(), path);
+}
+
+std::vector<StudyRun> study_runs(const Study& study, const std::filesystem::path& out_dir) {
+  std::vector<StudyRun> runs;
+  for (const StudyVariant& v : study.variants) {
+    for (const int seed : study.seeds) {
+      StudyRun run{v.name, seed, out_dir / v.name / ("seed_" + std::to_string(seed)), {}};
+      std::vector<std::string>& a = run.arguments;
+      a = {study.scenario.string(), "--out", run.out_dir.string(), "--seed", std::to_string(seed), "--quiet"};
+      if (study.end_s) a.insert(a.end(), {"--end", number_text(*study.end_s)});
+      const RunChanges& c = v.changes;
+      if (c.ambient_c) a.insert(a.end(), {"--ambient-c", number_text(*c.ambient_c)});
+      if (c.altitude_offset_m) a.insert(a.end(), {"--altitude-offset-m", number_text(*c.altitude_offset_m)});
+      if (c.start_coolant_c) a.insert(a.end(), {"--start-coolant-c", number_text(*c.start_coolant_c)});
+      if (c.demand_scale) a.insert(a.end(), {"--demand-scale", number_text(*c.demand_scale)});
+      for (const auto& [name, strength] : c.effects)
+        a.insert(a.end(), {"--effect", name + "=" + number_text(strength)});
+      if (c.fleet) a.insert(a.end(), {"--fleet", c.fleet->string()});
+      for (const auto& [target, kmh] : c.speed_limits_kmh)
+        a.insert(a.end(), {"--speed-limit", target + "=" + number_text(kmh)});
+      runs.push_back(std::move(run));
+    }
+  }
+  return runs;
+}
+
+bool run_complete(const std::filesystem::path& run_dir) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(run_dir / "summary.json", error)) return false;
+  std::ifstream in(run_dir / "summary.json");
+  if (!in) return false;
+  const json summary = json::parse(in, nullptr, false);
+  return !summary.is_discarded() && summary.value("partial", true) == false;
+}
+
+MeanInterval mean_interval(const std::vector<double>& values) {
+  MeanInterval m;
+  m.n = values.size();
+  if (values.empty()) return m;
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  m.mean = sum / static_cast<double>(m.n);
+  if (m.n < 2) return m;
+  double ss = 0.0;
+  for (const double v : values) ss += (v - m.mean) * (v - m.mean);
+  const double sd = std::sqrt(ss / static_cast<double>(m.n - 1));
+  // Student's t, two-sided 95 %, by degrees of freedom (1…30; beyond, 1.96).
+  static constexpr double kT[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                  2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                  2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  const std::size_t dof = m.n - 1;
+  const double t = dof <= 30 ? kT[dof - 1] : 1.96;
+  m.half_width_95 = t * sd / std::sqrt(static_cast<double>(m.n));
+  return m;
+}
+
+std::vector<VariantComparison> compare_study(const Study& study, const std::vector<StudyRun>& runs) {
+  // Totals per variant and seed.
+  std::map<std::string, std::map<int, json>> totals;
+  for (const StudyRun& r : runs) {
+    if (!run_complete(r.out_dir)) continue;
+    std::ifstream in(r.out_dir / "summary.json");
+    totals[r.variant][r.seed] = json::parse(in)["totals"];
+  }
+  std::vector<VariantComparison> out;
+  const auto& base = totals["baseline"];
+  for (const StudyVariant& v : study.variants) {
+    VariantComparison c;
+    c.variant = v.name;
+    std::vector<double> co2, gkm, fuel, km, hours, change;
+    for (const auto& [seed, t] : totals[v.name]) {
+      co2.push_back(t["co2_g"].get<double>() / 1000.0);
+      gkm.push_back(t["co2_gkm"].get<double>());
+      fuel.push_back(t["fuel_g"].get<double>() / 1000.0);
+      km.push_back(t["distance_km"].get<double>());
+      hours.push_back(t["vehicle_s"].get<double>() / 3600.0);
+      if (const auto b = base.find(seed); b != base.end()) {
+        change.push_back(100.0 * (t["co2_g"].get<double>() / b->second["co2_g"].get<double>() - 1.0));
+      }
+    }
+    c.runs = co2.size();
+    c.co2_kg = mean_interval(co2);
+    c.co2_gkm = mean_interval(gkm);
+    c.fuel_kg = mean_interval(fuel);
+    c.distance_km = mean_interval(km);
+    c.vehicle_h = mean_interval(hours);
+    c.co2_change_pct = mean_interval(change);
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string comparison_csv(const std::vector<VariantComparison>& comparison) {
+  std::ostringstream csv;
+  csv << "variant,runs,co2_kg,co2_kg_ci95,co2_gkm,co2_gkm_ci95,fuel_kg,distance_km,vehicle_h,co2_change_pct,"
+         "co2_change_pct_ci95\n";
+  for (const VariantComparison& c : comparison) {
+    csv << c.variant << ',' << c.runs << ',' << number_text(c.co2_kg.mean) << ',' << number_text(c.co2_kg.half_width_95)
+        << ',' << number_text(c.co2_gkm.mean) << ',' << number_text(c.co2_gkm.half_width_95) << ','
+        << number_text(c.fuel_kg.mean) << ',' << number_text(c.distance_km.mean) << ',' << number_text(c.vehicle_h.mean)
+        << ',' << number_text(c.co2_change_pct.mean) << ',' << number_text(c.co2_change_pct.half_width_95) << '\n';
+  }
+  return csv.str();
+}
+
+std::string comparison_markdown(const Study& study, const std::vector<VariantComparison>& comparison,
+                                const std::vector<std::string>& failed) {
+  std::ostringstream md;
+  md << "# Study " << study.file.filename().string() << "\n\nScenario `" << study.scenario.string() << "`, "
+     << study.seeds.size() << " seed(s) per variant. Means over the seeds with their 95 % intervals (Student's t); "
+     << "the change against the baseline is paired by seed, so traffic noise common to both cancels.\n\n"
+     << "| variant | runs | CO2 t | g/km | fuel t | vehicle-km | vehicle-h | CO2 vs baseline |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (const VariantComparison& c : comparison) {
+    md << format("| %s | %zu | %.3f ± %.3f | %.1f ± %.1f | %.3f | %.0f | %.1f | %s |\n", c.variant.c_str(), c.runs,
+                 c.co2_kg.mean / 1000.0, c.co2_kg.half_width_95 / 1000.0, c.co2_gkm.mean, c.co2_gkm.half_width_95,
+                 c.fuel_kg.mean / 1000.0, c.distance_km.mean, c.vehicle_h.mean,
+                 c.variant == "baseline"
+                     ? "–"
+                     : format("%+.2f %% ± %.2f", c.co2_change_pct.mean, c.co2_change_pct.half_width_95).c_str());
+  }
+  if (!failed.empty()) {
+    md << "\nFailed runs (left out above):\n\n";
+    for (const std::string& f : failed) md << "- " << f << "\n";
+  }
+  return md.str();
+}
+
+std::string edge_difference_xml(const std::vector<StudyRun>& runs, const std::string& baseline,
+                                const std::string& variant) {
+  // Per edge the CO2 (g) and distance summed over the run's intervals, mean over the seeds.
+  const auto edge_means = [&](const std::string& name) {
+    std::map<std::string, std::pair<double, double>> sum;  // edge → (co2_g, km)
+    std::size_t n = 0;
+    for (const StudyRun& r : runs) {
+      if (r.variant != name || !run_complete(r.out_dir)) continue;
+      ++n;
+      std::ifstream in(r.out_dir / "edges.csv");
+      std::string line;
+      std::getline(in, line);  // header: interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,...
+      while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::stringstream row(line);
+        for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+        if (cells.size() < 6) continue;
+        sum[cells[2]].first += std::stod(cells[3]);
+        sum[cells[2]].second += std::stod(cells[5]);
+      }
+    }
+    const double runs_n = static_cast<double>(std::max<std::size_t>(1, n));
+    for (auto& [edge, v] : sum) v = {v.first / runs_n, v.second / runs_n};
+    return sum;
+  };
+  const auto base = edge_means(baseline), other = edge_means(variant);
+  std::set<std::string> edges;
+  for (const auto& [e, v] : base) edges.insert(e);
+  for (const auto& [e, v] : other) edges.insert(e);
+  std::ostringstream xml;
+  xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- lab2road study: " << variant << " minus " << baseline
+      << ", per edge, means over the seeds: co2_g_diff (g), co2_gkm_diff (g per vehicle-km), co2_g_baseline. -->\n"
+      << "<meandata>\n    <interval begin=\"0\" end=\"86400\" id=\"" << variant << "_minus_" << baseline << "\">\n";
+  for (const std::string& e : edges) {
+    const auto b = base.count(e) ? base.at(e) : std::pair{0.0, 0.0};
+    const auto o = other.count(e) ? other.at(e) : std::pair{0.0, 0.0};
+    const double gkm_b = b.second > 0 ? b.first / b.second : 0.0, gkm_o = o.second > 0 ? o.first / o.second : 0.0;
+    xml << "        <edge id=\"" << e << "\" co2_g_diff=\"" << number_text(o.first - b.first) << "\" co2_gkm_diff=\""
+        << number_text(gkm_o - gkm_b) << "\" co2_g_baseline=\"" << number_text(b.first) << "\"/>\n";
+  }
+  xml << "    </interval>\n</meandata>\n";
+  return xml.str();
+}
+
+}  // namespace lab2road

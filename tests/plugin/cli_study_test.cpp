@@ -1,0 +1,84 @@
+// `lab2road study` on real SUMO: a small study on the hill road, run as a user runs it.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace lab2road::test {
+namespace {
+
+const std::string kStudy = source_path("tests/plugin/scenarios/hill_road/study.json");
+const std::string kHill = source_path("tests/plugin/scenarios/hill_road/hill.sumocfg");
+
+std::map<std::string, std::vector<std::string>> comparison_rows(const std::filesystem::path& dir) {
+  std::map<std::string, std::vector<std::string>> rows;
+  for (const auto& row : read_csv(dir / "comparison.csv")) {
+    if (!row.empty() && row[0] != "variant") rows[row[0]] = row;
+  }
+  return rows;
+}
+
+double change_pct(const std::vector<std::string>& row) { return std::stod(row[9]); }
+double change_ci(const std::vector<std::string>& row) { return std::stod(row[10]); }
+
+TEST(Study, RunsVariantsAndComparesThemWithKnownDirections) {
+  const auto dir = temp_path("study");
+  std::filesystem::remove_all(dir);
+  const CliRun r = run_cli("study " + kStudy + " --out " + dir.string() + " --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto rows = comparison_rows(dir);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows["baseline"][1], "3");
+  EXPECT_GT(change_pct(rows["hot_day_ac"]), change_ci(rows["hot_day_ac"]));        // A/C raises CO2
+  EXPECT_GT(change_pct(rows["payload_300kg"]), change_ci(rows["payload_300kg"]));  // payload raises it
+  EXPECT_LT(std::abs(change_pct(rows["baseline_again"])), 0.5);                    // only noise
+  EXPECT_TRUE(std::filesystem::exists(dir / "comparison.md"));
+  const std::string diff = read_file(dir / "diff_payload_300kg.xml");
+  EXPECT_NE(diff.find("co2_g_diff"), std::string::npos);
+
+  // The baseline is exactly a plain run with the same arguments.
+  const auto plain = temp_path("study_plain");
+  const CliRun p = run_cli("run " + kHill + " --out " + plain.string() + " --seed 2 --quiet --ambient-c 35");
+  ASSERT_EQ(p.status, 0) << p.out;
+  EXPECT_EQ(read_file(plain / "edges.csv"), read_file(dir / "baseline" / "seed_2" / "edges.csv"));
+  EXPECT_EQ(read_file(plain / "vehicles.csv"), read_file(dir / "baseline" / "seed_2" / "vehicles.csv"));
+
+  // It resumes: a second call runs nothing again and compares the same.
+  const auto before = std::filesystem::last_write_time(dir / "payload_300kg" / "seed_1" / "summary.json");
+  const CliRun again = run_cli("study " + kStudy + " --out " + dir.string());
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_NE(again.out.find("12 resumed"), std::string::npos) << again.out;
+  EXPECT_EQ(std::filesystem::last_write_time(dir / "payload_300kg" / "seed_1" / "summary.json"), before);
+  EXPECT_EQ(comparison_rows(dir), rows);
+}
+
+TEST(Study, AFailedRunIsReportedAndTheRestGoesOn) {
+  const auto dir = temp_path("study_failing");
+  std::filesystem::remove_all(dir);
+  const auto study = temp_file("failing_study.json", R"({"scenario": ")" + kHill + R"(", "seeds": [1],
+      "variants": [{"name": "crowded", "demand_scale": 2}, {"name": "lighter", "effects": {"payload_mass": -100}}]})");
+  std::filesystem::create_directories(dir / "crowded" / "seed_1");
+  // A directory where the run's summary.json should go: the run cannot write its outputs.
+  std::filesystem::create_directories(dir / "crowded" / "seed_1" / "summary.json" / "blocked");
+  const CliRun r = run_cli("study " + study.string() + " --out " + dir.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("failed: crowded seed 1"), std::string::npos) << r.out;
+  const auto rows = comparison_rows(dir);
+  EXPECT_EQ(rows.at("lighter")[1], "1");  // the others ran
+  EXPECT_EQ(rows.at("crowded")[1], "0");
+}
+
+TEST(Study, BadStudiesFailBeforeAnythingRuns) {
+  const auto dir = temp_path("study_bad");
+  std::filesystem::remove_all(dir);
+  const auto study = temp_file(
+      "bad_study.json", R"({"scenario": ")" + kHill + R"(", "variants": [{"name": "x", "effects": {"roof_box": 1}}]})");
+  const CliRun r = run_cli("study " + study.string() + " --out " + dir.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("roof_box"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "baseline"));
+}
+
+}  // namespace
+}  // namespace lab2road::test
