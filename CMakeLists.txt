@@ -95,6 +95,12 @@ add_executable(lab2road
   plugin/cli/measured_data.cpp
 )
 target_include_directories(lab2road PRIVATE plugin)
+# `lab2road study` under mpirun/srun: the ranks share the runs (Open MPI from Debian; optional).
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(lab2road PRIVATE LAB2ROAD_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_libraries(lab2road PRIVATE MPI::MPI_CXX)
+endif()
 target_link_libraries(lab2road PRIVATE lab2road_coupling Boost::program_options ${CMAKE_DL_LIBS})
 add_dependencies(lab2road lab2road_sumo lab2road_traci)
 set(LAB2ROAD_SUMO_HOME "/usr/share/sumo" CACHE PATH "SUMO_HOME when the environment has none")

@@ -6,11 +6,17 @@
 
 #include <boost/program_options.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <thread>
+
+#ifdef LAB2ROAD_MPI
+#include <mpi.h>
+#endif
 
 #include "commands.hpp"
 #include "effects.hpp"
@@ -54,6 +60,63 @@ std::string last_line(const std::filesystem::path& log) {
   return last;
 }
 
+// Under mpirun (or srun), each rank takes every size-th run of the list; rank 0 gathers the failures
+// and writes the comparison, from the run directories on the shared file system.
+struct MpiWorld {
+  int rank = 0, size = 1;
+  bool active = false;
+};
+
+MpiWorld mpi_start() {
+  MpiWorld world;
+#ifdef LAB2ROAD_MPI
+  const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+  if (launched) {
+    MPI_Init(nullptr, nullptr);
+    MPI_Comm_rank(MPI_COMM_WORLD, &world.rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &world.size);
+    world.active = true;
+  }
+#endif
+  return world;
+}
+
+// Every rank's failures, on rank 0 (the others get their own back).
+std::vector<std::string> gather_failures(const MpiWorld& world, const std::vector<std::string>& own) {
+  if (!world.active) return own;
+#ifdef LAB2ROAD_MPI
+  std::string text;
+  for (const std::string& f : own) text += f + "\n";
+  int length = static_cast<int>(text.size());
+  std::vector<int> lengths(static_cast<std::size_t>(world.size)), offsets(static_cast<std::size_t>(world.size));
+  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  int total = 0;
+  for (int r = 0; r < world.size; ++r) {
+    offsets[static_cast<std::size_t>(r)] = total;
+    total += lengths[static_cast<std::size_t>(r)];
+  }
+  std::string all(static_cast<std::size_t>(std::max(total, 1)), '\0');
+  MPI_Gatherv(text.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (world.rank != 0) return own;
+  std::vector<std::string> failures;
+  std::istringstream lines(all.substr(0, static_cast<std::size_t>(total)));
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.empty()) failures.push_back(line);
+  }
+  return failures;
+#else
+  return own;
+#endif
+}
+
+void mpi_finish(const MpiWorld& world) {
+#ifdef LAB2ROAD_MPI
+  if (world.active) MPI_Finalize();
+#else
+  (void)world;
+#endif
+}
+
 }  // namespace
 
 int study_command(int argc, const char* const* argv) {
@@ -61,7 +124,9 @@ int study_command(int argc, const char* const* argv) {
       "lab2road study: a baseline and variants of a SUMO scenario, side by side, with seeds\n\n"
       "usage: lab2road study STUDY.json --out DIR [--jobs N]\n\noptions");
   std::string study_file, out_dir;
-  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  const MpiWorld world = mpi_start();
+  // Under MPI the ranks are the parallelism: one run at a time per rank unless --jobs says otherwise.
+  unsigned jobs = world.active ? 1u : std::max(1u, std::thread::hardware_concurrency());
   options.add_options()("help,h", "show this help")("study", po::value(&study_file)->required(),
                                                     "the study file (JSON); also the first positional argument")(
       "out", po::value(&out_dir)->required(),
@@ -89,6 +154,10 @@ int study_command(int argc, const char* const* argv) {
     check.load_all_named();
   }
   const std::vector<StudyRun> runs = study_runs(study, out_dir);
+  std::vector<const StudyRun*> mine;  // this rank's share: every size-th run
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(world.size)) == world.rank) mine.push_back(&runs[i]);
+  }
 
   const auto& stop = stop_on_interrupt();
   std::size_t done = 0, skipped = 0;
@@ -96,12 +165,14 @@ int study_command(int argc, const char* const* argv) {
   std::map<pid_t, const StudyRun*> running;
   std::size_t next = 0;
   const auto progress = [&] {
-    std::fprintf(stderr, "\rlab2road study: %zu of %zu runs done (%zu resumed), %zu running, %zu failed   ", done,
-                 runs.size(), skipped, running.size(), failed.size());
+    if (world.rank != 0) return;
+    std::fprintf(stderr, "\rlab2road study: %zu of %zu runs done (%zu resumed), %zu running, %zu failed%s   ", done,
+                 mine.size(), skipped, running.size(), failed.size(),
+                 world.active ? (" (rank 0 of " + std::to_string(world.size) + ")").c_str() : "");
   };
-  while (next < runs.size() || !running.empty()) {
-    while (!stop.load() && next < runs.size() && running.size() < jobs) {
-      const StudyRun& run = runs[next++];
+  while (next < mine.size() || !running.empty()) {
+    while (!stop.load() && next < mine.size() && running.size() < jobs) {
+      const StudyRun& run = *mine[next++];
       if (run_complete(run.out_dir)) {
         ++done, ++skipped;
         continue;
@@ -122,7 +193,12 @@ int study_command(int argc, const char* const* argv) {
       failed.push_back(run.variant + " seed " + std::to_string(run.seed) + ": " + last_line(run.out_dir / "run.log"));
     }
   }
-  std::fprintf(stderr, "\n");
+  if (world.rank == 0) std::fprintf(stderr, "\n");
+  failed = gather_failures(world, failed);  // after every rank has finished its share
+  if (world.rank != 0) {
+    mpi_finish(world);
+    return kExitOk;
+  }
 
   const std::vector<VariantComparison> comparison = compare_study(study, runs);
   const std::filesystem::path dir(out_dir);
@@ -137,6 +213,7 @@ int study_command(int argc, const char* const* argv) {
   if (stop.load()) {
     std::cerr << "lab2road study: stopped; the complete runs are compared, the rest resumes with the same command\n";
   }
+  mpi_finish(world);
   return failed.empty() && !stop.load() ? kExitOk : kExitFailure;
 }
 

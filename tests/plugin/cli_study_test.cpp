@@ -53,6 +53,21 @@ TEST(Study, RunsVariantsAndComparesThemWithKnownDirections) {
   EXPECT_EQ(comparison_rows(dir), rows);
 }
 
+TEST(Study, UnderMpiTheRanksShareTheRunsAndTheComparisonIsTheLocalOne) {
+  if (run_cli_command("command -v mpirun").status != 0) GTEST_SKIP() << "no mpirun (openmpi-bin)";
+  const auto local = temp_path("study_local"), mpi = temp_path("study_mpi");
+  std::filesystem::remove_all(local);
+  std::filesystem::remove_all(mpi);
+  ASSERT_EQ(run_cli("study " + kStudy + " --out " + local.string() + " --jobs 2").status, 0);
+  const std::string as_root = geteuid() == 0 ? " --allow-run-as-root" : "";
+  const CliRun r = run_cli_command("mpirun --oversubscribe" + as_root + " -np 2 " + std::string(LAB2ROAD_BINARY) +
+                                   " study " + kStudy + " --out " + mpi.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("rank 0 of 2"), std::string::npos) << r.out;  // MPI was there, not two local studies
+  EXPECT_EQ(read_file(mpi / "comparison.csv"), read_file(local / "comparison.csv"));
+  EXPECT_EQ(read_file(mpi / "diff_payload_300kg.xml"), read_file(local / "diff_payload_300kg.xml"));
+}
+
 TEST(Study, AFailedRunIsReportedAndTheRestGoesOn) {
   const auto dir = temp_path("study_failing");
   std::filesystem::remove_all(dir);
