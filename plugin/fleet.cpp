@@ -1,5 +1,8 @@
 #include "fleet.hpp"
 
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <pugixml.hpp>
 #include <sstream>
@@ -97,13 +100,45 @@ Fleet::Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& 
       const auto comma = line.find(',');
       if (comma == std::string::npos || comma == 0 || comma + 1 == line.size()) {
         throw InputError(fleet_file.string(), "line " + std::to_string(line_number),
-                         "expected VTYPE,MODEL_FILE (a vType or vTypeDistribution id and a model file)");
+                         "expected VTYPE,MODEL_FILE[,SHARE] (a vType or vTypeDistribution id, a model file, and the "
+                         "share of that vType's vehicles it gets)");
       }
-      const std::string file = resolve(fleet_file, line.substr(comma + 1)).string();
+      std::string rest = line.substr(comma + 1);
+      double share = 1.0;
+      bool has_share = false;
+      if (const auto second = rest.find(','); second != std::string::npos) {
+        const std::string text = rest.substr(second + 1);
+        char* end = nullptr;
+        share = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !(share > 0.0 && share <= 1.0)) {
+          throw InputError(fleet_file.string(), "line " + std::to_string(line_number),
+                           "share '" + text + "': expected a share between 0 and 1");
+        }
+        rest = rest.substr(0, second);
+        has_share = true;
+      }
+      const std::string file = resolve(fleet_file, rest).string();
       const std::string id = line.substr(0, comma);
-      mapped_files_[id] = file;
+      std::vector<std::string> ids{id};
       if (const auto members = distributions_.find(id); members != distributions_.end()) {
-        for (const std::string& member : members->second) mapped_files_.try_emplace(member, file);
+        ids.insert(ids.end(), members->second.begin(), members->second.end());
+      }
+      for (const std::string& target : ids) {
+        if (has_share) {
+          shared_files_[target].push_back({file, share});
+        } else if (target == id) {
+          mapped_files_[target] = file;
+        } else {
+          mapped_files_.try_emplace(target, file);
+        }
+      }
+    }
+    for (const auto& [vtype, models] : shared_files_) {
+      double total = 0.0;
+      for (const auto& [file, share] : models) total += share;
+      if (std::abs(total - 1.0) > 1e-6) {
+        throw InputError(fleet_file.string(), "vType '" + vtype + "'",
+                         "the shares of its models add up to " + std::to_string(total) + "; expected 1");
       }
     }
   }
@@ -112,6 +147,9 @@ Fleet::Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& 
 void Fleet::load_all_named() {
   for (const auto* files : {&vtype_files_, &vehicle_files_, &mapped_files_}) {
     for (const auto& [id, file] : *files) load(file);
+  }
+  for (const auto& [vtype, models] : shared_files_) {
+    for (const auto& [file, share] : models) load(file);
   }
 }
 
@@ -139,12 +177,31 @@ const VehicleParams& Fleet::generic_for(const std::string& vclass) {
 }
 
 FleetModel Fleet::model_for(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass) {
-  if (const auto it = vehicle_files_.find(vehicle_id); it != vehicle_files_.end()) return {&load(it->second), it->second};
+  if (const auto it = vehicle_files_.find(vehicle_id); it != vehicle_files_.end())
+    return {&load(it->second), it->second};
   // A flow's vehicles are FLOW.N.
   if (const auto dot = vehicle_id.rfind('.'); dot != std::string::npos) {
     if (const auto it = vehicle_files_.find(vehicle_id.substr(0, dot)); it != vehicle_files_.end()) {
       return {&load(it->second), it->second};
     }
+  }
+  // Shares: each vehicle of the vType draws its model by a hash of its id, the same in every run.
+  if (const auto it = shared_files_.find(vtype); it != shared_files_.end()) {
+    std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a
+    for (const unsigned char c : vehicle_id) hash = (hash ^ c) * 0x100000001b3ULL;
+    // FNV's high bits barely move with the last character (FLOW.1, FLOW.2, ...): mixed (splitmix64).
+    hash ^= hash >> 30;
+    hash *= 0xbf58476d1ce4e5b9ULL;
+    hash ^= hash >> 27;
+    hash *= 0x94d049bb133111ebULL;
+    hash ^= hash >> 31;
+    const double u = static_cast<double>(hash >> 11) / 9007199254740992.0;  // [0, 1)
+    double cumulative = 0.0;
+    for (const auto& [file, share] : it->second) {
+      cumulative += share;
+      if (u < cumulative) return {&load(file), file};
+    }
+    return {&load(it->second.back().first), it->second.back().first};
   }
   // The run's --fleet mapping before the scenario's vType params: a what-if (a fleet renewal)
   // replaces the scenario's cars without editing it. A vehicle's own param still wins.
@@ -155,10 +212,11 @@ FleetModel Fleet::model_for(const std::string& vehicle_id, const std::string& vt
     ++generic_vehicles_;
     return {&generic_for("passenger"), "generic:passenger"};
   }
-  throw InputError(sumocfg_, "vType '" + vtype + "'", "vehicle '" + vehicle_id + "' of vType '" + vtype + "' (vClass " + vclass +
-                           ") has no model: give the vType <param key=\"lab2road.vehicle\" value=\"FILE\"/>, map it "
-                           "in --fleet, or use --on-missing generic" +
-                           (is_passenger_class(vclass) ? "" : " (generic models exist for passenger cars only)"));
+  throw InputError(sumocfg_, "vType '" + vtype + "'",
+                   "vehicle '" + vehicle_id + "' of vType '" + vtype + "' (vClass " + vclass +
+                       ") has no model: give the vType <param key=\"lab2road.vehicle\" value=\"FILE\"/>, map it "
+                       "in --fleet, or use --on-missing generic" +
+                       (is_passenger_class(vclass) ? "" : " (generic models exist for passenger cars only)"));
 }
 
 }  // namespace lab2road

@@ -45,6 +45,7 @@ class Fleet {
   std::map<std::string, std::string> vtype_files_;    // vType id → model file (absolute)
   std::map<std::string, std::string> vehicle_files_;  // vehicle or flow id → model file
   std::map<std::string, std::string> mapped_files_;   // from the fleet mapping file
+  std::map<std::string, std::vector<std::pair<std::string, double>>> shared_files_;  // vType → (model, share)
   std::map<std::string, std::vector<std::string>> distributions_;  // vTypeDistribution → member vTypes
   std::map<std::string, std::unique_ptr<VehicleParams>> models_;
   std::string sumocfg_;

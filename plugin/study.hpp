@@ -73,6 +73,8 @@ std::vector<VariantComparison> compare_study(const Study& study, const std::vect
 std::string comparison_csv(const std::vector<VariantComparison>& comparison);
 std::string comparison_markdown(const Study& study, const std::vector<VariantComparison>& comparison,
                                 const std::vector<std::string>& failed);
+// Per edge and variant: the baseline's and the variant's CO2 (g, means over the seeds) and the change.
+std::string edge_comparison_csv(const Study& study, const std::vector<StudyRun>& runs);
 std::string edge_difference_xml(const std::vector<StudyRun>& runs, const std::string& baseline,
                                 const std::string& variant);
 

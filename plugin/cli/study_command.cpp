@@ -22,6 +22,7 @@
 #include "effects.hpp"
 #include "fleet.hpp"
 #include "io/atomic_file.hpp"
+#include "measured_data.hpp"
 #include "study.hpp"
 
 namespace lab2road::cli {
@@ -204,9 +205,20 @@ int study_command(int argc, const char* const* argv) {
   const std::filesystem::path dir(out_dir);
   write_file_atomically(dir / "comparison.csv", comparison_csv(comparison));
   write_file_atomically(dir / "comparison.md", comparison_markdown(study, comparison, failed));
+  write_file_atomically(dir / "comparison_edges.csv", edge_comparison_csv(study, runs));
   for (std::size_t k = 1; k < study.variants.size(); ++k) {
     const std::string& name = study.variants[k].name;
     write_file_atomically(dir / ("diff_" + name + ".xml"), edge_difference_xml(runs, "baseline", name));
+  }
+  // The plots: a bar chart of the variants, a map of each variant's CO2 difference per edge.
+  const auto nets = sumocfg_inputs(study.scenario, "net-file");
+  const std::filesystem::path script = scripts_dir() / "plot_study.py";
+  if (!nets.empty() && std::filesystem::exists(script)) {
+    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string command =
+        python + " '" + script.string() + "' '" + dir.string() + "' '" + nets.front().string() + "' > /dev/null";
+    if (std::system(command.c_str()) != 0)
+      std::cerr << "lab2road study: warning: the plots failed (" << command << ")\n";
   }
   for (const std::string& f : failed) std::cerr << "lab2road study: failed: " << f << "\n";
   std::cout << comparison_markdown(study, comparison, failed);

@@ -36,6 +36,19 @@ TEST(Study, RunsVariantsAndComparesThemWithKnownDirections) {
   EXPECT_TRUE(std::filesystem::exists(dir / "comparison.md"));
   const std::string diff = read_file(dir / "diff_payload_300kg.xml");
   EXPECT_NE(diff.find("co2_g_diff"), std::string::npos);
+  // Per edge: every edge of the payload variant emits more than in the baseline.
+  std::size_t payload_edges = 0;
+  for (const auto& row : read_csv(dir / "comparison_edges.csv")) {
+    if (row.size() < 5 || row[1] != "payload_300kg") continue;
+    ++payload_edges;
+    EXPECT_GT(std::stod(row[4]), 0.0) << row[0];
+  }
+  EXPECT_GT(payload_edges, 0u);
+  for (const char* png : {"variants.png", "map_hot_day_ac.png", "map_payload_300kg.png"}) {
+    const std::string bytes = read_file(dir / png);
+    EXPECT_GT(bytes.size(), 10'000u) << png;
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
+  }
 
   // The baseline is exactly a plain run with the same arguments.
   const auto plain = temp_path("study_plain");
@@ -82,6 +95,38 @@ TEST(Study, AFailedRunIsReportedAndTheRestGoesOn) {
   const auto rows = comparison_rows(dir);
   EXPECT_EQ(rows.at("lighter")[1], "1");  // the others ran
   EXPECT_EQ(rows.at("crowded")[1], "0");
+}
+
+TEST(Study, AFleetOfLighterCarsLowersCo2) {
+  // The hill road's vType as the heavy SUV in the baseline, as the small 1.2 L hatchback in the variant.
+  const auto dir = temp_path("study_fleet");
+  std::filesystem::remove_all(dir);
+  const std::string calibrations = source_path("calibrations/");
+  const auto heavy =
+      temp_file("heavy_fleet.csv", "vtype,model\nsmall_petrol," + calibrations + "paper_vehicle_5.vehicle.json\n");
+  const auto light =
+      temp_file("light_fleet.csv", "vtype,model\nsmall_petrol," + calibrations + "paper_vehicle_6.vehicle.json\n");
+  const auto study = temp_file("fleet_study.json", R"({"scenario": ")" + kHill + R"(", "seeds": [1, 2],
+      "baseline": {"fleet": ")" + heavy.string() + R"("},
+      "variants": [{"name": "lighter_fleet", "fleet": ")" +
+                                                       light.string() + R"("}]})");
+  const CliRun r = run_cli("study " + study.string() + " --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto rows = comparison_rows(dir);
+  EXPECT_LT(change_pct(rows.at("lighter_fleet")), -change_ci(rows.at("lighter_fleet")));
+}
+
+TEST(Study, AMissingCalibrationFailsBeforeAnythingRuns) {
+  const auto dir = temp_path("study_missing_model");
+  std::filesystem::remove_all(dir);
+  const auto fleet = temp_file("missing_model_fleet.csv", "vtype,model\nsmall_petrol,/no/such/car.vehicle.json\n");
+  const auto study = temp_file(
+      "missing_model_study.json",
+      R"({"scenario": ")" + kHill + R"(", "variants": [{"name": "x", "fleet": ")" + fleet.string() + R"("}]})");
+  const CliRun r = run_cli("study " + study.string() + " --out " + dir.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("/no/such/car.vehicle.json"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "baseline"));
 }
 
 TEST(Study, BadStudiesFailBeforeAnythingRuns) {

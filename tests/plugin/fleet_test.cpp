@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <fstream>
 
 #include "io/input_error.hpp"
@@ -9,8 +10,10 @@
 namespace lab2road {
 namespace {
 
-const std::filesystem::path kHill = std::filesystem::path(LAB2ROAD_SOURCE_DIR) / "tests/plugin/scenarios/hill_road/hill.sumocfg";
-const std::filesystem::path kUnmapped = std::filesystem::path(LAB2ROAD_SOURCE_DIR) / "tests/plugin/scenarios/hill_road/unmapped.sumocfg";
+const std::filesystem::path kHill =
+    std::filesystem::path(LAB2ROAD_SOURCE_DIR) / "tests/plugin/scenarios/hill_road/hill.sumocfg";
+const std::filesystem::path kUnmapped =
+    std::filesystem::path(LAB2ROAD_SOURCE_DIR) / "tests/plugin/scenarios/hill_road/unmapped.sumocfg";
 
 TEST(Fleet, ReadsTheVTypeParamRelativeToItsFile) {
   Fleet fleet(kHill, {}, OnMissingModel::error, {});
@@ -28,7 +31,8 @@ TEST(Fleet, SameFileSameModelInstance) {
 
 TEST(Fleet, MappingFileAndGenericFallback) {
   const auto mapping = std::filesystem::temp_directory_path() / "lab2road_fleet_test.csv";
-  std::ofstream(mapping) << "vtype,model\nunmapped," << LAB2ROAD_SOURCE_DIR << "/calibrations/paper_vehicle_4.vehicle.json\n";
+  std::ofstream(mapping) << "vtype,model\nunmapped," << LAB2ROAD_SOURCE_DIR
+                         << "/calibrations/paper_vehicle_4.vehicle.json\n";
   Fleet mapped(kUnmapped, mapping, OnMissingModel::error, {});
   EXPECT_EQ(mapped.model_for("east.0", "unmapped", "passenger").params->id, "paper_vehicle_4");
 
@@ -57,6 +61,37 @@ TEST(Fleet, MalformedMappingLineIsNamed) {
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("line 2"), std::string::npos) << error.what();
   }
+}
+
+}  // namespace
+}  // namespace lab2road
+
+namespace lab2road {
+namespace {
+
+TEST(Fleet, SharesSplitAVTypesVehiclesBetweenModelsTheSameEveryRun) {
+  const auto mapping =
+      std::filesystem::temp_directory_path() / ("lab2road_fleet_shares_" + std::to_string(::getpid()) + ".csv");
+  const std::string calibrations = std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/";
+  std::ofstream(mapping) << "vtype,model,share\nunmapped," << calibrations
+                         << "paper_vehicle_4.vehicle.json,0.3\nunmapped," << calibrations
+                         << "paper_vehicle_7.vehicle.json,0.7\n";
+  const auto unmapped =
+      std::filesystem::path(LAB2ROAD_SOURCE_DIR) / "tests/plugin/scenarios/hill_road/unmapped.sumocfg";
+  Fleet fleet(unmapped, mapping, OnMissingModel::error, {});
+  Fleet again(unmapped, mapping, OnMissingModel::error, {});
+  std::size_t first = 0;
+  const std::size_t n = 2000;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string id = "east." + std::to_string(i);
+    const FleetModel model = fleet.model_for(id, "unmapped", "passenger");
+    first += model.params->id == "paper_vehicle_4";
+    EXPECT_EQ(model.file, again.model_for(id, "unmapped", "passenger").file);  // deterministic
+  }
+  EXPECT_NEAR(static_cast<double>(first) / n, 0.3, 0.04);  // binomial sd 0.01
+
+  std::ofstream(mapping) << "vtype,model,share\nunmapped," << calibrations << "paper_vehicle_4.vehicle.json,0.3\n";
+  EXPECT_THROW(Fleet(unmapped, mapping, OnMissingModel::error, {}), InputError);  // shares add up to 0.3
 }
 
 }  // namespace
