@@ -998,16 +998,13 @@ class Calibrator {
           }
           // The trip's total as one more residual: per-second noise and delays must not bias the g/km.
           BagResidual total{{}, 0.0, 0.0, co2_per_fuel, capacity, lhv};
-          double measured_g = 0.0;
           for (const FuelSample& f : samples) {
             if (!std::isfinite(f.measured_fuel_gps)) continue;
             total.samples.push_back(f);
           }
-          for (std::size_t k = 0; k + 1 < p.trip.size(); ++k) {
-            const double dt = p.trip.time_s[k + 1] - p.trip.time_s[k];
-            total.distance_km += kmh_to_mps(0.5 * (p.trip.speed_kmh[k] + p.trip.speed_kmh[k + 1])) * dt / 1000.0;
-            if (std::isfinite(p.co2_gps[k])) measured_g += p.co2_gps[k] * dt;
-          }
+          const TripIntegral whole = integrate_trip(p.trip, p.co2_gps, p.trip.time_s.front(), p.trip.time_s.back());
+          const double measured_g = whole.co2_g;
+          total.distance_km = whole.distance_km;
           if (total.distance_km > 0.0 && measured_g > 0.0) {
             total.measured_gkm = measured_g / total.distance_km;
             total.weight = std::sqrt(static_cast<double>(total.samples.size()));
@@ -1020,12 +1017,7 @@ class Calibrator {
             for (const FuelSample& f : samples) {
               if (f.bag == static_cast<int>(b)) residual.samples.push_back(f);
             }
-            for (std::size_t k = 0; k + 1 < p.trip.size(); ++k) {
-              const double t0 = std::max(p.trip.time_s[k], bag.start_s), t1 = std::min(p.trip.time_s[k + 1], bag.end_s);
-              if (t1 > t0)
-                residual.distance_km +=
-                    kmh_to_mps(0.5 * (p.trip.speed_kmh[k] + p.trip.speed_kmh[k + 1])) * (t1 - t0) / 1000.0;
-            }
+            residual.distance_km = integrate_trip(p.trip, {}, bag.start_s, bag.end_s).distance_km;
             if (residual.distance_km > 0.0) bag_residuals.push_back(std::move(residual));
           }
         }

@@ -1,6 +1,7 @@
 #include "diagnosis.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -87,12 +88,10 @@ class Diagnoser {
       p.co2_time_shift_s = shift.shift_s;
       p.measured_gps = shifted_signal(m.trip.time_s, co2, shift.shift_s);
       p.measured_smooth = moving_mean(m.trip.time_s, p.measured_gps, options_.smoothing_s);
-      for (std::size_t k = 0; k + 1 < m.trip.size(); ++k) {
-        const double dt = m.trip.time_s[k + 1] - m.trip.time_s[k];
-        // The measured total from the unshifted signal: a delay moves grams, it does not add any.
-        if (std::isfinite(co2[k])) p.measured_g += co2[k] * dt;
-        p.distance_km += kmh_to_mps(0.5 * (m.trip.speed_kmh[k] + m.trip.speed_kmh[k + 1])) * dt / 1000.0;
-      }
+      // The measured total from the unshifted signal: a delay moves grams, it does not add any.
+      const TripIntegral total = integrate_trip(m.trip, co2, m.trip.time_s.front(), m.trip.time_s.back());
+      p.measured_g = total.co2_g;
+      p.distance_km = total.distance_km;
       trips_.push_back(std::move(p));
     }
     if (trips_.empty()) {
@@ -108,6 +107,13 @@ class Diagnoser {
     result.before_mae_pct = mean_abs_error_pct(before);
     locate(result, before);
 
+    // The base model's residuals over every selection of samples, once: each candidate's search and
+    // scoring compares against them.
+    base_sse_all_ = sse(base_, Samples{});
+    for (int fold = 0; fold < kFolds; ++fold) {
+      base_sse_training_[static_cast<std::size_t>(fold)] = sse(base_, Samples{fold, false});
+      base_sse_held_out_[static_cast<std::size_t>(fold)] = sse(base_, Samples{fold, true});
+    }
     for (const EffectInfo& info : effect_catalogue()) {
       CandidateEffect candidate;
       candidate.effect = std::string(info.name);
@@ -120,7 +126,7 @@ class Diagnoser {
         const double s = fit_strength(info, Samples{fold, false});
         candidate.fold_strengths.push_back(s);
         held_out += sse(with_effect(info, s), Samples{fold, true});
-        base_held_out += sse(base_, Samples{fold, true});
+        base_held_out += base_sse(Samples{fold, true});
       }
       candidate.cv_score = base_held_out > 0.0 ? held_out / base_held_out : 1.0;
       candidate.explained_share = 1.0 - candidate.cv_score;
@@ -169,25 +175,11 @@ class Diagnoser {
     return params;
   }
 
-  // Trapezoid-free: a sample's rate covers the interval it starts, as the simulation's steps do.
-  static double integral_g(const Trip& trip, const std::vector<double>& rate_gps, double from_s, double to_s) {
-    double g = 0.0;
-    for (std::size_t k = 0; k + 1 < trip.size(); ++k) {
-      const double t0 = std::max(trip.time_s[k], from_s), t1 = std::min(trip.time_s[k + 1], to_s);
-      if (t1 > t0 && std::isfinite(rate_gps[k])) g += rate_gps[k] * (t1 - t0);
-    }
-    return g;
-  }
-
   PreparedRoadTrip prepare_bags(const MeasuredTrip& m) const {
     PreparedRoadTrip p{&m.trip, m.bags, {}, {}, {}, {}, 0.0, 0.0, 0.0};
     const Trip& trip = m.trip;
     for (const Bag& bag : m.bags) {
-      double km = 0.0;
-      for (std::size_t k = 0; k + 1 < trip.size(); ++k) {
-        const double t0 = std::max(trip.time_s[k], bag.start_s), t1 = std::min(trip.time_s[k + 1], bag.end_s);
-        if (t1 > t0) km += kmh_to_mps(0.5 * (trip.speed_kmh[k] + trip.speed_kmh[k + 1])) * (t1 - t0) / 1000.0;
-      }
+      const double km = integrate_trip(trip, {}, bag.start_s, bag.end_s).distance_km;
       p.bag_distance_km.push_back(km);
       p.bag_measured_g.push_back(bag.co2_gkm * km);
       p.measured_g += bag.co2_gkm * km;
@@ -206,6 +198,12 @@ class Diagnoser {
     return p;
   }
 
+  double base_sse(const Samples& samples) const {
+    if (samples.fold < 0) return base_sse_all_;
+    const auto fold = static_cast<std::size_t>(samples.fold);
+    return samples.held_out ? base_sse_held_out_[fold] : base_sse_training_[fold];
+  }
+
   double sse(const VehicleParams& params, const Samples& samples) const {
     double sum = 0.0;
     for (const PreparedRoadTrip& p : trips_) {
@@ -217,7 +215,7 @@ class Diagnoser {
           if (!samples.includes(static_cast<int>(b))) continue;
           const double duration_s = p.bags[b].end_s - p.bags[b].start_s;
           const double rate_error =
-              (integral_g(*p.trip, s.signals.co2_gps, p.bags[b].start_s, p.bags[b].end_s) - p.bag_measured_g[b]) /
+              (integrate_trip(*p.trip, s.signals.co2_gps, p.bags[b].start_s, p.bags[b].end_s).co2_g - p.bag_measured_g[b]) /
               duration_s;
           sum += duration_s * rate_error * rate_error;
         }
@@ -241,7 +239,7 @@ class Diagnoser {
     const StrengthRange range = strength_range(info.name);
     constexpr int kScan = 16;
     const double step = (range.upper - range.lower) / kScan;
-    const double at_zero = sse(base_, which);
+    const double at_zero = base_sse(which);
     double best_s = 0.0, best_f = at_zero, spread = 0.0;
     for (int k = 0; k <= kScan; ++k) {
       const double s = range.lower + step * k;
@@ -277,7 +275,7 @@ class Diagnoser {
   static double simulated_gkm(const Simulated& s, const PreparedRoadTrip& p) {
     if (p.bags.empty()) return s.result.co2_g / s.result.distance_km;
     double g = 0.0;
-    for (const Bag& bag : p.bags) g += integral_g(*p.trip, s.signals.co2_gps, bag.start_s, bag.end_s);
+    for (const Bag& bag : p.bags) g += integrate_trip(*p.trip, s.signals.co2_gps, bag.start_s, bag.end_s).co2_g;
     return g / p.distance_km;
   }
 
@@ -471,6 +469,8 @@ class Diagnoser {
   const VehicleParams& base_;
   DiagnosisOptions options_;
   std::vector<PreparedRoadTrip> trips_;
+  double base_sse_all_ = 0.0;
+  std::array<double, kFolds> base_sse_training_{}, base_sse_held_out_{};
 };
 
 }  // namespace

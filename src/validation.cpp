@@ -148,26 +148,17 @@ SimulatedSignals simulated_per_sample(const Trip& trip, const TripResult& simula
   return out;
 }
 
-namespace {
-// CO2 (g) and distance (km) of the measured trip between two times, trapezoidal over the samples.
-struct Integral {
-  double co2_g = 0.0, distance_km = 0.0;
-};
-Integral integrate(const Trip& trip, const std::vector<double>& co2_gps, double from_s, double to_s) {
-  Integral sum;
+TripIntegral integrate_trip(const Trip& trip, const std::vector<double>& rate_gps, double from_s, double to_s) {
+  TripIntegral sum;
   for (std::size_t k = 0; k + 1 < trip.size(); ++k) {
     const double t0 = std::max(trip.time_s[k], from_s), t1 = std::min(trip.time_s[k + 1], to_s);
     if (t1 <= t0) continue;
     const double dt = t1 - t0;
     sum.distance_km += kmh_to_mps(0.5 * (trip.speed_kmh[k] + trip.speed_kmh[k + 1])) * dt / 1000.0;
-    if (!co2_gps.empty()) {
-      // A sample's rate covers the interval it starts (as the simulation's steps do).
-      sum.co2_g += (std::isfinite(co2_gps[k]) ? co2_gps[k] : 0.0) * dt;
-    }
+    if (!rate_gps.empty() && std::isfinite(rate_gps[k])) sum.co2_g += rate_gps[k] * dt;
   }
   return sum;
 }
-}  // namespace
 
 TripValidation validate_trip(const VehicleParams& params, const MeasuredTrip& measured,
                              const ValidationOptions& options) {
@@ -184,7 +175,7 @@ TripValidation validate_trip(const VehicleParams& params, const MeasuredTrip& me
 
   const std::vector<double> co2 = measured_co2_gps(trip, params.fuel_constants);
   if (!co2.empty()) {
-    const Integral total = integrate(trip, co2, trip.time_s.front(), trip.time_s.back());
+    const TripIntegral total = integrate_trip(trip, co2, trip.time_s.front(), trip.time_s.back());
     if (total.distance_km > 0.0) result.measured_gkm = total.co2_g / total.distance_km;
     const TimeShift shift = estimate_time_shift(trip.time_s, simulated.co2_gps, co2, options.max_time_shift_s);
     result.co2_time_shift_s = shift.shift_s;
@@ -195,7 +186,7 @@ TripValidation validate_trip(const VehicleParams& params, const MeasuredTrip& me
     double measured_g = 0.0, distance_km = 0.0;
     for (const Bag& bag : measured.bags) {
       // The simulated rate per sample is the mean over its steps: integrating it gives the steps' grams.
-      const Integral phase = integrate(trip, simulated.co2_gps, bag.start_s, bag.end_s);
+      const TripIntegral phase = integrate_trip(trip, simulated.co2_gps, bag.start_s, bag.end_s);
       const double simulated_g = phase.co2_g;
       result.bags.push_back({bag.phase, bag.co2_gkm, phase.distance_km > 0 ? simulated_g / phase.distance_km : 0.0});
       measured_g += bag.co2_gkm * phase.distance_km;

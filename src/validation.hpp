@@ -26,6 +26,14 @@ std::vector<double> measured_co2_gps(const Trip& trip, const FuelProperties& fue
 // Which column the measured CO2 came from ("co2_gps", "fuel_gps", "fuel_ccps"), empty if none.
 std::string measured_co2_source(const Trip& trip);
 
+// CO2 (g) and distance (km) of a trip between two times. A sample's rate covers the interval it starts,
+// as the simulation's steps do (unmeasured samples count 0); the distance is trapezoidal in speed.
+// `rate_gps` may be empty: the distance alone.
+struct TripIntegral {
+  double co2_g = 0.0, distance_km = 0.0;
+};
+TripIntegral integrate_trip(const Trip& trip, const std::vector<double>& rate_gps, double from_s, double to_s);
+
 // `values` delayed by shift_s on the trip's time axis: result(t) = values(t + shift_s), linearly
 // interpolated; NaN where t + shift_s leaves the trip or meets an unmeasured sample.
 std::vector<double> shifted_signal(const std::vector<double>& time_s, const std::vector<double>& values,
