@@ -322,46 +322,50 @@ std::string comparison_markdown(const Study& study, const std::vector<VariantCom
   return md.str();
 }
 
-namespace {
-// Per edge the CO2 (g) and distance (km) summed over a run's intervals, means over the variant's seeds.
-std::map<std::string, std::pair<double, double>> edge_means(const std::vector<StudyRun>& runs,
-                                                            const std::string& name) {
-  std::map<std::string, std::pair<double, double>> sum;  // edge → (co2_g, km)
-  std::size_t n = 0;
-  for (const StudyRun& r : runs) {
-    if (r.variant != name || !run_complete(r.out_dir)) continue;
-    ++n;
-    std::ifstream in(r.out_dir / "edges.csv");
-    std::string line;
-    std::getline(in, line);  // header: interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,...
-    while (std::getline(in, line)) {
-      std::vector<std::string> cells;
-      std::stringstream row(line);
-      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-      if (cells.size() < 6) continue;
-      sum[cells[2]].first += std::stod(cells[3]);
-      sum[cells[2]].second += std::stod(cells[5]);
+std::map<std::string, EdgeTotals> edge_means_by_variant(const Study& study, const std::vector<StudyRun>& runs) {
+  std::map<std::string, EdgeTotals> means;
+  for (const StudyVariant& variant : study.variants) {
+    EdgeTotals& sum = means[variant.name];  // edge → (co2_g, km)
+    std::size_t n = 0;
+    for (const StudyRun& r : runs) {
+      if (r.variant != variant.name || !run_complete(r.out_dir)) continue;
+      ++n;
+      std::ifstream in(r.out_dir / "edges.csv");
+      std::string line;
+      std::getline(in, line);  // header: interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,...
+      while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::stringstream row(line);
+        for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+        if (cells.size() < 6) continue;
+        sum[cells[2]].first += std::stod(cells[3]);
+        sum[cells[2]].second += std::stod(cells[5]);
+      }
     }
+    const double runs_n = static_cast<double>(std::max<std::size_t>(1, n));
+    for (auto& [edge, v] : sum) v = {v.first / runs_n, v.second / runs_n};
   }
-  const double runs_n = static_cast<double>(std::max<std::size_t>(1, n));
-  for (auto& [edge, v] : sum) v = {v.first / runs_n, v.second / runs_n};
-  return sum;
+  return means;
+}
+
+namespace {
+// The edges either variant has, each with both totals ((0, 0) where a variant has none).
+std::map<std::string, std::pair<std::pair<double, double>, std::pair<double, double>>> paired_edges(
+    const EdgeTotals& base, const EdgeTotals& other) {
+  std::map<std::string, std::pair<std::pair<double, double>, std::pair<double, double>>> pairs;
+  for (const auto& [e, v] : base) pairs[e].first = v;
+  for (const auto& [e, v] : other) pairs[e].second = v;
+  return pairs;
 }
 }  // namespace
 
-std::string edge_comparison_csv(const Study& study, const std::vector<StudyRun>& runs) {
+std::string edge_comparison_csv(const Study& study, const std::map<std::string, EdgeTotals>& means) {
   std::ostringstream csv;
   csv << "edge,variant,co2_g_baseline,co2_g,co2_g_diff,co2_change_pct,distance_km_baseline,distance_km\n";
-  const auto base = edge_means(runs, "baseline");
   for (std::size_t k = 1; k < study.variants.size(); ++k) {
     const std::string& name = study.variants[k].name;
-    const auto other = edge_means(runs, name);
-    std::set<std::string> edges;
-    for (const auto& [e, v] : base) edges.insert(e);
-    for (const auto& [e, v] : other) edges.insert(e);
-    for (const std::string& e : edges) {
-      const auto b = base.count(e) ? base.at(e) : std::pair{0.0, 0.0};
-      const auto o = other.count(e) ? other.at(e) : std::pair{0.0, 0.0};
+    for (const auto& [e, totals] : paired_edges(means.at("baseline"), means.at(name))) {
+      const auto& [b, o] = totals;
       csv << e << ',' << name << ',' << number_text(b.first) << ',' << number_text(o.first) << ','
           << number_text(o.first - b.first) << ','
           << (b.first > 0 ? number_text(100.0 * (o.first / b.first - 1.0)) : "") << ',' << number_text(b.second) << ','
@@ -371,19 +375,14 @@ std::string edge_comparison_csv(const Study& study, const std::vector<StudyRun>&
   return csv.str();
 }
 
-std::string edge_difference_xml(const std::vector<StudyRun>& runs, const std::string& baseline,
+std::string edge_difference_xml(const std::map<std::string, EdgeTotals>& means, const std::string& baseline,
                                 const std::string& variant) {
-  const auto base = edge_means(runs, baseline), other = edge_means(runs, variant);
-  std::set<std::string> edges;
-  for (const auto& [e, v] : base) edges.insert(e);
-  for (const auto& [e, v] : other) edges.insert(e);
   std::ostringstream xml;
   xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- lab2road study: " << variant << " minus " << baseline
       << ", per edge, means over the seeds: co2_g_diff (g), co2_gkm_diff (g per vehicle-km), co2_g_baseline. -->\n"
       << "<meandata>\n    <interval begin=\"0\" end=\"86400\" id=\"" << variant << "_minus_" << baseline << "\">\n";
-  for (const std::string& e : edges) {
-    const auto b = base.count(e) ? base.at(e) : std::pair{0.0, 0.0};
-    const auto o = other.count(e) ? other.at(e) : std::pair{0.0, 0.0};
+  for (const auto& [e, totals] : paired_edges(means.at(baseline), means.at(variant))) {
+    const auto& [b, o] = totals;
     const double gkm_b = b.second > 0 ? b.first / b.second : 0.0, gkm_o = o.second > 0 ? o.first / o.second : 0.0;
     xml << "        <edge id=\"" << e << "\" co2_g_diff=\"" << number_text(o.first - b.first) << "\" co2_gkm_diff=\""
         << number_text(gkm_o - gkm_b) << "\" co2_g_baseline=\"" << number_text(b.first) << "\"/>\n";

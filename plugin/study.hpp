@@ -73,9 +73,14 @@ std::vector<VariantComparison> compare_study(const Study& study, const std::vect
 std::string comparison_csv(const std::vector<VariantComparison>& comparison);
 std::string comparison_markdown(const Study& study, const std::vector<VariantComparison>& comparison,
                                 const std::vector<std::string>& failed);
+// Per variant and edge the CO2 (g) and distance (km) summed over a run's intervals, means over the
+// variant's complete seeds; each run's edges.csv read once.
+using EdgeTotals = std::map<std::string, std::pair<double, double>>;  // edge → (co2_g, distance_km)
+std::map<std::string, EdgeTotals> edge_means_by_variant(const Study& study, const std::vector<StudyRun>& runs);
+
 // Per edge and variant: the baseline's and the variant's CO2 (g, means over the seeds) and the change.
-std::string edge_comparison_csv(const Study& study, const std::vector<StudyRun>& runs);
-std::string edge_difference_xml(const std::vector<StudyRun>& runs, const std::string& baseline,
+std::string edge_comparison_csv(const Study& study, const std::map<std::string, EdgeTotals>& means);
+std::string edge_difference_xml(const std::map<std::string, EdgeTotals>& means, const std::string& baseline,
                                 const std::string& variant);
 
 }  // namespace lab2road

@@ -205,10 +205,11 @@ int study_command(int argc, const char* const* argv) {
   const std::filesystem::path dir(out_dir);
   write_file_atomically(dir / "comparison.csv", comparison_csv(comparison));
   write_file_atomically(dir / "comparison.md", comparison_markdown(study, comparison, failed));
-  write_file_atomically(dir / "comparison_edges.csv", edge_comparison_csv(study, runs));
+  const auto edge_means = edge_means_by_variant(study, runs);
+  write_file_atomically(dir / "comparison_edges.csv", edge_comparison_csv(study, edge_means));
   for (std::size_t k = 1; k < study.variants.size(); ++k) {
     const std::string& name = study.variants[k].name;
-    write_file_atomically(dir / ("diff_" + name + ".xml"), edge_difference_xml(runs, "baseline", name));
+    write_file_atomically(dir / ("diff_" + name + ".xml"), edge_difference_xml(edge_means, "baseline", name));
   }
   // The plots: a bar chart of the variants, a map of each variant's CO2 difference per edge.
   const auto nets = sumocfg_inputs(study.scenario, "net-file");
