@@ -14,10 +14,10 @@ namespace {
 
 // Constants chosen on the EPA 2022 test-car table (even rows; the odd rows score them), together
 // with the gasoline Willans factors in fuel.cpp: docs/validation.md.
-constexpr double kBaseElectricLoad_w = 590.0;       // consumers and engine electrics (fuel pump, ignition, ECU, fan)
-constexpr double kCvtHotEfficiency = 0.93;          // belt or chain, pump and converter
-constexpr double kUpshiftSpeedShare = 0.126;        // automatic upshift at idle + share·(rated − idle)
-constexpr double kDctUpshiftSpeedShare = 0.172;     // DCTs hold gears longer
+constexpr double kBaseElectricLoad_w = 590.0;    // consumers and engine electrics (fuel pump, ignition, ECU, fan)
+constexpr double kCvtHotEfficiency = 0.93;       // belt or chain, pump and converter
+constexpr double kUpshiftSpeedShare = 0.126;     // automatic upshift at idle + share·(rated − idle)
+constexpr double kDctUpshiftSpeedShare = 0.172;  // DCTs hold gears longer
 constexpr double kConverterCreepTorque_nm_per_l = 6.0;  // drag at rest in Drive: ~1 kW for 2.5 L at idle
 constexpr double kReferenceSpecificPower_kw_per_l = 75.0;
 constexpr double kReferenceCapacity_cc = 2000.0;
@@ -48,10 +48,14 @@ int default_cylinders(double capacity_cc) {
 
 int default_gear_count(TransmissionType type) {
   switch (type) {
-    case TransmissionType::automatic: return 8;
-    case TransmissionType::dct: return 7;
-    case TransmissionType::cvt: return 2;
-    case TransmissionType::manual: break;
+    case TransmissionType::automatic:
+      return 8;
+    case TransmissionType::dct:
+      return 7;
+    case TransmissionType::cvt:
+      return 2;
+    case TransmissionType::manual:
+      break;
   }
   return 6;
 }
@@ -142,8 +146,10 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   EngineParams& engine = p.engine;
   engine.capacity_cc = es.capacity_cc;
   engine.rated_power_kw = es.rated_power_kw;
-  const bool turbo = es.turbo.value_or(diesel || es.rated_power_kw / (es.capacity_cc / 1000.0) > kTurboSpecificPower_kw_per_l);
-  if (!es.turbo) derived.push_back(turbo ? "turbocharged (from specific power)" : "naturally aspirated (from specific power)");
+  const bool turbo =
+      es.turbo.value_or(diesel || es.rated_power_kw / (es.capacity_cc / 1000.0) > kTurboSpecificPower_kw_per_l);
+  if (!es.turbo)
+    derived.push_back(turbo ? "turbocharged (from specific power)" : "naturally aspirated (from specific power)");
   engine.cylinders = es.cylinders.value_or(default_cylinders(es.capacity_cc));
   if (!es.cylinders) derived.push_back(format("%.0f cylinders (from capacity)", engine.cylinders));
   engine.rated_speed_rpm = es.rated_speed_rpm.value_or(default_rated_speed_rpm(spec.fuel, turbo));
@@ -165,7 +171,8 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   if (!diesel) {
     // Gasoline engines of high specific power run with more friction and convert a little better;
     // large ones have less friction per displacement (cylinder deactivation, long strokes).
-    const double specific_power_ratio = es.rated_power_kw / (es.capacity_cc / 1000.0) / kReferenceSpecificPower_kw_per_l;
+    const double specific_power_ratio =
+        es.rated_power_kw / (es.capacity_cc / 1000.0) / kReferenceSpecificPower_kw_per_l;
     const double friction_factor = std::pow(specific_power_ratio, kFrictionSpecificPowerExponent) *
                                    std::pow(es.capacity_cc / kReferenceCapacity_cc, kFrictionCapacityExponent);
     p.willans.l *= friction_factor;
@@ -194,11 +201,10 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   if (drivetrain.torque_converter) {
     drivetrain.converter_standstill_torque_nm = kConverterCreepTorque_nm_per_l * es.capacity_cc / 1000.0;
   }
-  drivetrain.clutch_launch_speed_rpm =
-      engine.idle_speed_rpm + 0.08 * (engine.rated_speed_rpm - engine.idle_speed_rpm);
+  drivetrain.clutch_launch_speed_rpm = engine.idle_speed_rpm + 0.08 * (engine.rated_speed_rpm - engine.idle_speed_rpm);
 
-  gearbox.gear_count = cvt ? 2 : ts.gears.value_or(ts.ratios.empty() ? default_gear_count(ts.type)
-                                                                      : static_cast<int>(ts.ratios.size()));
+  gearbox.gear_count =
+      cvt ? 2 : ts.gears.value_or(ts.ratios.empty() ? default_gear_count(ts.type) : static_cast<int>(ts.ratios.size()));
   if (!cvt && !ts.gears && ts.ratios.empty()) derived.push_back(format("%.0f gears (generic)", gearbox.gear_count));
   const double rpm_per_mps_per_overall_ratio = kRpmPerRadps / p.dynamic_radius_m;
 
@@ -212,8 +218,8 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
     const double max_speed_kmh = body.max_speed_kmh.value_or(estimated_max_speed_kmh(p.road_load, es.rated_power_kw));
     // At top speed, diesels in top gear run a little past rated speed, gasoline cars well below it.
     const double rated_share = diesel ? 1.15 : 0.8;
-    top_overall_ratio = rated_share * engine.rated_speed_rpm / (max_speed_kmh / kKmhPerMps) /
-                        rpm_per_mps_per_overall_ratio;
+    top_overall_ratio =
+        rated_share * engine.rated_speed_rpm / (max_speed_kmh / kKmhPerMps) / rpm_per_mps_per_overall_ratio;
     derived.push_back(format("top gear from the maximum speed (%.0f km/h)", max_speed_kmh));
   }
 
@@ -238,8 +244,11 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   const double rpm_per_mps_per_ratio = drivetrain.final_drive_ratio * rpm_per_mps_per_overall_ratio;
   const double speed_range_rpm = engine.rated_speed_rpm - engine.idle_speed_rpm;
   if (ts.type == TransmissionType::automatic || ts.type == TransmissionType::dct) {
-    set_generic_shift_speeds(gearbox, rpm_per_mps_per_ratio, engine.idle_speed_rpm + (ts.type == TransmissionType::dct ? kDctUpshiftSpeedShare : kUpshiftSpeedShare) * speed_range_rpm,
-                             engine.idle_speed_rpm + 0.04 * speed_range_rpm);
+    set_generic_shift_speeds(
+        gearbox, rpm_per_mps_per_ratio,
+        engine.idle_speed_rpm +
+            (ts.type == TransmissionType::dct ? kDctUpshiftSpeedShare : kUpshiftSpeedShare) * speed_range_rpm,
+        engine.idle_speed_rpm + 0.04 * speed_range_rpm);
   }
   if (cvt) {
     gearbox.cvt_base_speed_rpm = engine.idle_speed_rpm + 0.08 * speed_range_rpm;

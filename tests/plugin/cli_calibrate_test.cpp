@@ -31,7 +31,9 @@ using lab2road::test::temp_path;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-CliRun run(const std::string& arguments, bool with_stderr = true) { return lab2road::test::run_cli(arguments, with_stderr); }
+CliRun run(const std::string& arguments, bool with_stderr = true) {
+  return lab2road::test::run_cli(arguments, with_stderr);
+}
 
 std::string calibration(const std::string& file) { return lab2road::test::source_path("calibrations/" + file); }
 std::string data(const std::string& relative) { return std::string(LAB2ROAD_SHARED_DATA_DIR) + "/" + relative; }
@@ -134,7 +136,6 @@ double number(const json& j, const char* key) {
   return j[key].get<double>();
 }
 
-
 // --- the measured data, read here --------------------------------------------------------------------------------
 
 struct Columns {
@@ -151,7 +152,8 @@ struct Columns {
     const std::size_t i = index(name);
     std::vector<double> values;
     for (const auto& row : rows) {
-      values.push_back(i < row.size() && !row[i].empty() ? std::stod(row[i]) : std::numeric_limits<double>::quiet_NaN());
+      values.push_back(i < row.size() && !row[i].empty() ? std::stod(row[i])
+                                                         : std::numeric_limits<double>::quiet_NaN());
     }
     return values;
   }
@@ -210,7 +212,8 @@ fs::path write_changed_csv(const std::string& name, const fs::path& source,
 }
 
 // Distance (km) between two times, trapezoidal over the samples.
-double distance_km(const std::vector<double>& time_s, const std::vector<double>& speed_kmh, double from_s, double to_s) {
+double distance_km(const std::vector<double>& time_s, const std::vector<double>& speed_kmh, double from_s,
+                   double to_s) {
   double km = 0.0;
   for (std::size_t k = 0; k + 1 < time_s.size(); ++k) {
     if (time_s[k] < from_s || time_s[k + 1] > to_s) continue;
@@ -238,7 +241,8 @@ double bags_gkm(const std::string& trip_file, const std::string& bags_file) {
 // A gasoline trip's g/km from its measured fuel_ccps, trapezoidal.
 double gasoline_trip_gkm(const std::string& trip_file) {
   const Columns trip = read_columns(trip_file);
-  const auto time_s = trip.numbers("time_s"), speed_kmh = trip.numbers("speed_kmh"), fuel_ccps = trip.numbers("fuel_ccps");
+  const auto time_s = trip.numbers("time_s"), speed_kmh = trip.numbers("speed_kmh"),
+             fuel_ccps = trip.numbers("fuel_ccps");
   double fuel_cc = 0.0, km = 0.0;
   for (std::size_t k = 0; k + 1 < time_s.size(); ++k) {
     const double dt = time_s[k + 1] - time_s[k];
@@ -373,7 +377,8 @@ void expect_every_component_accounted_for(const json& model) {
   for (const char* component : kComponents) {
     const bool is_fitted = fitted.count(component) > 0;
     const std::string reason = not_fitted_reason(model, component);
-    EXPECT_NE(is_fitted, !reason.empty()) << component << ": fitted " << is_fitted << ", not fitted: '" << reason << "'";
+    EXPECT_NE(is_fitted, !reason.empty())
+        << component << ": fitted " << is_fitted << ", not fitted: '" << reason << "'";
   }
   for (const json& n : member(model, "not_fitted")) EXPECT_FALSE(n.value("reason", "").empty()) << n.dump();
 }
@@ -411,7 +416,8 @@ TEST(CalibrateModelFile, DemoModelNamesItsSpecDataQualityAndProgram) {
   const std::string number_part = version.out.substr(version.out.find_last_of(' ') + 1);
   const std::string version_number = number_part.substr(0, number_part.find_first_of("\r\n"));
   ASSERT_FALSE(version_number.empty()) << version.out;
-  EXPECT_TRUE(contains(model.value("program", ""), version_number)) << model.value("program", "") << " vs " << version.out;
+  EXPECT_TRUE(contains(model.value("program", ""), version_number))
+      << model.value("program", "") << " vs " << version.out;
 }
 
 TEST(CalibrateModelFile, CamryWithoutEngineSpeedHasNoGearsAndSaysWhy) {
@@ -452,7 +458,8 @@ TEST(CalibrateModelFile, CalibratingTwiceGivesTheSameBytes) {
   ASSERT_FALSE(first.empty());
   EXPECT_TRUE(first == second) << "the two model files differ";
   // --json prints the same content.
-  const CliRun printed = run("calibrate " + arguments + " --out " + temp_path("twice_3.model.json").string() + " --json", false);
+  const CliRun printed =
+      run("calibrate " + arguments + " --out " + temp_path("twice_3.model.json").string() + " --json", false);
   EXPECT_EQ(printed.status, 0);
   EXPECT_EQ(parse_or_fail(printed.out, "calibrate --json"), parse_or_fail(first, "model"));
 }
@@ -522,7 +529,8 @@ TEST(ValidateTestConditions, BadValuesExitTwoNamingTheOption) {
       {"--mass-kg 50", "--mass-kg"},
       {"--mass-kg -1500", "--mass-kg"},
   };
-  const std::string validate_base = "validate --vehicle " + kDemoSpecH + " --trip " + kDemoTripH + " --bags " + kDemoBagsH;
+  const std::string validate_base =
+      "validate --vehicle " + kDemoSpecH + " --trip " + kDemoTripH + " --bags " + kDemoBagsH;
   for (const auto& c : cases) {
     for (const std::string& command : {"cycle --vehicle " + kDemoSpecH + " --cycle wltc3b", validate_base}) {
       const CliRun r = run(command + " " + c.option);
@@ -540,7 +548,8 @@ TEST(ValidateTestConditions, BadValuesExitTwoNamingTheOption) {
 CliRun calibrate_expecting_refusal(const std::string& vehicle, const fs::path& trip, const fs::path& out,
                                    const std::string& extra = "") {
   fs::remove(out);
-  const CliRun r = run("calibrate --vehicle " + vehicle + " --trip " + trip.string() + " " + extra + " --out " + out.string());
+  const CliRun r =
+      run("calibrate --vehicle " + vehicle + " --trip " + trip.string() + " " + extra + " --out " + out.string());
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_FALSE(fs::exists(out)) << "a model was written at " << out;
   return r;
@@ -562,18 +571,20 @@ TEST(CalibrateBadData, ATripTooShortIsRefusedWithTheReason) {
 
 TEST(CalibrateBadData, ANanCellNamesTheLineAndColumn) {
   // Data row 100 is line 102 (the header is line 1).
-  const fs::path trip = write_changed_csv("nan.trip.csv", kCamryUdds, [](std::size_t k, std::vector<std::string>& cells) {
-    if (k == 100) cells[2] = "nan";  // fuel_ccps
-  });
+  const fs::path trip =
+      write_changed_csv("nan.trip.csv", kCamryUdds, [](std::size_t k, std::vector<std::string>& cells) {
+        if (k == 100) cells[2] = "nan";  // fuel_ccps
+      });
   const CliRun r = calibrate_expecting_refusal(kCamrySpec, trip, temp_path("nan.model.json"));
   EXPECT_TRUE(contains(r.out, "line 102")) << r.out;
   EXPECT_TRUE(contains(r.out, "fuel_ccps")) << r.out;
 }
 
 TEST(CalibrateBadData, ATimeThatDoesNotIncreaseNamesTheLine) {
-  const fs::path trip = write_changed_csv("backwards.trip.csv", kCamryUdds, [](std::size_t k, std::vector<std::string>& cells) {
-    if (k == 200) cells[0] = "199";  // the previous row's time
-  });
+  const fs::path trip =
+      write_changed_csv("backwards.trip.csv", kCamryUdds, [](std::size_t k, std::vector<std::string>& cells) {
+        if (k == 200) cells[0] = "199";  // the previous row's time
+      });
   const CliRun r = calibrate_expecting_refusal(kCamrySpec, trip, temp_path("backwards.model.json"));
   EXPECT_TRUE(contains(r.out, "line 202")) << r.out;
 }
@@ -581,10 +592,11 @@ TEST(CalibrateBadData, ATimeThatDoesNotIncreaseNamesTheLine) {
 TEST(CalibrateBadData, AStuckEngineSpeedSensorFitsNoGearsAndSaysWhy) {
   // The Seat Leon's urban trip with its engine speed frozen at 2000 rpm for 5 minutes (301 to 600 s), while the
   // vehicle speed goes from standstill to 98 km/h.
-  const fs::path trip = write_changed_csv("stuck.trip.csv", kLeonUrban, [](std::size_t, std::vector<std::string>& cells) {
-    const double t = std::stod(cells[0]);
-    if (t >= 301.0 && t <= 600.0) cells[2] = "2000.0";  // engine_speed_rpm
-  });
+  const fs::path trip =
+      write_changed_csv("stuck.trip.csv", kLeonUrban, [](std::size_t, std::vector<std::string>& cells) {
+        const double t = std::stod(cells[0]);
+        if (t >= 301.0 && t <= 600.0) cells[2] = "2000.0";  // engine_speed_rpm
+      });
   const Columns changed = read_columns(trip);
   ASSERT_EQ(changed.header[2], "engine_speed_rpm");
   const fs::path out = temp_path("stuck.model.json");
@@ -606,8 +618,8 @@ TEST(CalibrateBadData, AStuckEngineSpeedSensorFitsNoGearsAndSaysWhy) {
 }
 
 TEST(CalibrateBadData, ATripWithOnlySpeedIsRefusedAndNothingIsWritten) {
-  const fs::path trip = write_changed_csv(
-      "speed_only.trip.csv", kCamryUdds, [](std::size_t, std::vector<std::string>&) {}, {}, {"time_s", "speed_kmh"});
+  const fs::path trip = write_changed_csv("speed_only.trip.csv", kCamryUdds,
+                                          [](std::size_t, std::vector<std::string>&) {}, {}, {"time_s", "speed_kmh"});
   ASSERT_EQ(read_columns(trip).header.size(), 2u);
   const CliRun r = calibrate_expecting_refusal(kCamrySpec, trip, temp_path("speed_only.model.json"));
   EXPECT_TRUE(contains(r.out, "refused")) << r.out;
@@ -630,10 +642,11 @@ TEST(CalibrateBadData, MoreBagsThanTripsExitsTwo) {
 TEST(CalibrateBadData, ABagBeyondTheTripNamesTheBagsFile) {
   // WLTC 3b lasts 1800 s; the last phase here ends at 2500 s.
   const fs::path bags = lab2road::test::temp_file(
-      "beyond.bags.csv", "phase,start_s,end_s,co2_gkm\nlow,0,589,201.8\nmedium,589,1022,164.8\nhigh,1022,1477,158.1\n"
-                         "extra_high,1477,2500,188.6\n");
-  const CliRun r = calibrate_expecting_refusal(kDemoSpecH, kDemoTripH, temp_path("beyond.model.json"),
-                                               "--bags " + bags.string());
+      "beyond.bags.csv",
+      "phase,start_s,end_s,co2_gkm\nlow,0,589,201.8\nmedium,589,1022,164.8\nhigh,1022,1477,158.1\n"
+      "extra_high,1477,2500,188.6\n");
+  const CliRun r =
+      calibrate_expecting_refusal(kDemoSpecH, kDemoTripH, temp_path("beyond.model.json"), "--bags " + bags.string());
   EXPECT_TRUE(contains(r.out, bags.filename().string())) << r.out;
 }
 
@@ -641,9 +654,9 @@ TEST(CalibrateBadData, ADelayedFuelSignalIsFoundAsATimeShift) {
   // The Camry's UDDS with fuel_ccps delayed by 4 s: measured(t + 4) is the original at t.
   const Columns original = read_columns(kCamryUdds);
   const std::size_t fuel = original.index("fuel_ccps");
-  const fs::path trip = write_changed_csv("delayed.trip.csv", kCamryUdds, [&](std::size_t k, std::vector<std::string>& cells) {
-    cells[fuel] = original.rows[k >= 4 ? k - 4 : 0][fuel];
-  });
+  const fs::path trip = write_changed_csv(
+      "delayed.trip.csv", kCamryUdds,
+      [&](std::size_t k, std::vector<std::string>& cells) { cells[fuel] = original.rows[k >= 4 ? k - 4 : 0][fuel]; });
   const json model = read_json(calibrate_model("delayed", "--vehicle " + kCamrySpec + " --trip " + trip.string()));
   bool found = false;
   for (const json& s : model.value("time_shifts", json::array())) {
