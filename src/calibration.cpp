@@ -34,6 +34,9 @@ constexpr std::size_t kMinFuelSamples = 60;
 // Physical bounds of the Willans line's efficiency a and friction l (bar), and the cold exponent.
 constexpr double kWillansLower[2] = {0.25, -6.0}, kWillansUpper[2] = {0.7, -0.8};
 constexpr double kColdExponentBounds[2] = {0.5, 12.0};
+constexpr int kWillansL2 = 3;  // index of l2 in the shape block {b, c, a2, l2}
+// Analyser + transport time constants (s) tried when a delay is told from a lag: none to a slow bench.
+constexpr double kAnalyserLagsTried_s[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
 
 std::string format(const char* pattern, auto... values) {
   char text[512];
@@ -979,6 +982,8 @@ class Calibrator {
       return;
     }
     WillansParams w = params_.willans;
+    const bool extended = options_.extended_willans_shape;
+    if (!extended) w.b = w.c = w.a2 = 0.0;
     double line[2] = {w.a, w.l}, shape[4] = {w.b, w.c, w.a2, w.l2}, cold[1] = {w.cold_exponent};
     const double capacity = params_.engine.capacity_cc, lhv = params_.fuel_constants.lower_heating_value_kj_per_kg;
     const double co2_per_fuel = params_.fuel_constants.co2_g_per_fuel_g;
@@ -1045,11 +1050,13 @@ class Calibrator {
         const double sigmas[4] = {std::max(0.005, 0.5 * std::abs(w.b)), std::max(0.0005, 0.5 * std::abs(w.c)),
                                   std::max(0.001, 0.5 * std::abs(w.a2)), std::max(0.001, 0.5 * std::abs(w.l2))};
         const double targets[4] = {generic_.willans.b, generic_.willans.c, generic_.willans.a2, generic_.willans.l2};
-        for (int i = 0; i < 4; ++i) {
+        for (int i = extended ? 0 : kWillansL2; i < 4; ++i) {
           problem.AddResidualBlock(
               new ceres::AutoDiffCostFunction<PriorResidual, 1, 4>(new PriorResidual{i, targets[i], sigmas[i]}),
               nullptr, shape);
         }
+        // Classic line: of the shape, only the friction's rise with piston speed is fitted.
+        if (!extended) problem.SetManifold(shape, new ceres::SubsetManifold(4, {0, 1, 2}));
       };
       const auto bounds = [&](ceres::Problem& problem) {
         const double* line_lo = kWillansLower;
@@ -1104,8 +1111,9 @@ class Calibrator {
         solve(problem, 100);
         if (pass == 1) {
           stages =
-              format("bags (%zu phases): a%s%s; b, c, a2, l2 held (%zu values cannot tell them)", bag_count,
-                     bag_count >= 2 ? ", l" : "", bag_count >= 3 && cold_in_bags ? ", cold exponent" : "", bag_count);
+              format("bags (%zu phases): a%s%s; %s (%zu values cannot tell them)", bag_count,
+                     bag_count >= 2 ? ", l" : "", bag_count >= 3 && cold_in_bags ? ", cold exponent" : "",
+                     extended ? "b, c, a2, l2 held" : "b, c, a2 held at 0 (classic Willans line), l2 held", bag_count);
           if (bag_count < 2) refuse("willans.l", "one bag value fits only the efficiency a");
           if (bag_count < 3 || !cold_in_bags)
             refuse("willans.cold_exponent", "the bags show no cold part to fit it on");
@@ -1140,7 +1148,9 @@ class Calibrator {
           solve(problem, 100);
         }
         if (pass == 1) {
-          stages = format("hot part (%zu samples): a, b, c, a2, l, l2", hot_samples);
+          stages = format(extended ? "hot part (%zu samples): a, b, c, a2, l, l2"
+                                   : "hot part (%zu samples): a, l, l2 (classic Willans line: b, c, a2 held at 0)",
+                          hot_samples);
           if (cold_fit) {
             stages += format("; cold part (%zu samples): cold exponent; then all together", cold_samples);
           } else {
@@ -1211,19 +1221,33 @@ class Calibrator {
       refuse("fuel_cut", "no per-second co2_gps, fuel_gps or fuel_ccps: the cut-off delay needs the rate");
       return;
     }
+    // An analyser's lag smears the cut over seconds, as a delay would; it keeps the mass, a delay does
+    // not. So the simulated rate is compared through the first-order lag that fits it best: a delay wins
+    // only by fuel the measurement really holds.
     const auto rate_mae = [&] {
-      double sum = 0.0;
-      std::size_t n = 0;
+      std::vector<SimulatedSignals> simulated;
       for (const PreparedTrip& p : prepared_) {
-        if (!p.co2_usable) continue;
-        const SimulatedSignals s = simulated_per_sample(p.trip, simulate(params_, p.trip, options_.simulation, true));
-        for (std::size_t i = 0; i < p.trip.size(); ++i) {
-          if (!std::isfinite(s.co2_gps[i]) || !std::isfinite(p.co2_gps[i])) continue;
-          sum += std::abs(s.co2_gps[i] - p.co2_gps[i]);
-          ++n;
-        }
+        simulated.push_back(p.co2_usable
+                                ? simulated_per_sample(p.trip, simulate(params_, p.trip, options_.simulation, true))
+                                : SimulatedSignals{});
       }
-      return n > 0 ? sum / static_cast<double>(n) : 0.0;
+      double best = std::numeric_limits<double>::infinity();
+      for (const double lag_s : kAnalyserLagsTried_s) {
+        double sum = 0.0;
+        std::size_t n = 0;
+        for (std::size_t t = 0; t < prepared_.size(); ++t) {
+          const PreparedTrip& p = prepared_[t];
+          if (!p.co2_usable) continue;
+          const std::vector<double> lagged = first_order_lag(p.trip.time_s, simulated[t].co2_gps, lag_s);
+          for (std::size_t i = 0; i < p.trip.size(); ++i) {
+            if (!std::isfinite(lagged[i]) || !std::isfinite(p.co2_gps[i])) continue;
+            sum += std::abs(lagged[i] - p.co2_gps[i]);
+            ++n;
+          }
+        }
+        if (n > 0) best = std::min(best, sum / static_cast<double>(n));
+      }
+      return std::isfinite(best) ? best : 0.0;
     };
     const std::size_t fitted = result_.fitted.size(), not_fitted = result_.not_fitted.size();
     const WillansParams start = params_.willans;

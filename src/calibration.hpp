@@ -83,6 +83,12 @@ struct CalibrationOptions {
   double min_trip_distance_km = 0.5;
   bool trust_spec_ratios = false;  // the spec gives the gear ratios: identify gears against them
   int spec_gear_count = 0;         // the spec gives the number of gears (0: it does not)
+  // The Willans line's shape. Classic (default): one efficiency a for every speed and load, friction
+  // l + l2·Cm² rising with piston speed; CO2MPAS's b, c (efficiency over piston speed) and a2 (over
+  // load) held at 0. Extended: all six fitted, pulled towards CO2MPAS's values. One test's speeds and
+  // loads cannot tell the extended terms from one another, and they extrapolate badly
+  // (docs/calibration.md, "The Willans line's shape").
+  bool extended_willans_shape = false;
 };
 
 struct CalibrationResult {

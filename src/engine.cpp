@@ -16,6 +16,18 @@ FullLoadCurve default_full_load_curve(bool diesel) {
           0.820780368, 0.901750158, 0.962968496, 0.995867804, 0.953356174, 0.85};
 }
 
+FullLoadCurve with_torque_plateau(const FullLoadCurve& curve, double idle_speed_rpm, double rated_speed_rpm,
+                                  double rated_power_kw, double max_torque_nm, double plateau_from_rpm) {
+  FullLoadCurve raised = curve;
+  for (int i = 0; i * kFullLoadSpeedStep <= 1.0 + 1e-9; ++i) {
+    const double speed_rpm = idle_speed_rpm + i * kFullLoadSpeedStep * (rated_speed_rpm - idle_speed_rpm);
+    if (speed_rpm < plateau_from_rpm) continue;
+    const double plateau = std::min(1.0, max_torque_nm * rpm_to_radps(speed_rpm) / 1000.0 / rated_power_kw);
+    raised[static_cast<std::size_t>(i)] = std::max(raised[static_cast<std::size_t>(i)], plateau);
+  }
+  return raised;
+}
+
 namespace {
 double curve_fraction(const FullLoadCurve& curve, double normalised_speed) {
   const double position = std::clamp(normalised_speed / kFullLoadSpeedStep, 0.0, kFullLoadPoints - 1.0);

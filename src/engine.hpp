@@ -31,6 +31,12 @@ struct EngineParams {
 // CO2MPAS's normalised full-load curves: spark ignition and compression ignition.
 FullLoadCurve default_full_load_curve(bool diesel);
 
+// A turbocharged engine holds its peak torque from low speed (the turbo's boost) up to where rated
+// power takes over; CO2MPAS's spark-ignition curve is a naturally aspirated shape that rises
+// with speed. Raises `curve` to the torque plateau from `plateau_from_rpm` up to rated speed.
+FullLoadCurve with_torque_plateau(const FullLoadCurve& curve, double idle_speed_rpm, double rated_speed_rpm,
+                                  double rated_power_kw, double max_torque_nm, double plateau_from_rpm);
+
 // Available power at an engine speed: the full-load curve, capped by the maximum torque.
 double full_load_power_kw(const EngineParams& engine, double speed_rpm);
 

@@ -27,6 +27,9 @@ constexpr double kConversionSpecificPowerExponent = 0.0337;
 constexpr double kManualMinDriveShare = 0.21;       // manual gears from idle + share·(rated − idle); WLTP: 0.125
 constexpr double kConverterLockupSpeed_mps = 8.16;  // ≈ 29 km/h
 constexpr double kTurboSpecificPower_kw_per_l = 75.0;
+// Downsized turbo gasoline engines reach their peak torque at about 1500 rpm (VW 1.4 TSI 1500–3500,
+// Ford 1.0 EcoBoost 1400–4500, BMW B48 1350–4600); diesels' curve already starts high.
+constexpr double kTurboGasolinePlateauFrom_rpm = 1500.0;
 
 std::string format(const char* pattern, double value) {
   char text[160];
@@ -162,6 +165,11 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   engine.max_torque_nm = es.peak_torque_nm.value_or(rated_torque_nm * (diesel ? 1.1 : 1.25));
   if (!es.peak_torque_nm) derived.push_back(format("maximum torque %.0f N·m (from rated power)", engine.max_torque_nm));
   engine.full_load_power_fraction = default_full_load_curve(diesel);
+  if (turbo && !diesel && es.peak_torque_nm) {
+    engine.full_load_power_fraction =
+        with_torque_plateau(engine.full_load_power_fraction, engine.idle_speed_rpm, engine.rated_speed_rpm,
+                            engine.rated_power_kw, engine.max_torque_nm, kTurboGasolinePlateauFrom_rpm);
+  }
   engine.max_gear_speed_rpm = speed_at_power_fraction_above_rated_rpm(engine, 0.95);
   engine.inertia_kgm2 = generic_engine_inertia_kgm2(es.capacity_cc, diesel);
   engine.auxiliary_torque_nm = generic_auxiliary_torque_nm(es.capacity_cc);

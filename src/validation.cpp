@@ -73,6 +73,21 @@ std::vector<double> shifted_signal(const std::vector<double>& time_s, const std:
   return out;
 }
 
+std::vector<double> first_order_lag(const std::vector<double>& time_s, const std::vector<double>& values,
+                                    double lag_s) {
+  std::vector<double> lagged(values);
+  if (lag_s <= 0.0) return lagged;
+  double state = kNaN, last_time_s = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) continue;
+    state = std::isfinite(state) ? state + (1.0 - std::exp(-(time_s[i] - last_time_s) / lag_s)) * (values[i] - state)
+                                 : values[i];
+    last_time_s = time_s[i];
+    lagged[i] = state;
+  }
+  return lagged;
+}
+
 TimeShift estimate_time_shift(const std::vector<double>& time_s, const std::vector<double>& reference,
                               const std::vector<double>& measured, double max_shift_s, double min_correlation) {
   TimeShift best;

@@ -39,6 +39,10 @@ TripIntegral integrate_trip(const Trip& trip, const std::vector<double>& rate_gp
 std::vector<double> shifted_signal(const std::vector<double>& time_s, const std::vector<double>& values,
                                    double shift_s);
 
+// `values` through a first-order lag of time constant lag_s (an analyser's response): it keeps the
+// mass and smears a step over seconds. NaN samples stay NaN and hold the filter. lag_s = 0: a copy.
+std::vector<double> first_order_lag(const std::vector<double>& time_s, const std::vector<double>& values, double lag_s);
+
 // The delay of `measured` behind `reference` (s, within ±max_shift_s, at the trip's sample interval),
 // the shift that maximises their correlation. 0 when the signals do not correlate (below min_correlation)
 // or the best shift correlates hardly better (by less than 0.01) than none.

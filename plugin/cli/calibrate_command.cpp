@@ -70,7 +70,7 @@ int calibrate_command(int argc, const char* const* argv) {
       "lab2road calibrate: fit a vehicle's model to measured trips (a lab test or road trips)\n\n"
       "usage: lab2road calibrate --vehicle V.vehicle.json --trip T.trip.csv [--bags B.csv] [--trip T2.csv ...]\n"
       "                          --out calibrations/NAME.model.json [--report DIR]\n\noptions");
-  std::string vehicle_path, out_path, report_dir;
+  std::string vehicle_path, out_path, report_dir, willans_shape;
   std::vector<std::string> trip_files, bags_files;
   CalibrationOptions calibration;
   options.add_options()("help,h", "show this help")(
@@ -86,6 +86,9 @@ int calibrate_command(int argc, const char* const* argv) {
       "step length, s (0: one step per sample)")("max-time-shift-s",
                                                  po::value(&calibration.max_time_shift_s)->default_value(10.0),
                                                  "largest delay between signals searched, s")(
+      "willans-shape", po::value(&willans_shape)->default_value("classic"),
+      "classic: one efficiency a, friction l + l2·Cm² (b, c, a2 = 0); extended: CO2MPAS's six terms, "
+      "for data that span the engine's speeds and loads")(
       "json", "print the model file's content on stdout instead of the summary");
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, options), vm);
@@ -102,6 +105,10 @@ int calibrate_command(int argc, const char* const* argv) {
   if (calibration.max_time_shift_s < 0.0 || calibration.max_time_shift_s > 60.0) {
     throw std::invalid_argument("--max-time-shift-s: expected 0 to 60 s");
   }
+  if (willans_shape != "classic" && willans_shape != "extended") {
+    throw std::invalid_argument("--willans-shape: expected classic or extended, got '" + willans_shape + "'");
+  }
+  calibration.extended_willans_shape = willans_shape == "extended";
 
   const SpecInput input = read_spec_input(vehicle_path);
   for (const std::string& w : input.spec.warnings) std::cerr << "lab2road calibrate: warning: " << w << "\n";

@@ -451,6 +451,20 @@ TEST(CalibrateModelFile, SeatLeonWithoutFuelHasNoWillansAndSaysWhy) {
   EXPECT_GT(fitted_components(model).count("thermal"), 0u);
 }
 
+TEST(CalibrateModelFile, WillansShapeIsClassicUnlessExtendedIsAsked) {
+  const json classic = read_json(camry_model());
+  const json extended = read_json(calibrate_model(
+      "camry_udds_extended", "--vehicle " + kCamrySpec + " --trip " + kCamryUdds + " --willans-shape extended"));
+  const json& classic_line = member(member(classic, "fitted"), "willans");
+  const json& extended_line = member(member(extended, "fitted"), "willans");
+  for (const char* term : {"b", "c", "a2"}) EXPECT_EQ(number(classic_line, term), 0.0) << term;
+  EXPECT_NE(number(extended_line, "b"), 0.0);
+  const CliRun bad = run("calibrate --vehicle " + kCamrySpec + " --trip " + kCamryUdds +
+                         " --willans-shape cubic --out " + temp_path("cubic.model.json").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_TRUE(contains(bad.out, "--willans-shape")) << bad.out;
+}
+
 TEST(CalibrateModelFile, CalibratingTwiceGivesTheSameBytes) {
   const std::string arguments = "--vehicle " + kDemoSpecH + " --trip " + kDemoTripH + " --bags " + kDemoBagsH;
   const std::string first = read_file(calibrate_model("twice_1", arguments));

@@ -16,9 +16,11 @@ namespace {
 using test::cycle;
 using test::small_gasoline;
 
-// The "true" car: the generic car with a different engine, warm-up, idle and electrics.
+// The "true" car: the generic car with a different engine, warm-up, idle and electrics. Its Willans line
+// is the classic one the calibration fits by default (no b, c, a2).
 VehicleParams true_car() {
   VehicleParams truth = small_gasoline();
+  truth.willans.b = truth.willans.c = truth.willans.a2 = 0.0;
   truth.willans.a *= 1.08;
   truth.willans.l *= 0.85;
   truth.willans.cold_exponent = 2.5;
@@ -35,7 +37,7 @@ struct Noise {
 };
 
 // A WLTC measured on the true car from a cold start: CO2 rate, engine speed and coolant per second.
-Trip measured_wltc(const VehicleParams& truth, const Noise& noise, double co2_delay_s = 0.0) {
+Trip measured_wltc(const VehicleParams& truth, const Noise& noise, double co2_delay_s = 0.0, double co2_lag_s = 0.0) {
   Trip trip = cycle("wltc3b").segments.front().trip;
   trip.phases.clear();
   SimulationOptions sim;
@@ -49,10 +51,15 @@ Trip measured_wltc(const VehicleParams& truth, const Noise& noise, double co2_de
   trip.co2_gps.assign(n, std::numeric_limits<double>::quiet_NaN());
   trip.engine_speed_rpm = trip.coolant_temp_c = trip.co2_gps;
   const auto delay = static_cast<std::size_t>(co2_delay_s);
+  // An analyser's first-order response, per 1 s sample.
+  std::vector<double> analysed(s.co2_gps);
+  for (std::size_t i = 1; co2_lag_s > 0.0 && i < n; ++i) {
+    analysed[i] = analysed[i - 1] + (1.0 - std::exp(-1.0 / co2_lag_s)) * (s.co2_gps[i] - analysed[i - 1]);
+  }
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const std::size_t source = i >= delay ? i - delay : 0;
     trip.co2_gps[i] = std::max(
-        0.0, s.co2_gps[source] * (1.0 + noise.co2_relative * unit(random)) + noise.co2_absolute_gps * unit(random));
+        0.0, analysed[source] * (1.0 + noise.co2_relative * unit(random)) + noise.co2_absolute_gps * unit(random));
     trip.engine_speed_rpm[i] = s.engine_speed_rpm[i] + noise.engine_speed_rpm * unit(random);
     trip.coolant_temp_c[i] = s.coolant_c[i] + noise.coolant_c * unit(random);
   }
@@ -98,15 +105,35 @@ TEST(Calibration, RecoversTheWillansLineFromNoisyPerSecondCo2) {
   const std::vector<MeasuredTrip> trips{{measured_wltc(truth, Noise{}), {}}};
   const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
   ASSERT_TRUE(result.values.willans);
-  // a and l trade against each other (and against b, c, held near the generic values): 5 % and 15 %.
+  // a, l and l2 trade against each other: 5 % and 15 %. The classic line holds b, c, a2 at 0.
   EXPECT_NEAR(result.params.willans.a / truth.willans.a, 1.0, 0.05);
   EXPECT_NEAR(result.params.willans.l / truth.willans.l, 1.0, 0.15);
+  EXPECT_EQ(result.params.willans.b, 0.0);
+  EXPECT_EQ(result.params.willans.c, 0.0);
+  EXPECT_EQ(result.params.willans.a2, 0.0);
   // What matters: the calibrated car predicts other (hot) tests of the true car, the generic one does not.
   for (const char* other : {"nedc", "hwfet", "us06"}) {
     const double expected = hot_cycle_gkm(truth, other);
     EXPECT_NEAR(hot_cycle_gkm(result.params, other) / expected, 1.0, 0.015) << other;
   }
   EXPECT_GT(std::abs(hot_cycle_gkm(small_gasoline(), "hwfet") / hot_cycle_gkm(truth, "hwfet") - 1.0), 0.03);
+}
+
+TEST(Calibration, ExtendedShapeFitsCo2mpasTermsWhenAsked) {
+  VehicleParams truth = true_car();
+  const VehicleParams generic = small_gasoline();
+  truth.willans.b = generic.willans.b, truth.willans.c = generic.willans.c, truth.willans.a2 = generic.willans.a2;
+  const std::vector<MeasuredTrip> trips{{measured_wltc(truth, Noise{}), {}}};
+  CalibrationOptions options = with_gear_count();
+  options.extended_willans_shape = true;
+  const CalibrationResult result = calibrate(generic, trips, options);
+  ASSERT_TRUE(result.values.willans);
+  EXPECT_NE(result.params.willans.b, 0.0);
+  EXPECT_NEAR(result.params.willans.a / truth.willans.a, 1.0, 0.05);
+  EXPECT_NEAR(result.params.willans.l / truth.willans.l, 1.0, 0.15);
+  for (const char* other : {"nedc", "hwfet", "us06"}) {
+    EXPECT_NEAR(hot_cycle_gkm(result.params, other) / hot_cycle_gkm(truth, other), 1.0, 0.015) << other;
+  }
 }
 
 TEST(Calibration, RecoversIdleGearsThermostatAndWarmUp) {
@@ -150,6 +177,18 @@ TEST(Calibration, RecoversACo2DelayByCrossCorrelation) {
   EXPECT_NEAR(result.params.willans.a / truth.willans.a, 1.0, 0.04);
 }
 
+// An analyser's lag smears the cut-off like a delay would; only a real delay keeps fuel in the mass.
+TEST(Calibration, TellsAFuelCutDelayFromAnAnalysersLag) {
+  for (const double true_delay_s : {0.0, 2.0}) {
+    VehicleParams truth = true_car();
+    truth.engine.fuel_cut_delay_s = true_delay_s;
+    const std::vector<MeasuredTrip> trips{{measured_wltc(truth, Noise{}, 0.0, 1.5), {}}};
+    const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
+    ASSERT_TRUE(result.values.fuel_cut_delay_s);
+    EXPECT_EQ(*result.values.fuel_cut_delay_s, true_delay_s);
+  }
+}
+
 TEST(Calibration, FromBagsFitsOnlyWhatFourValuesSupport) {
   const VehicleParams truth = true_car();
   Trip trip = measured_wltc(truth, Noise{});
@@ -166,8 +205,9 @@ TEST(Calibration, FromBagsFitsOnlyWhatFourValuesSupport) {
   const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
   ASSERT_TRUE(result.values.willans);
   const VehicleParams generic = small_gasoline();
-  EXPECT_EQ(result.params.willans.b, generic.willans.b);  // held: four values cannot tell it
-  EXPECT_EQ(result.params.willans.a2, generic.willans.a2);
+  EXPECT_EQ(result.params.willans.b, 0.0);  // the classic line
+  EXPECT_EQ(result.params.willans.a2, 0.0);
+  EXPECT_EQ(result.params.willans.l2, generic.willans.l2);  // held: four values cannot tell it
   EXPECT_NEAR(simulate_procedure(result.params, wltc, sim).co2_gkm / measured.co2_gkm, 1.0, 0.005);
   EXPECT_NEAR(hot_cycle_gkm(result.params, "nedc") / hot_cycle_gkm(truth, "nedc"), 1.0, 0.03);
 }

@@ -58,23 +58,21 @@ void PrintTo(const Case& c, std::ostream* out) { *out << c.car << "/" << c.effec
 
 class HiddenEffectTest : public ::testing::TestWithParam<Case> {};
 
-// What holds for every case: the hidden effect is among the two best candidates (the best in 12 of the
-// 14), nothing else is named, and a named effect narrows the gap. The stricter goals (named, strength within 30
-// %, the gap down by 70 %) are measured for all cases by `diagnosis_goals` and reported in docs/validation.md: they are
-// not all met (the base model's own error on the road trips is too large a share of the gap).
-TEST_P(HiddenEffectTest, IsAmongTheTwoBestCandidatesAndNothingElseIsNamed) {
+// What holds for every case: the hidden effect is the best candidate and is named, and it narrows the
+// gap. The stricter goals (strength within 30 %, the gap down by 70 %) are measured for all cases
+// by `diagnosis_goals` and reported in docs/validation.md: they are met in 10 of the 14 (the cold start's
+// strength, the diesel's electric load and the altitude's gap are what the base model's own error still limits).
+TEST_P(HiddenEffectTest, IsTheBestCandidateAndIsNamed) {
   const Case& c = GetParam();
   const double strength = kHiddenStrength.at(c.effect);
   const DiagnosisResult result = diagnose_hidden(car_named(c.car), {c.effect, strength});
   ASSERT_EQ(result.trips.size(), 5u);
   ASSERT_GE(result.candidates.size(), 2u);
-  EXPECT_TRUE(result.candidates[0].effect == c.effect || result.candidates[1].effect == c.effect) << result.evidence;
-  EXPECT_TRUE(result.effect == c.effect || result.effect == "none") << result.evidence;
-  if (result.effect == c.effect) {
-    EXPECT_LT(result.after_mae_pct, 0.8 * result.before_mae_pct) << result.evidence;
-    EXPECT_EQ(result.model.effects.*(find_effect(c.effect)->strength), result.strength);
-    EXPECT_GT(result.strength * strength, 0.0) << "the sign of the effect";
-  }
+  EXPECT_EQ(result.candidates[0].effect, c.effect) << result.evidence;
+  ASSERT_EQ(result.effect, c.effect) << result.evidence;
+  EXPECT_LT(result.after_mae_pct, 0.8 * result.before_mae_pct) << result.evidence;
+  EXPECT_EQ(result.model.effects.*(find_effect(c.effect)->strength), result.strength);
+  EXPECT_GT(result.strength * strength, 0.0) << "the sign of the effect";
 }
 
 std::vector<Case> all_cases() {

@@ -37,6 +37,23 @@ double speed_at_normalised(const EngineParams& engine, double normalised) {
   return engine.idle_speed_rpm + normalised * (engine.rated_speed_rpm - engine.idle_speed_rpm);
 }
 
+TEST(Engine, TorquePlateauRaisesTheCurveFromItsStartOnly) {
+  const EngineParams na_shape = gasoline_turbo_1600();
+  EngineParams turbo = na_shape;
+  turbo.full_load_power_fraction =
+      with_torque_plateau(na_shape.full_load_power_fraction, na_shape.idle_speed_rpm, na_shape.rated_speed_rpm,
+                          na_shape.rated_power_kw, na_shape.max_torque_nm, 1500.0);
+  for (int i = 0; i < kFullLoadPoints; ++i) {
+    EXPECT_GE(turbo.full_load_power_fraction[i], na_shape.full_load_power_fraction[i]) << i;  // never lowered
+    EXPECT_LE(turbo.full_load_power_fraction[i], std::max(1.0, na_shape.full_load_power_fraction[i])) << i;
+  }
+  // From 1500 rpm the peak torque: 250 N·m at 2000 rpm is 52.4 kW, the NA shape gives less.
+  EXPECT_NEAR(full_load_power_kw(turbo, 2000.0), 250.0 * rpm_to_radps(2000.0) / 1000.0, 0.5);
+  EXPECT_LT(full_load_power_kw(na_shape, 2000.0), full_load_power_kw(turbo, 2000.0) - 3.0);
+  EXPECT_EQ(full_load_power_kw(turbo, 750.0), full_load_power_kw(na_shape, 750.0));  // below the plateau
+  EXPECT_LE(full_load_power_kw(turbo, 5500.0), turbo.rated_power_kw + 1e-9);
+}
+
 TEST(Engine, FullLoadPowerNeverExceedsRatedPower) {
   for (const EngineParams& engine : {gasoline_turbo_1600(), diesel_2000()}) {
     for (double n = 0.5 * engine.idle_speed_rpm; n <= 1.3 * engine.rated_speed_rpm; n += 25.0) {

@@ -107,6 +107,21 @@ TEST(GenericCalibration, MaximumTorqueDefaultsFromRatedPower) {
   }
 }
 
+TEST(GenericCalibration, ATurboGasolineWithItsPeakTorqueHoldsItFrom1500Rpm) {
+  VehicleSpec spec = minimal_spec();
+  spec.engine.turbo = true;
+  const VehicleParams without_torque = generic_calibration(spec).params;
+  spec.engine.peak_torque_nm = without_torque.engine.max_torque_nm;  // the same torque, now stated
+  const VehicleParams with_torque = generic_calibration(spec).params;
+  const double at_2000_kw = with_torque.engine.max_torque_nm * rpm_to_radps(2000.0) / 1000.0;
+  EXPECT_NEAR(full_load_power_kw(with_torque.engine, 2000.0), std::min(at_2000_kw, with_torque.engine.rated_power_kw),
+              0.5);
+  EXPECT_LT(full_load_power_kw(without_torque.engine, 2000.0), full_load_power_kw(with_torque.engine, 2000.0));
+  spec.engine.turbo = false;  // a naturally aspirated engine keeps CO2MPAS's shape
+  EXPECT_EQ(generic_calibration(spec).params.engine.full_load_power_fraction,
+            without_torque.engine.full_load_power_fraction);
+}
+
 TEST(GenericCalibration, WillansParametersFollowTheEngineType) {
   VehicleSpec spec = minimal_spec();
   spec.engine.turbo = false;

@@ -50,6 +50,21 @@ TEST(TimeShift, FindsTheDelayOfAShiftedCopy) {
   EXPECT_TRUE(std::isnan(aligned[598]));  // beyond the trip's end
 }
 
+TEST(FirstOrderLag, KeepsTheMassAndSmearsAStep) {
+  std::vector<double> time_s, step;
+  for (int i = 0; i < 60; ++i) {
+    time_s.push_back(i);
+    step.push_back(i >= 10 && i < 30 ? 1.0 : 0.0);
+  }
+  const std::vector<double> lagged = first_order_lag(time_s, step, 2.0);
+  EXPECT_NEAR(lagged[10], 1.0 - std::exp(-1.0 / 2.0), 1e-12);  // the step's first sample
+  EXPECT_GT(lagged[30], 0.5);                                  // still high after the step ended
+  double in = 0.0, out = 0.0;
+  for (std::size_t i = 0; i < step.size(); ++i) in += step[i], out += lagged[i];
+  EXPECT_NEAR(out, in, 1e-3);  // the tail has decayed by the end
+  EXPECT_EQ(first_order_lag(time_s, step, 0.0), step);
+}
+
 TEST(TimeShift, UncorrelatedSignalsAreNotShifted) {
   std::vector<double> time_s, a, b;
   for (int i = 0; i < 500; ++i) {
