@@ -1,7 +1,8 @@
-"""What the plotting scripts share: bad-input errors and atomic PNG writes.
+"""What the plotting scripts share: bad-input errors, reading a report's JSON, and atomic PNG writes.
 
-Used by plot_validation.py and plot_diagnosis.py (matplotlib with the Agg backend is set up by them)."""
-import os, sys, tempfile
+Used by plot_validation.py, plot_diagnosis.py and plot_study.py (matplotlib with the Agg backend is set
+up by them)."""
+import json, os, sys, tempfile
 
 EXIT_BAD_INPUT = 2
 
@@ -17,6 +18,22 @@ def fail(prog, message):
 
 def is_number(value):
     return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def read_json_object(path, missing_hint):
+    """The JSON object in `path`; BadInput naming the file (and `missing_hint` when it is absent)."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            value = json.load(f)
+    except FileNotFoundError:
+        raise BadInput(f"{path}: missing ({missing_hint})")
+    except (OSError, UnicodeDecodeError) as e:
+        raise BadInput(f"{path}: cannot be read: {e}")
+    except json.JSONDecodeError as e:
+        raise BadInput(f"{path}: line {e.lineno} column {e.colno}: not valid JSON: {e.msg}")
+    if not isinstance(value, dict):
+        raise BadInput(f"{path}: expected an object at the top level")
+    return value
 
 
 def save_atomically(fig, path, dpi):

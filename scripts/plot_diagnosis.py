@@ -89,17 +89,7 @@ def get_signal(obj, key, where, path):
 
 def read_report(report_dir):
     path = os.path.join(report_dir, "report.json")
-    try:
-        with open(path, encoding="utf-8") as f:
-            report = json.load(f)
-    except FileNotFoundError:
-        raise BadInput(f"{path}: missing (is {report_dir} the directory given to lab2road diagnose --report?)")
-    except (OSError, UnicodeDecodeError) as e:
-        raise BadInput(f"{path}: cannot be read: {e}")
-    except json.JSONDecodeError as e:
-        raise BadInput(f"{path}: line {e.lineno} column {e.colno}: not valid JSON: {e.msg}")
-    if not isinstance(report, dict):
-        raise BadInput(f"{path}: expected an object at the top level")
+    report = plot_common.read_json_object(path, f"is {report_dir} the directory given to lab2road diagnose --report?")
     out = {"effect": get_string(report, "effect", "", path), "unit": get_string(report, "unit", "", path, True),
            "driving_signal": get_signal(report, "driving_signal", "", path),
            "evidence": get_string(report, "evidence", "", path, True)}
