@@ -3,10 +3,8 @@
 // generator (tests/src/diagnosis_generator.hpp), an A/C load hidden in the road trips.
 #include <benchmark/benchmark.h>
 
-#include "calibration.hpp"
 #include "diagnosis.hpp"
-#include "diagnosis_generator.hpp"
-#include "generic_calibration.hpp"
+#include "diagnosis_cases.hpp"
 
 namespace lab2road {
 namespace {
@@ -15,13 +13,11 @@ namespace truth = test::truth;
 
 void BM_DiagnoseOneCase(benchmark::State& bench) {
   const truth::TrueCar car = truth::gasoline_manual();
-  const std::vector<MeasuredTrip> lab{{truth::lab_test(car, 1), {}}};
-  std::vector<MeasuredTrip> road;
-  for (Trip& trip : truth::road_trips(car, {"auxiliary_load_ambient", 0.12}, 7)) road.push_back({std::move(trip), {}});
+  const std::vector<MeasuredTrip> lab = test::measured_lab_test(car);
+  const std::vector<MeasuredTrip> road = test::measured_road_trips(
+      car, {"auxiliary_load_ambient", truth::hidden_strengths().at("auxiliary_load_ambient")});
   const VehicleParams generic = generic_calibration(car.spec).params;
-  CalibrationOptions options;
-  options.trust_spec_ratios = true;
-  options.spec_gear_count = car.spec.transmission.gears.value_or(0);
+  const CalibrationOptions options = test::lab_calibration_options(car);
   std::string effect;
   for (auto _ : bench) {
     const CalibrationResult base = calibrate(generic, lab, options);

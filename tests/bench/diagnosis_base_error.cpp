@@ -9,9 +9,7 @@
 #include <map>
 #include <string>
 
-#include "calibration.hpp"
-#include "diagnosis_generator.hpp"
-#include "generic_calibration.hpp"
+#include "diagnosis_cases.hpp"
 #include "validation.hpp"
 
 using namespace lab2road;
@@ -19,7 +17,6 @@ namespace truth = lab2road::test::truth;
 
 namespace {
 
-constexpr std::uint32_t kRoadSeed = 7;  // the seed of tests/bench/diagnosis_goals.cpp
 constexpr double kPowerBin_kw = 10.0;
 
 struct Sums {
@@ -40,17 +37,13 @@ std::string percent(const Sums& s) {
 }
 
 void report(const truth::TrueCar& car) {
-  const std::vector<MeasuredTrip> lab{{truth::lab_test(car, 1), {}}};
-  CalibrationOptions options;
-  options.trust_spec_ratios = !car.spec.transmission.ratios.empty();
-  options.spec_gear_count = car.spec.transmission.gears.value_or(0);
-  const VehicleParams base = calibrate(generic_calibration(car.spec).params, lab, options).params;
+  const VehicleParams base = test::calibrated_on_lab(car);
 
   std::printf("## %s\n\n| trip / phase | measured g/km | model error | engine speed, model − measured (moving) |\n",
               car.name.c_str());
   std::printf("|---|---|---|---|\n");
-  const std::vector<Trip> routes = truth::road_routes(kRoadSeed);
-  const std::vector<Trip> trips = truth::road_trips(car, {"none", 0.0}, kRoadSeed);
+  const std::vector<Trip> routes = truth::road_routes(truth::kRoadSeed);
+  const std::vector<Trip> trips = truth::road_trips(car, {"none", 0.0}, truth::kRoadSeed);
   std::map<int, Sums> by_power;
   std::map<std::pair<int, int>, Sums> by_gears;
   double mean_abs_error_pct = 0.0;

@@ -6,43 +6,20 @@
 #include <cstdio>
 #include <map>
 
-#include "calibration.hpp"
-#include "diagnosis.hpp"
-#include "diagnosis_generator.hpp"
-#include "generic_calibration.hpp"
+#include "diagnosis_cases.hpp"
 
 using namespace lab2road;
 namespace truth = lab2road::test::truth;
 
-namespace {
-DiagnosisResult run(const truth::TrueCar& car, const truth::HiddenEffect& hidden) {
-  const std::vector<MeasuredTrip> lab{{truth::lab_test(car, 1), {}}};
-  CalibrationOptions options;
-  options.trust_spec_ratios = !car.spec.transmission.ratios.empty();
-  options.spec_gear_count = car.spec.transmission.gears.value_or(0);
-  const VehicleParams base = calibrate(generic_calibration(car.spec).params, lab, options).params;
-  std::vector<MeasuredTrip> road;
-  for (Trip& trip : truth::road_trips(car, hidden, 7)) road.push_back({std::move(trip), {}});
-  return diagnose(base, road, {});
-}
-}  // namespace
-
 int main() {
-  const std::map<std::string, double> hidden = {{"payload_mass", 250.0},
-                                                {"rolling_resistance", 0.3},
-                                                {"aero_drag", 0.3},
-                                                {"auxiliary_load_ambient", 0.12},
-                                                {"auxiliary_load_constant", 1.0},
-                                                {"altitude_engine", 0.08},
-                                                {"cold_start", 1.0}};
   int met = 0, cases = 0;
   std::printf(
       "| car | hidden | best candidate (held-out share) | rank of the hidden | named | strength / truth | trip MAE "
       "before → after | gap shrinks | all three goals |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& car : {truth::gasoline_manual(), truth::diesel_automatic()}) {
-    for (const auto& [effect, strength] : hidden) {
-      const DiagnosisResult r = run(car, {effect, strength});
+    for (const auto& [effect, strength] : truth::hidden_strengths()) {
+      const DiagnosisResult r = test::diagnose_hidden(car, {effect, strength});
       const bool named = r.effect == effect;
       const double ratio = named ? r.strength / strength : 0.0;
       const double shrink = 1.0 - r.after_mae_pct / r.before_mae_pct;
@@ -59,7 +36,7 @@ int main() {
   }
   for (const auto& car : {truth::gasoline_manual(), truth::diesel_automatic(), truth::gasoline_automatic()}) {
     const auto start = std::chrono::steady_clock::now();
-    const DiagnosisResult r = run(car, {"none", 0.0});
+    const DiagnosisResult r = test::diagnose_hidden(car, {"none", 0.0});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const bool goals = r.effect == "none";
     met += goals;

@@ -28,6 +28,18 @@ struct HiddenEffect {
   double strength = 0.0;
 };
 
+// The strengths the diagnosis tests and measurements hide, one per catalogue effect (its units), each
+// clearly above the noise; and the seeds of their lab test and road trips.
+inline const std::map<std::string, double>& hidden_strengths() {
+  static const std::map<std::string, double> strengths = {
+      {"payload_mass", 250.0},          {"rolling_resistance", 0.3},      {"aero_drag", 0.3},
+      {"auxiliary_load_ambient", 0.12}, {"auxiliary_load_constant", 1.0}, {"altitude_engine", 0.08},
+      {"cold_start", 1.0},
+  };
+  return strengths;
+}
+inline constexpr std::uint32_t kLabSeed = 1, kRoadSeed = 7;
+
 // The car's own engine: indicated efficiency + friction + pumping (Heywood-style mean effective pressures).
 // The first line is the public data (copied from the spec); the rest is this generator's own.
 struct TrueEngine {

@@ -135,16 +135,10 @@ TEST(TruthCar, RoadTripsSpanTheConditions) {
 }
 
 TEST(TruthCar, EachEffectRaisesRoadCo2) {
-  const HiddenEffect effects[] = {{"payload_mass", 250},
-                                  {"rolling_resistance", 0.3},
-                                  {"aero_drag", 0.3},
-                                  {"auxiliary_load_ambient", 0.12},
-                                  {"auxiliary_load_constant", 1.0},
-                                  {"altitude_engine", 0.08},
-                                  {"cold_start", 1.0}};
   for (const TrueCar& car : all_cars()) {
     const double none_g = road_total_g(road_trips(car, {}, 7));
-    for (const HiddenEffect& effect : effects) {
+    for (const auto& [id, strength] : hidden_strengths()) {
+      const HiddenEffect effect{id, strength};
       // The cold-start effect acts on the two cold starts only: judged on them (the five together: ~1 %).
       const double increase = effect.id == "cold_start" ? increase_over(car, effect, {kCity8, kMixed26})
                                                         : road_total_g(road_trips(car, effect, 7)) / none_g - 1.0;

@@ -9,47 +9,15 @@
 #include <cmath>
 #include <map>
 
-#include "calibration.hpp"
-#include "diagnosis_generator.hpp"
-#include "generic_calibration.hpp"
+#include "diagnosis_cases.hpp"
 
 namespace lab2road {
 namespace {
 
 namespace truth = test::truth;
 
-// The strengths the road trips hide (the catalogue's units), each clearly above the noise.
-const std::map<std::string, double> kHiddenStrength = {
-    {"payload_mass", 250.0},
-    {"rolling_resistance", 0.3},
-    {"aero_drag", 0.3},
-    {"auxiliary_load_ambient", 0.12},
-    {"auxiliary_load_constant", 1.0},
-    {"altitude_engine", 0.08},
-    {"cold_start", 1.0},
-};
-
-truth::TrueCar car_named(const std::string& name) {
-  if (name == "gasoline_manual") return truth::gasoline_manual();
-  if (name == "diesel_automatic") return truth::diesel_automatic();
-  return truth::gasoline_automatic();
-}
-
-// The base model as a user builds it: the car's public spec, calibrated on its lab test.
-VehicleParams calibrated_on_lab(const truth::TrueCar& car) {
-  const VehicleParams generic = generic_calibration(car.spec).params;
-  const std::vector<MeasuredTrip> lab{{truth::lab_test(car, 1), {}}};
-  CalibrationOptions options;
-  options.trust_spec_ratios = !car.spec.transmission.ratios.empty();
-  options.spec_gear_count = car.spec.transmission.gears.value_or(0);
-  return calibrate(generic, lab, options).params;
-}
-
-DiagnosisResult diagnose_hidden(const truth::TrueCar& car, const truth::HiddenEffect& hidden) {
-  std::vector<MeasuredTrip> road;
-  for (Trip& trip : truth::road_trips(car, hidden, 7)) road.push_back({std::move(trip), {}});
-  return diagnose(calibrated_on_lab(car), road, {});
-}
+using test::car_named;
+using test::diagnose_hidden;
 
 struct Case {
   std::string car, effect;
@@ -64,7 +32,7 @@ class HiddenEffectTest : public ::testing::TestWithParam<Case> {};
 // strength, the diesel's electric load and the altitude's gap are what the base model's own error still limits).
 TEST_P(HiddenEffectTest, IsTheBestCandidateAndIsNamed) {
   const Case& c = GetParam();
-  const double strength = kHiddenStrength.at(c.effect);
+  const double strength = truth::hidden_strengths().at(c.effect);
   const DiagnosisResult result = diagnose_hidden(car_named(c.car), {c.effect, strength});
   ASSERT_EQ(result.trips.size(), 5u);
   ASSERT_GE(result.candidates.size(), 2u);
@@ -78,7 +46,7 @@ TEST_P(HiddenEffectTest, IsTheBestCandidateAndIsNamed) {
 std::vector<Case> all_cases() {
   std::vector<Case> cases;
   for (const char* car : {"gasoline_manual", "diesel_automatic"}) {
-    for (const auto& [effect, strength] : kHiddenStrength) cases.push_back({car, effect});
+    for (const auto& [effect, strength] : truth::hidden_strengths()) cases.push_back({car, effect});
   }
   return cases;
 }

@@ -1,0 +1,53 @@
+// The diagnosis cases as the tests (diagnosis_test.cpp) and the measurements (tests/bench/diagnos*) run
+// them: a generator car by name, the base model as a user builds it (the car's public spec, calibrated
+// on its lab test), its road trips as measured trips, and one case diagnosed.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "calibration.hpp"
+#include "diagnosis.hpp"
+#include "diagnosis_generator.hpp"
+#include "generic_calibration.hpp"
+
+namespace lab2road::test {
+
+inline truth::TrueCar car_named(const std::string& name) {
+  if (name == "gasoline_manual") return truth::gasoline_manual();
+  if (name == "diesel_automatic") return truth::diesel_automatic();
+  if (name == "gasoline_automatic") return truth::gasoline_automatic();
+  throw std::invalid_argument("unknown generator car '" + name +
+                              "': gasoline_manual, diesel_automatic or gasoline_automatic");
+}
+
+// What `lab2road calibrate` sets from the spec: its gear ratios are trusted, its gear count completes them.
+inline CalibrationOptions lab_calibration_options(const truth::TrueCar& car) {
+  CalibrationOptions options;
+  options.trust_spec_ratios = !car.spec.transmission.ratios.empty();
+  options.spec_gear_count = car.spec.transmission.gears.value_or(0);
+  return options;
+}
+
+inline std::vector<MeasuredTrip> measured_lab_test(const truth::TrueCar& car) {
+  return {{truth::lab_test(car, truth::kLabSeed), {}}};
+}
+
+inline VehicleParams calibrated_on_lab(const truth::TrueCar& car) {
+  return calibrate(generic_calibration(car.spec).params, measured_lab_test(car), lab_calibration_options(car)).params;
+}
+
+inline std::vector<MeasuredTrip> measured_road_trips(const truth::TrueCar& car, const truth::HiddenEffect& hidden) {
+  std::vector<MeasuredTrip> road;
+  for (Trip& trip : truth::road_trips(car, hidden, truth::kRoadSeed)) road.push_back({std::move(trip), {}});
+  return road;
+}
+
+// One case: the base model calibrated on the lab test, asked about the road trips with `hidden` in them.
+inline DiagnosisResult diagnose_hidden(const truth::TrueCar& car, const truth::HiddenEffect& hidden) {
+  return diagnose(calibrated_on_lab(car), measured_road_trips(car, hidden), {});
+}
+
+}  // namespace lab2road::test
