@@ -6,11 +6,15 @@ namespace lab2road {
 
 double alternator_power_w(const ElectricsParams& electrics, double soc, double load_w, bool engine_on, bool overrun) {
   if (!engine_on) return 0.0;
-  if (overrun && electrics.brake_energy_recuperation && soc < 1.0) return electrics.alternator_max_power_w;
+  // Charging is bounded by the alternator's rating and by what the battery takes. On overrun the
+  // consumers are served for free as well: an extra load costs fuel only while the engine is fired.
+  const double charge_limit_w = std::max(0.0, std::min(electrics.alternator_max_power_w - load_w,
+                                                       electrics.charge_acceptance_w));
+  if (overrun && electrics.brake_energy_recuperation && soc < 1.0) return load_w + charge_limit_w;
   const double wanted_w = load_w + electrics.soc_gain_w * (electrics.balance_soc - soc);
-  // The cap limits charging beyond the consumers, not the consumers themselves: a car's alternator is
+  // The caps limit charging beyond the consumers, not the consumers themselves: a car's alternator is
   // sized for its consumers, and a load the battery served for free would leak energy from the balance.
-  return std::clamp(wanted_w, 0.0, std::max(electrics.alternator_max_power_w, load_w));
+  return std::clamp(wanted_w, 0.0, load_w + charge_limit_w);
 }
 
 double next_soc(const ElectricsParams& electrics, double soc, double alternator_w, double load_w, double dt_s) {

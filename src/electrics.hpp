@@ -1,6 +1,6 @@
 // Electrics and start-stop: the alternator feeds the electric consumers and keeps the battery at its
-// balance state of charge; on overrun (fuel cut) it charges at full power for free (brake-energy
-// recuperation); with the engine off, the battery feeds the consumers. Start-stop turns the engine off
+// balance state of charge; on overrun (fuel cut) it charges for free as hard as the battery takes
+// (brake-energy recuperation); with the engine off, the battery feeds the consumers. Start-stop turns the engine off
 // at standstill once the engine is warm and the activation time has passed.
 #pragma once
 
@@ -11,6 +11,9 @@ struct ElectricsParams {
   double alternator_efficiency = 0.67;
   double alternator_max_power_w = 2000.0;
   double battery_capacity_wh = 70.0 * 12.0;
+  // Charging power the battery takes (W): what bounds recuperation on overrun, not the alternator's
+  // rating; a 12 V lead-acid battery near its balance charge takes a fraction of an ampere per Ah.
+  double charge_acceptance_w = 0.25 * 70.0 * 14.0;
   double balance_soc = 0.80;
   double min_soc = 0.50;                 // below it the engine does not stop
   double soc_gain_w = 10000.0;           // charging power per unit SOC below balance

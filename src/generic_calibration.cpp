@@ -14,6 +14,9 @@ namespace {
 
 // Constants chosen on the EPA 2022 test-car table (even rows; the odd rows score them), together
 // with the gasoline Willans factors in fuel.cpp: docs/validation.md.
+// A 12 V lead-acid battery near its balance charge takes about a quarter of an ampere per Ah at the
+// alternator's regulated 14 V (docs/model.md, "Electrics"): recuperation is bounded by it.
+constexpr double kChargeAcceptance_a_per_ah = 0.25, kChargingVoltage_v = 14.0;
 constexpr double kBaseElectricLoad_w = 590.0;    // consumers and engine electrics (fuel pump, ignition, ECU, fan)
 constexpr double kCvtHotEfficiency = 0.93;       // belt or chain, pump and converter
 constexpr double kUpshiftSpeedShare = 0.126;     // automatic upshift at idle + share·(rated − idle)
@@ -268,8 +271,9 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   const double capacity_l = es.capacity_cc / 1000.0;
   electrics.electric_load_w = kBaseElectricLoad_w + 60.0 * capacity_l;
   electrics.alternator_max_power_w = 1000.0 * body.alternator_nominal_power_kw.value_or(1.0 + 0.4 * capacity_l);
-  electrics.battery_capacity_wh =
-      body.battery_capacity_ah.value_or(40.0 + 15.0 * capacity_l) * body.battery_voltage_v.value_or(12.0);
+  const double battery_ah = body.battery_capacity_ah.value_or(40.0 + 15.0 * capacity_l);
+  electrics.battery_capacity_wh = battery_ah * body.battery_voltage_v.value_or(12.0);
+  electrics.charge_acceptance_w = kChargeAcceptance_a_per_ah * battery_ah * kChargingVoltage_v;
   electrics.start_stop = body.start_stop.value_or(false);
   electrics.start_stop_min_coolant_c = p.thermal.thermostat_c - 5.0;
   return result;

@@ -31,9 +31,12 @@ TEST(Electrics, AlternatorChargesHarderTheEmptierTheBattery) {
             alternator_power_w(electrics, 0.78, kLoad_w, true, false));
 }
 
-TEST(Electrics, AlternatorChargesNoMoreThanItsMaximum) {
-  const ElectricsParams electrics;
+TEST(Electrics, AlternatorChargesNoMoreThanItsMaximumNorThanTheBatteryTakes) {
+  ElectricsParams electrics;
   EXPECT_LE(alternator_power_w(electrics, 0.1, kLoad_w, true, false), electrics.alternator_max_power_w);
+  EXPECT_DOUBLE_EQ(alternator_power_w(electrics, 0.1, kLoad_w, true, false), kLoad_w + electrics.charge_acceptance_w);
+  electrics.charge_acceptance_w = 1e6;
+  EXPECT_DOUBLE_EQ(alternator_power_w(electrics, 0.1, kLoad_w, true, false), electrics.alternator_max_power_w);
 }
 
 TEST(Electrics, ConsumersBeyondTheMaximumAreStillPaidForByTheEngine) {
@@ -47,11 +50,28 @@ TEST(Electrics, ConsumersBeyondTheMaximumAreStillPaidForByTheEngine) {
   EXPECT_NEAR(soc, electrics.balance_soc, 1e-9);
 }
 
-TEST(Electrics, AlternatorRecuperatesAtMaximumOnOverrun) {
+TEST(Electrics, AlternatorRecuperatesAsHardAsTheBatteryTakesOnOverrun) {
   const ElectricsParams electrics;
+  ASSERT_LT(kLoad_w + electrics.charge_acceptance_w, electrics.alternator_max_power_w);
   for (double soc : {0.5, 0.8, 0.95}) {
-    EXPECT_DOUBLE_EQ(alternator_power_w(electrics, soc, kLoad_w, true, true), electrics.alternator_max_power_w);
+    EXPECT_DOUBLE_EQ(alternator_power_w(electrics, soc, kLoad_w, true, true), kLoad_w + electrics.charge_acceptance_w);
   }
+}
+
+TEST(Electrics, RecuperationIsBoundedByTheAlternatorsRating) {
+  ElectricsParams electrics;
+  electrics.charge_acceptance_w = 1e6;
+  EXPECT_DOUBLE_EQ(alternator_power_w(electrics, 0.8, kLoad_w, true, true), electrics.alternator_max_power_w);
+}
+
+TEST(Electrics, AnExtraLoadOnOverrunLeavesTheBatterysChargeAlone) {
+  // The battery takes what it takes; an extra consumer is served on top, for free, and so costs fuel
+  // only while the engine is fired (as on a car without recuperation).
+  const ElectricsParams electrics;
+  const double extra_w = 1000.0;
+  EXPECT_DOUBLE_EQ(alternator_power_w(electrics, 0.8, kLoad_w + extra_w, true, true) -
+                       alternator_power_w(electrics, 0.8, kLoad_w, true, true),
+                   extra_w);
 }
 
 TEST(Electrics, NoRecuperationWhenDisabledOrBatteryFull) {
