@@ -176,6 +176,18 @@ TEST(GenericCalibration, GivenValuesAreKept) {
   EXPECT_TRUE(p.electrics.start_stop);
 }
 
+TEST(GenericCalibration, TheBatteryNotTheAlternatorBoundsRecuperation) {
+  // A bigger battery takes more charge; either way a fraction of the alternator's rating.
+  VehicleSpec spec = minimal_spec(FuelType::gasoline, TransmissionType::manual);
+  spec.vehicle.battery_capacity_ah = 60.0;
+  const VehicleParams small = generic_calibration(spec).params;
+  spec.vehicle.battery_capacity_ah = 95.0;
+  const VehicleParams large = generic_calibration(spec).params;
+  EXPECT_NEAR(large.electrics.charge_acceptance_w / small.electrics.charge_acceptance_w, 95.0 / 60.0, 1e-9);
+  EXPECT_GT(small.electrics.charge_acceptance_w, 100.0);
+  EXPECT_LT(large.electrics.charge_acceptance_w, 0.5 * large.electrics.alternator_max_power_w);
+}
+
 TEST(GenericCalibration, TyreGivesTheWheelRadius) {
   VehicleSpec spec = minimal_spec();
   spec.vehicle.tyre = "225/40 R18";
