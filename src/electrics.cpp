@@ -8,8 +8,8 @@ double alternator_power_w(const ElectricsParams& electrics, double soc, double l
   if (!engine_on) return 0.0;
   // Charging is bounded by the alternator's rating and by what the battery takes. On overrun the
   // consumers are served for free as well: an extra load costs fuel only while the engine is fired.
-  const double charge_limit_w = std::max(0.0, std::min(electrics.alternator_max_power_w - load_w,
-                                                       electrics.charge_acceptance_w));
+  const double charge_limit_w =
+      std::max(0.0, std::min(electrics.alternator_max_power_w - load_w, electrics.charge_acceptance_w));
   if (overrun && electrics.brake_energy_recuperation && soc < 1.0) return load_w + charge_limit_w;
   const double wanted_w = load_w + electrics.soc_gain_w * (electrics.balance_soc - soc);
   // The caps limit charging beyond the consumers, not the consumers themselves: a car's alternator is

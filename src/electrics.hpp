@@ -1,7 +1,7 @@
 // Electrics and start-stop: the alternator feeds the electric consumers and keeps the battery at its
 // balance state of charge; on overrun (fuel cut) it charges for free as hard as the battery takes
-// (brake-energy recuperation); with the engine off, the battery feeds the consumers. Start-stop turns the engine off
-// at standstill once the engine is warm and the activation time has passed.
+// (brake-energy recuperation); with the engine off, the battery feeds the consumers. Start-stop turns
+// the engine off at standstill once the engine is warm and the activation time has passed.
 #pragma once
 
 namespace lab2road {

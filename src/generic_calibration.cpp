@@ -12,11 +12,12 @@ namespace lab2road {
 
 namespace {
 
-// Constants chosen on the EPA 2022 test-car table (even rows; the odd rows score them), together
-// with the gasoline Willans factors in fuel.cpp: docs/validation.md.
 // A 12 V lead-acid battery near its balance charge takes about a quarter of an ampere per Ah at the
 // alternator's regulated 14 V (docs/model.md, "Electrics"): recuperation is bounded by it.
 constexpr double kChargeAcceptance_a_per_ah = 0.25, kChargingVoltage_v = 14.0;
+
+// Constants chosen on the EPA 2022 test-car table (even rows; the odd rows score them), together
+// with the gasoline Willans factors in fuel.cpp: docs/validation.md.
 constexpr double kBaseElectricLoad_w = 590.0;    // consumers and engine electrics (fuel pump, ignition, ECU, fan)
 constexpr double kCvtHotEfficiency = 0.93;       // belt or chain, pump and converter
 constexpr double kUpshiftSpeedShare = 0.126;     // automatic upshift at idle + share·(rated − idle)
