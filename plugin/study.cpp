@@ -10,6 +10,7 @@
 
 #include "effects.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 namespace lab2road {
 
@@ -189,11 +190,7 @@ Study parse_study(const std::string& text, const std::filesystem::path& path) {
 }
 
 Study read_study(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open the study file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_study(text.str(), path);
+  return parse_study(read_input_file(path, "study file"), path);
 }
 
 std::vector<StudyRun> study_runs(const Study& study, const std::filesystem::path& out_dir) {

@@ -2,15 +2,14 @@
 // calibrated model file that cycle, run and validate take wherever they take a spec.
 #include <boost/program_options.hpp>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "calibration.hpp"
 #include "commands.hpp"
 #include "generic_calibration.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "io/model_json.hpp"
 #include "io/vehicle_json.hpp"
 #include "measured_data.hpp"
@@ -32,11 +31,8 @@ struct SpecInput {
 
 // A spec file, or a model file's spec (a recalibration starts from the spec again).
 SpecInput read_spec_input(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the vehicle file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  nlohmann::json document = nlohmann::json::parse(text.str(), nullptr, false);
+  const std::string text = read_input_file(path, "vehicle file");
+  nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
   if (!document.is_discarded() && is_model_document(document)) {
     if (!document.contains("spec") || !document.at("spec").is_object()) {
       throw InputError(path, "key 'spec'", "missing; a model file holds the vehicle spec it was calibrated from");
@@ -44,7 +40,7 @@ SpecInput read_spec_input(const std::string& path) {
     nlohmann::json spec = document.at("spec");
     return {spec, parse_vehicle_spec(spec.dump(), path + " (spec)")};
   }
-  VehicleSpecFile spec = parse_vehicle_spec(text.str(), path);  // names the line of a JSON syntax error
+  VehicleSpecFile spec = parse_vehicle_spec(text, path);  // names the line of a JSON syntax error
   return {document, std::move(spec)};
 }
 

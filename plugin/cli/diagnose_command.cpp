@@ -16,6 +16,7 @@
 #include "generic_calibration.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "io/model_json.hpp"
 #include "io/vehicle_json.hpp"
 #include "measured_data.hpp"
@@ -31,14 +32,6 @@ namespace po = boost::program_options;
 using nlohmann::json;
 
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 json report_json(const DiagnosisResult& d, const std::vector<std::string>& names, double min_explained_share) {
   json trips = json::array();
@@ -247,14 +240,14 @@ int diagnose_command(int argc, const char* const* argv) {
   VehicleParams base;
   std::string base_name;
   if (!model_path.empty()) {
-    document = json::parse(read_text(model_path), nullptr, false);
+    document = json::parse(read_input_file(model_path, "file"), nullptr, false);
     if (document.is_discarded() || !is_model_document(document)) {
       throw InputError(model_path, "", "not a calibrated model file (lab2road.model); use --vehicle for a spec");
     }
     base = load_vehicle(model_path).params;
     base_name = model_path;
   } else {
-    const std::string text = read_text(vehicle_path);
+    const std::string text = read_input_file(vehicle_path, "file");
     const VehicleSpecFile spec = parse_vehicle_spec(text, vehicle_path);
     const GenericCalibration generic = generic_calibration(spec.spec);
     std::vector<std::string> bags_files;

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string_view>
 
 #include "io/csv_line.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "units.hpp"
 
 namespace lab2road {
@@ -153,11 +153,7 @@ std::vector<Bag> parse_bags_csv(const std::string& text, const std::string& sour
 }
 
 std::vector<Bag> read_bags_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open the bags file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_bags_csv(text.str(), path.string());
+  return parse_bags_csv(read_input_file(path, "bags file"), path.string());
 }
 
 void check_bags_within_trip(const std::vector<Bag>& bags, const Trip& trip, const std::string& bags_source) {

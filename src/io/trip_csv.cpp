@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -10,6 +9,7 @@
 
 #include "io/csv_line.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "units.hpp"
 
 namespace lab2road {
@@ -202,11 +202,7 @@ Trip parse_trip_csv(const std::string& text, const std::string& source) {
 }
 
 Trip read_trip_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open the trip file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_trip_csv(text.str(), path.string());
+  return parse_trip_csv(read_input_file(path, "trip file"), path.string());
 }
 
 }  // namespace lab2road

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "io/model_json.hpp"
 #include "wheels.hpp"
 
@@ -279,20 +279,13 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
 }
 
 VehicleSpecFile read_vehicle_spec(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open the vehicle file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_vehicle_spec(text.str(), path.string());
+  return parse_vehicle_spec(read_input_file(path, "vehicle file"), path.string());
 }
 
 LoadedVehicle load_vehicle(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open the vehicle file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_input_file(path, "vehicle file");
   // A calibrated model (*.model.json): its spec's generic model with the fitted values applied.
-  const json document = json::parse(text.str(), nullptr, false);
+  const json document = json::parse(text, nullptr, false);
   if (!document.is_discarded() && is_model_document(document)) {
     const std::string source = path.string();
     if (!document.contains("spec") || !document.at("spec").is_object()) {
@@ -307,7 +300,7 @@ LoadedVehicle load_vehicle(const std::filesystem::path& path) {
     derived.insert(derived.end(), calibration.derived.begin(), calibration.derived.end());
     return {std::move(calibration.params), std::move(derived), std::move(spec.warnings)};
   }
-  VehicleSpecFile file = parse_vehicle_spec(text.str(), path.string());
+  VehicleSpecFile file = parse_vehicle_spec(text, path.string());
   GenericCalibration calibration = generic_calibration(file.spec);
   return {std::move(calibration.params), std::move(calibration.derived), std::move(file.warnings)};
 }
