@@ -1,7 +1,7 @@
-"""What the plotting scripts share: bad-input errors, reading a report's JSON, and atomic PNG writes.
+"""What the plotting scripts share: matplotlib on the Agg backend, bad-input errors, reading a report's
+JSON, and atomic PNG writes.
 
-Used by plot_validation.py, plot_diagnosis.py and plot_study.py (matplotlib with the Agg backend is set
-up by them)."""
+Used by plot_validation.py, plot_diagnosis.py and plot_study.py."""
 import json, os, sys, tempfile
 
 EXIT_BAD_INPUT = 2
@@ -9,6 +9,17 @@ EXIT_BAD_INPUT = 2
 
 class BadInput(Exception):
     """A report file that cannot be used: the message starts with the file."""
+
+
+def pyplot(prog):
+    """matplotlib.pyplot on the Agg backend (PNG files, no display); exits naming `prog` without matplotlib."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        sys.exit(f"{prog}: needs matplotlib (try /usr/bin/python3 scripts/{prog})")
+    return plt
 
 
 def fail(prog, message):

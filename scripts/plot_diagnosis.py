@@ -21,15 +21,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_common  # noqa: E402  (beside this script)
 from plot_common import BadInput, is_number  # noqa: E402
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.patches import Patch
-except ImportError:
-    sys.exit("plot_diagnosis.py: needs matplotlib (try /usr/bin/python3 scripts/plot_diagnosis.py)")
-
 PROG = "plot_diagnosis.py"
+plt = plot_common.pyplot(PROG)
+from matplotlib.patches import Patch  # noqa: E402  (after the Agg backend is set)
 # The signals the residual is binned against (src/diagnosis.cpp, locate), with what to call them on an axis.
 SIGNALS = {"speed_kmh": ("speed", "km/h"), "accel_mps2": ("acceleration", "m/s²"), "grade_pct": ("grade", "%"),
            "altitude_m": ("altitude", "m"), "ambient_c": ("ambient temperature", "°C"),

@@ -16,14 +16,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_common  # noqa: E402  (beside this script)
 from plot_common import BadInput  # noqa: E402
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit("plot_study.py: needs matplotlib (try /usr/bin/python3 scripts/plot_study.py)")
-
 PROG = "plot_study.py"
+plt = plot_common.pyplot(PROG)
 DPI = 120
 COLUMNS = ("variant", "runs", "co2_gkm", "co2_gkm_ci95", "co2_change_pct", "co2_change_pct_ci95")
 

@@ -20,14 +20,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_common  # noqa: E402  (beside this script)
 from plot_common import BadInput, is_number  # noqa: E402
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit("plot_validation.py: needs matplotlib (try /usr/bin/python3 scripts/plot_validation.py)")
-
 PROG = "plot_validation.py"
+plt = plot_common.pyplot(PROG)
 TIMESERIES_COLUMNS = ("time_s", "speed_kmh", "co2_gps_measured", "co2_gps_simulated", "engine_speed_rpm_measured",
                       "engine_speed_rpm_simulated", "coolant_c_measured", "coolant_c_simulated")
 # The cumulative error in % of the measured cumulative is noise while the measured total is small: it is drawn
