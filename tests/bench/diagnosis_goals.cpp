@@ -2,6 +2,9 @@
 // hidden effect on a gasoline manual and a diesel automatic, is it named, is its strength within 30 %
 // of the truth, does the mean absolute trip error shrink by at least 70 %; and `none` without a hidden
 // effect on three cars. Prints a Markdown table (docs/validation.md): `build/diagnosis_goals`.
+// Beside each case, the trip MAE of the base model with the hidden effect added at its TRUE strength,
+// and how much of the gap that closes: what a diagnosis that finds the truth exactly achieves. The base
+// model's own error on the trips stays; a fitted strength closes more only by absorbing some of it.
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -15,11 +18,14 @@ int main() {
   int met = 0, cases = 0;
   std::printf(
       "| car | hidden | best candidate (held-out share) | rank of the hidden | named | strength / truth | trip MAE "
-      "before → after | gap shrinks | all three goals |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+      "before → after | gap shrinks | all three goals | trip MAE with the true strength (gap shrinks) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& car : {truth::gasoline_manual(), truth::diesel_automatic()}) {
+    const VehicleParams base = test::calibrated_on_lab(car);
     for (const auto& [effect, strength] : truth::hidden_strengths()) {
-      const DiagnosisResult r = test::diagnose_hidden(car, {effect, strength});
+      const std::vector<MeasuredTrip> road = test::measured_road_trips(car, {effect, strength});
+      const DiagnosisResult r = diagnose(base, road, {});
+      const double true_mae_pct = test::mae_with_effect_pct(base, road, effect, strength);
       const bool named = r.effect == effect;
       const double ratio = named ? r.strength / strength : 0.0;
       const double shrink = 1.0 - r.after_mae_pct / r.before_mae_pct;
@@ -28,10 +34,12 @@ int main() {
       ++cases;
       std::size_t rank = 1;
       while (rank <= r.candidates.size() && r.candidates[rank - 1].effect != effect) ++rank;
-      std::printf("| %s | %s | %s (%.0f %%) | %zu | %s | %s | %.1f %% → %.1f %% | %.0f %% | %s |\n", car.name.c_str(),
-                  effect.c_str(), r.candidates.front().effect.c_str(), 100.0 * r.candidates.front().explained_share,
-                  rank, r.effect.c_str(), named ? std::to_string(ratio).substr(0, 4).c_str() : "–", r.before_mae_pct,
-                  r.after_mae_pct, 100.0 * shrink, goals ? "yes" : "**no**");
+      std::printf("| %s | %s | %s (%.0f %%) | %zu | %s | %s | %.1f %% → %.1f %% | %.0f %% | %s | %.1f %% (%.0f %%) |\n",
+                  car.name.c_str(), effect.c_str(), r.candidates.front().effect.c_str(),
+                  100.0 * r.candidates.front().explained_share, rank, r.effect.c_str(),
+                  named ? std::to_string(ratio).substr(0, 4).c_str() : "–", r.before_mae_pct, r.after_mae_pct,
+                  100.0 * shrink, goals ? "yes" : "**no**", true_mae_pct,
+                  100.0 * (1.0 - true_mae_pct / r.before_mae_pct));
     }
   }
   for (const auto& car : {truth::gasoline_manual(), truth::diesel_automatic(), truth::gasoline_automatic()}) {
@@ -41,7 +49,7 @@ int main() {
     const bool goals = r.effect == "none";
     met += goals;
     ++cases;
-    std::printf("| %s | none | %s (%.0f %%) | – | %s | – | %.1f %% | – | %s (%.1f s) |\n", car.name.c_str(),
+    std::printf("| %s | none | %s (%.0f %%) | – | %s | – | %.1f %% | – | %s (%.1f s) | – |\n", car.name.c_str(),
                 r.candidates.front().effect.c_str(), 100.0 * r.candidates.front().explained_share, r.effect.c_str(),
                 r.before_mae_pct, goals ? "yes" : "**no**", seconds);
   }

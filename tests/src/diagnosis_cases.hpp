@@ -3,6 +3,7 @@
 // on its lab test), its road trips as measured trips, and one case diagnosed.
 #pragma once
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -11,6 +12,7 @@
 #include "calibration.hpp"
 #include "diagnosis.hpp"
 #include "diagnosis_generator.hpp"
+#include "effects.hpp"
 #include "generic_calibration.hpp"
 
 namespace lab2road::test {
@@ -48,6 +50,18 @@ inline std::vector<MeasuredTrip> measured_road_trips(const truth::TrueCar& car, 
 // One case: the base model calibrated on the lab test, asked about the road trips with `hidden` in them.
 inline DiagnosisResult diagnose_hidden(const truth::TrueCar& car, const truth::HiddenEffect& hidden) {
   return diagnose(calibrated_on_lab(car), measured_road_trips(car, hidden), {});
+}
+
+// Mean absolute trip error (%) of `base` with `effect` added at `strength`: with the hidden effect's
+// true strength, what a diagnosis that finds the truth exactly leaves of the gap.
+inline double mae_with_effect_pct(const VehicleParams& base, const std::vector<MeasuredTrip>& road,
+                                  const std::string& effect, double strength) {
+  VehicleParams with_effect = base;
+  set_effect(with_effect.effects, effect, strength);
+  double sum_pct = 0.0;
+  for (const MeasuredTrip& trip : road)
+    sum_pct += std::abs(validate_trip(with_effect, trip, {}).error_pct.value_or(0.0));
+  return sum_pct / static_cast<double>(road.size());
 }
 
 }  // namespace lab2road::test

@@ -40,7 +40,9 @@ bool may_stay_unnamed(const Case& c) { return c.car == "diesel_automatic" && c.e
 TEST_P(HiddenEffectTest, IsTheBestCandidateAndIsNamed) {
   const Case& c = GetParam();
   const double strength = truth::hidden_strengths().at(c.effect);
-  const DiagnosisResult result = diagnose_hidden(car_named(c.car), {c.effect, strength});
+  const VehicleParams base = test::calibrated_on_lab(car_named(c.car));
+  const std::vector<MeasuredTrip> road = test::measured_road_trips(car_named(c.car), {c.effect, strength});
+  const DiagnosisResult result = diagnose(base, road, {});
   ASSERT_EQ(result.trips.size(), 5u);
   ASSERT_GE(result.candidates.size(), 2u);
   EXPECT_EQ(result.candidates[0].effect, c.effect) << result.evidence;
@@ -53,6 +55,11 @@ TEST_P(HiddenEffectTest, IsTheBestCandidateAndIsNamed) {
   EXPECT_GT(result.strength * strength, 0.0) << "the sign of the effect";
   if (short_of_the_goals(c)) {
     EXPECT_LT(result.after_mae_pct, 0.8 * result.before_mae_pct) << result.evidence;
+    // Short because of the base model, not the diagnosis: the true strength itself leaves more than
+    // 30 % of the gap (the base model's own error on the trips), and the fitted one closes as much.
+    const double true_mae_pct = test::mae_with_effect_pct(base, road, c.effect, strength);
+    EXPECT_GT(true_mae_pct, 0.3 * result.before_mae_pct) << "the truth meets the goal now: assert all goals here";
+    EXPECT_LE(result.after_mae_pct, true_mae_pct + 0.1) << result.evidence;
     return;
   }
   EXPECT_NEAR(result.strength / strength, 1.0, 0.3) << result.evidence;
