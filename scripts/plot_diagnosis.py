@@ -414,7 +414,7 @@ def plot_candidates(report):
         if n:
             label.set_fontweight("bold")
     ax.set_ylim(max(1, len(candidates)) - 0.5, -0.5)  # best first, at the top
-    ax.set_xlabel("share of the held-out CO2-rate residual explained (%, leave-one-trip-out)")
+    ax.set_xlabel("share of the held-out CO2-rate residual explained (%, 5-fold over minutes)")
     ax.grid(True, axis="x", linewidth=0.4, alpha=0.5, zorder=0)
     handles = [Patch(color="tab:green", label=f"named: {report['effect']}")] if any(named) else []
     handles.append(ax.get_legend_handles_labels()[0][0])

@@ -3,7 +3,8 @@
 // measure the gap per trip; locate it in time (windows where the cumulative error grows) and over
 // operating conditions (the CO2-rate residual binned against speed, acceleration, grade, altitude,
 // ambient and coolant temperature, engine load); fit every candidate effect's one strength and score
-// it by leave-one-trip-out cross-validation, so that a parameter fitting noise is not rewarded; name
+// it by 5-fold cross-validation over interleaved minutes of every trip (bag phases for trips measured
+// by bags), so that a parameter fitting noise is not rewarded; name
 // the best only when it explains a significant share of the residual, else `none`.
 #pragma once
 
@@ -62,7 +63,7 @@ struct CandidateEffect {
   double strength = 0.0;               // fitted on all trips
   double cv_score = 0.0;               // held-out residual sum of squares / the base model's
   double explained_share = 0.0;        // 1 − cv_score
-  std::vector<double> fold_strengths;  // fitted without each trip in turn
+  std::vector<double> fold_strengths;  // fitted without each fold's minutes in turn
 };
 
 struct DiagnosisResult {

@@ -144,13 +144,21 @@ std::string report_markdown(const DiagnosisResult& d, const std::vector<std::str
   std::snprintf(line, sizeof line, "\nMean absolute trip error: %.2f %% before, %.2f %% after.\n\n", d.before_mae_pct,
                 d.after_mae_pct);
   md << line;
-  md << "## Candidates (leave-one-trip-out)\n\nExplained share: how much of the CO2-rate residual on a trip the effect "
-        "removes when its strength is fitted on the other trips.\n\n| effect | strength (all trips) | explained share "
-        "|\n"
-        "|---|---|---|\n";
+  md << "## Candidates (5-fold cross-validation)\n\nExplained share: how much of the CO2-rate residual the effect "
+        "removes on the minutes it was not fitted on (each fold holds out every fifth minute of every trip, or of a "
+        "trip measured by bags every fifth phase). The folds' strengths show how firmly the data fix it.\n\n| effect | strength (all trips) | strength in the folds | "
+        "explained share |\n"
+        "|---|---|---|---|\n";
   for (const CandidateEffect& c : d.candidates) {
-    std::snprintf(line, sizeof line, "| %s | %.4g %s | %.0f %% |\n", c.effect.c_str(), c.strength, c.unit.c_str(),
-                  100.0 * c.explained_share);
+    std::string folds = "–";
+    if (!c.fold_strengths.empty()) {
+      const auto [lo, hi] = std::minmax_element(c.fold_strengths.begin(), c.fold_strengths.end());
+      char range[96];
+      std::snprintf(range, sizeof range, "%.4g to %.4g", *lo, *hi);
+      folds = range;
+    }
+    std::snprintf(line, sizeof line, "| %s | %.4g %s | %s | %.0f %% |\n", c.effect.c_str(), c.strength, c.unit.c_str(),
+                  folds.c_str(), 100.0 * c.explained_share);
     md << line;
   }
   md << "\n## Where the model disagrees\n\nCorrelation of the CO2-rate residual (simulated − measured, 10-s means) "
@@ -214,7 +222,7 @@ int diagnose_command(int argc, const char* const* argv) {
   if (vm.count("help")) {
     std::cout
         << options << "\nCandidates: " << effect_names()
-        << ".\nEach is fitted (one strength) and scored by leave-one-trip-out cross-validation; the best is named "
+        << ".\nEach is fitted (one strength) and scored by 5-fold cross-validation over interleaved minutes of the trips; the best is named "
            "when it explains at least --min-explained-share of the held-out CO2-rate residual, else none.\n"
            "--mass-kg and --road-load set the road trips' conditions (the PEMS equipment's mass, say).\n";
     return kExitOk;

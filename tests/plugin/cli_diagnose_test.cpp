@@ -39,6 +39,11 @@ TEST(Diagnose, TheLighterWltpLCarIsFoundAsLessMassAndTheGapCloses) {
   for (const char* file : {"report.md", "residuals.csv", "model.json", "cumulative_error.png", "candidates.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
   }
+  // The strength is fitted again in each of the five folds: lighter in every one, and report.md shows the spread.
+  const auto& folds = report["candidates"][0]["fold_strengths"];
+  ASSERT_EQ(folds.size(), 5u);
+  for (const auto& s : folds) EXPECT_LT(s.get<double>(), -100.0);
+  EXPECT_NE(read_file(dir / "report.md").find("| strength in the folds |"), std::string::npos);
   // model.json is a model file with the effect: lighter, so less CO2 on any cycle.
   const auto model = nlohmann::json::parse(read_file(dir / "model.json"));
   EXPECT_LT(model["effects"]["payload_mass"].get<double>(), -200.0);
