@@ -443,9 +443,9 @@ class Diagnoser {
                                  : std::string();
     if (significant) {
       text += format(
-          " %s = %.4g %s explains %.0f %% of the residual %s%s; with it the mean absolute trip error goes "
+          " %s = %s explains %.0f %% of the residual %s%s; with it the mean absolute trip error goes "
           "from %.1f %% to %.1f %%.",
-          best.effect.c_str(), best.strength, best.unit.c_str(), 100.0 * best.explained_share,
+          best.effect.c_str(), strength_text(best.strength, best.unit).c_str(), 100.0 * best.explained_share,
           std::all_of(trips_.begin(), trips_.end(), [](const PreparedRoadTrip& p) { return !p.bags.empty(); })
               ? "on the bag phases it was not fitted on"
               : "on the minutes it was not fitted on",
@@ -454,9 +454,9 @@ class Diagnoser {
       text += format(" That is within %.1f %%: no effect is named.", options_.min_gap_pct);
     } else if (at_bound && best.explained_share >= options_.min_explained_share) {
       text += format(
-          " The best candidate, %s, ends at the bound of its range (%.4g %s): not a plausible cause; none "
+          " The best candidate, %s, ends at the bound of its range (%s): not a plausible cause; none "
           "is named.",
-          best.effect.c_str(), best.strength, best.unit.c_str());
+          best.effect.c_str(), strength_text(best.strength, best.unit).c_str());
     } else {
       text += format(
           " No candidate explains enough of it: the best, %s, %.0f %% of the held-out residual (%.0f %% "

@@ -1,6 +1,7 @@
 #include "effects.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <stdexcept>
 
@@ -52,6 +53,12 @@ Effects combined(const Effects& model, const Effects& run) {
   Effects sum = model;
   for (const auto& info : effect_catalogue()) sum.*(info.strength) += run.*(info.strength);
   return sum;
+}
+
+std::string strength_text(double strength, std::string_view unit) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.4g", strength);
+  return unit.empty() || unit == "-" ? std::string(text) : std::string(text) + " " + std::string(unit);
 }
 
 void set_effect_from_assignment(Effects& effects, std::string_view assignment) {

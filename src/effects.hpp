@@ -41,6 +41,9 @@ void set_effect_from_assignment(Effects& effects, std::string_view assignment);
 // The strengths of both, added: a run's effects on top of those a model file carries (a diagnosis).
 Effects combined(const Effects& model, const Effects& run);
 
+// A strength with its unit for prose ("-150 kg"; a factor, unit "-", without one: "0.3").
+std::string strength_text(double strength, std::string_view unit);
+
 // All catalogue ids, comma-separated, for messages and --help.
 std::string effect_names();
 

@@ -13,6 +13,7 @@
 #include "calibration.hpp"
 #include "commands.hpp"
 #include "diagnosis.hpp"
+#include "effects.hpp"
 #include "generic_calibration.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
@@ -129,8 +130,8 @@ std::string report_markdown(const DiagnosisResult& d, const std::vector<std::str
   if (d.effect == "none") {
     md << "**Named effect: none.**\n\n";
   } else {
-    std::snprintf(line, sizeof line, "**Named effect: `%s` = %.4g %s**, added to `model.json`.\n\n", d.effect.c_str(),
-                  d.strength, d.unit.c_str());
+    std::snprintf(line, sizeof line, "**Named effect: `%s` = %s**, added to `model.json`.\n\n", d.effect.c_str(),
+                  strength_text(d.strength, d.unit).c_str());
     md << line;
   }
   md << "## The gap per trip\n\n| trip | measured g/km | before g/km | after g/km | error before | error after |\n"
@@ -157,8 +158,8 @@ std::string report_markdown(const DiagnosisResult& d, const std::vector<std::str
       std::snprintf(range, sizeof range, "%.4g to %.4g", *lo, *hi);
       folds = range;
     }
-    std::snprintf(line, sizeof line, "| %s | %.4g %s | %s | %.0f %% |\n", c.effect.c_str(), c.strength, c.unit.c_str(),
-                  folds.c_str(), 100.0 * c.explained_share);
+    std::snprintf(line, sizeof line, "| %s | %s | %s | %.0f %% |\n", c.effect.c_str(),
+                  strength_text(c.strength, c.unit).c_str(), folds.c_str(), 100.0 * c.explained_share);
     md << line;
   }
   md << "\n## Where the model disagrees\n\nCorrelation of the CO2-rate residual (simulated − measured, 10-s means) "
@@ -315,7 +316,7 @@ int diagnose_command(int argc, const char* const* argv) {
   write_file_atomically(dir / "report.md", report_markdown(result, names, base_name, plotted));
 
   std::printf("%s\n\neffect   %s", result.evidence.c_str(), result.effect.c_str());
-  if (result.effect != "none") std::printf(" = %.4g %s", result.strength, result.unit.c_str());
+  if (result.effect != "none") std::printf(" = %s", strength_text(result.strength, result.unit).c_str());
   std::printf("\nreport   %s (report.md, report.json, model.json)\n", report_dir.c_str());
   return kExitOk;
 }

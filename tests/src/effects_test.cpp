@@ -71,6 +71,12 @@ TEST(Effects, CatalogueIdsAreUniqueAndListed) {
   EXPECT_EQ(names.size(), 7u);
 }
 
+TEST(Effects, WritesAStrengthWithItsUnitAndAFactorWithout) {
+  EXPECT_EQ(strength_text(-476.6, "kg"), "-476.6 kg");
+  EXPECT_EQ(strength_text(0.3, "-"), "0.3");
+  EXPECT_EQ(strength_text(1.23456, ""), "1.235");
+}
+
 TEST(Effects, ParsesAnAssignment) {
   Effects effects;
   set_effect_from_assignment(effects, "payload_mass=150");
