@@ -2,7 +2,10 @@
 // with no hidden effect. Per car it calibrates on the generator's lab test, as the diagnosis does, and
 // prints per trip and phase the CO2 error and the mean engine-speed difference, then, over all road
 // trips, where the CO2 differs from the generator's noiseless truth: by the truth's engine power and by
-// the pair (truth gear, model gear). `build/diagnosis_base_error [car]`, car = gasoline_manual,
+// the pair (truth gear, model gear); last, the calibrated engine map (Willans line) evaluated at the
+// generator's own operating points (its engine speed, shaft power and coolant), on the lab route and
+// the road routes: the engine alone, without the model's drivetrain, gears and auxiliaries.
+// `build/diagnosis_base_error [car]`, car = gasoline_manual,
 // diesel_automatic, gasoline_automatic (default: all three). Markdown on stdout.
 #include <cmath>
 #include <cstdio>
@@ -10,6 +13,8 @@
 #include <string>
 
 #include "diagnosis_cases.hpp"
+#include "engine.hpp"
+#include "fuel.hpp"
 #include "validation.hpp"
 
 using namespace lab2road;
@@ -34,6 +39,24 @@ std::string percent(const Sums& s) {
   char text[32];
   std::snprintf(text, sizeof text, "%+.1f %%", 100.0 * (s.model_g / s.truth_g - 1.0));
   return text;
+}
+
+// The model's engine map at the generator's fuelled operating points, by the generator's shaft power.
+void add_engine_map(const VehicleParams& model, const truth::TrueCar& car, const Trip& route,
+                    std::map<int, Sums>& by_power) {
+  const truth::TrueSignals exact = truth::drive(car, route, {"none", 0.0});
+  for (std::size_t k = 0; k + 1 < route.size(); ++k) {
+    if (exact.fuel_gps[k] <= 0.0) continue;
+    const double rpm = exact.engine_speed_rpm[k];
+    const double bmep = bmep_bar(std::max(0.0, exact.engine_power_kw[k]), rpm, model.engine.capacity_cc);
+    const double cold = cold_friction_multiplier(model.willans, exact.coolant_c[k], 0.0);
+    const double x_bar = fuel_mep_bar(model.willans, bmep, mean_piston_speed_mps(model.engine.stroke_mm, rpm), cold);
+    const double co2_gps =
+        fuel_rate_gps(x_bar, rpm, model.engine.capacity_cc, model.fuel_constants.lower_heating_value_kj_per_kg) *
+        model.fuel_constants.co2_g_per_fuel_g;
+    by_power[static_cast<int>(std::floor(exact.engine_power_kw[k] / kPowerBin_kw))].add(
+        co2_gps, exact.co2_gps[k], route.time_s[k + 1] - route.time_s[k]);
+  }
 }
 
 void report(const truth::TrueCar& car) {
@@ -94,6 +117,16 @@ void report(const truth::TrueCar& car) {
   for (const auto& [gears, s] : by_gears) {
     if (s.samples < 20) continue;
     std::printf("| %d → %d | %d | %+.0f |\n", gears.first, gears.second, s.samples, s.model_g - s.truth_g);
+  }
+  std::map<int, Sums> map_lab, map_road;
+  add_engine_map(base, car, truth::lab_route(), map_lab);
+  for (const Trip& route : routes) add_engine_map(base, car, route, map_road);
+  std::printf("\n| generator's shaft power (fuelled) | model's engine map at the generator's points, lab route | road routes |\n"
+              "|---|---|---|\n");
+  for (const auto& [bin, road] : map_road) {
+    const auto lab = map_lab.find(bin);
+    std::printf("| %.0f to %.0f kW | %s | %s |\n", bin * kPowerBin_kw, (bin + 1) * kPowerBin_kw,
+                lab == map_lab.end() ? "–" : percent(lab->second).c_str(), percent(road).c_str());
   }
   std::printf("\n");
 }
