@@ -1,8 +1,8 @@
 #include "effects.hpp"
 
 #include <charconv>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace lab2road {

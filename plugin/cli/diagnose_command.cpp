@@ -147,7 +147,8 @@ std::string report_markdown(const DiagnosisResult& d, const std::vector<std::str
   md << line;
   md << "## Candidates (5-fold cross-validation)\n\nExplained share: how much of the CO2-rate residual the effect "
         "removes on the minutes it was not fitted on (each fold holds out every fifth minute of every trip, or of a "
-        "trip measured by bags every fifth phase). The folds' strengths show how firmly the data fix it.\n\n| effect | strength (all trips) | strength in the folds | "
+        "trip measured by bags every fifth phase). The folds' strengths show how firmly the data fix it.\n\n| effect | "
+        "strength (all trips) | strength in the folds | "
         "explained share |\n"
         "|---|---|---|---|\n";
   for (const CandidateEffect& c : d.candidates) {
@@ -221,11 +222,11 @@ int diagnose_command(int argc, const char* const* argv) {
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, options), vm);
   if (vm.count("help")) {
-    std::cout
-        << options << "\nCandidates: " << effect_names()
-        << ".\nEach is fitted (one strength) and scored by 5-fold cross-validation over interleaved minutes of the trips; the best is named "
-           "when it explains at least --min-explained-share of the held-out CO2-rate residual, else none.\n"
-           "--mass-kg and --road-load set the road trips' conditions (the PEMS equipment's mass, say).\n";
+    std::cout << options << "\nCandidates: " << effect_names()
+              << ".\nEach is fitted (one strength) and scored by 5-fold cross-validation over interleaved minutes of "
+                 "the trips; the best is named "
+                 "when it explains at least --min-explained-share of the held-out CO2-rate residual, else none.\n"
+                 "--mass-kg and --road-load set the road trips' conditions (the PEMS equipment's mass, say).\n";
     return kExitOk;
   }
   po::notify(vm);

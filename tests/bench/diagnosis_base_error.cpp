@@ -121,8 +121,10 @@ void report(const truth::TrueCar& car) {
   std::map<int, Sums> map_lab, map_road;
   add_engine_map(base, car, truth::lab_route(), map_lab);
   for (const Trip& route : routes) add_engine_map(base, car, route, map_road);
-  std::printf("\n| generator's shaft power (fuelled) | model's engine map at the generator's points, lab route | road routes |\n"
-              "|---|---|---|\n");
+  std::printf(
+      "\n| generator's shaft power (fuelled) | model's engine map at the generator's points, lab route | road routes "
+      "|\n"
+      "|---|---|---|\n");
   for (const auto& [bin, road] : map_road) {
     const auto lab = map_lab.find(bin);
     std::printf("| %.0f to %.0f kW | %s | %s |\n", bin * kPowerBin_kw, (bin + 1) * kPowerBin_kw,
