@@ -37,6 +37,7 @@ constexpr double kColdExponentBounds[2] = {0.5, 12.0};
 constexpr int kWillansL2 = 3;  // index of l2 in the shape block {b, c, a2, l2}
 // Analyser + transport time constants (s) tried when a delay is told from a lag: none to a slow bench.
 constexpr double kAnalyserLagsTried_s[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
+constexpr double kSmoothingWindow_s = 5.0;  // the trace smoothing is told on CO2 over windows this long
 
 std::string format(const char* pattern, auto... values) {
   char text[512];
@@ -184,6 +185,7 @@ void apply_calibration(const CalibratedValues& values, VehicleParams& params) {
   if (values.thermal) params.thermal = *values.thermal;
   if (values.electric_load_w) params.electrics.electric_load_w = *values.electric_load_w;
   if (values.fuel_cut_delay_s) params.engine.fuel_cut_delay_s = *values.fuel_cut_delay_s;
+  if (values.trace_acceleration_smoothing) params.trace_acceleration_smoothing = *values.trace_acceleration_smoothing;
   if (values.start_stop) {
     params.electrics.start_stop = values.start_stop->enabled;
     if (values.start_stop->enabled) {
@@ -361,6 +363,7 @@ class Calibrator {
         result_.not_fitted.resize(not_fitted);
       }
     }
+    fit_trace_smoothing();
     fit_fuel_cut_delay();
     if (result_.fitted.empty() || only_time_shifts()) {
       std::string reasons;
@@ -1213,69 +1216,135 @@ class Calibrator {
                                      w.l, w.l2, w.cold_exponent, at_bounds.c_str())});
   }
 
-  // The overrun fuel cut-off's delay, from per-second CO2 or fuel: the delay (0 to 3 s) whose
-  // refitted Willans line reproduces the measured rate best. Bags cannot tell it.
-  void fit_fuel_cut_delay() {
-    if (!result_.values.willans ||
-        std::none_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.co2_usable; })) {
-      refuse("fuel_cut", "no per-second co2_gps, fuel_gps or fuel_ccps: the cut-off delay needs the rate");
-      return;
+  bool any_co2_rate() const {
+    return std::any_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.co2_usable; });
+  }
+
+  // The model's CO2 rate against the measured, mean absolute error, seen through the first-order lag
+  // that fits best: an analyser's lag smears a fuel cut-off over seconds, as a delay would, but keeps
+  // the mass; a delay (or a smoothing) wins only by what the measurement really holds.
+  double lagged_co2_rate_mae() const {
+    std::vector<SimulatedSignals> simulated;
+    for (const PreparedTrip& p : prepared_) {
+      simulated.push_back(p.co2_usable
+                              ? simulated_per_sample(p.trip, simulate(params_, p.trip, options_.simulation, true))
+                              : SimulatedSignals{});
     }
-    // An analyser's lag smears the cut over seconds, as a delay would; it keeps the mass, a delay does
-    // not. So the simulated rate is compared through the first-order lag that fits it best: a delay wins
-    // only by fuel the measurement really holds.
-    const auto rate_mae = [&] {
-      std::vector<SimulatedSignals> simulated;
-      for (const PreparedTrip& p : prepared_) {
-        simulated.push_back(p.co2_usable
-                                ? simulated_per_sample(p.trip, simulate(params_, p.trip, options_.simulation, true))
-                                : SimulatedSignals{});
-      }
-      double best = std::numeric_limits<double>::infinity();
-      for (const double lag_s : kAnalyserLagsTried_s) {
-        double sum = 0.0;
-        std::size_t n = 0;
-        for (std::size_t t = 0; t < prepared_.size(); ++t) {
-          const PreparedTrip& p = prepared_[t];
-          if (!p.co2_usable) continue;
-          const std::vector<double> lagged = first_order_lag(p.trip.time_s, simulated[t].co2_gps, lag_s);
-          for (std::size_t i = 0; i < p.trip.size(); ++i) {
-            if (!std::isfinite(lagged[i]) || !std::isfinite(p.co2_gps[i])) continue;
-            sum += std::abs(lagged[i] - p.co2_gps[i]);
-            ++n;
-          }
+    double best = std::numeric_limits<double>::infinity();
+    for (const double lag_s : kAnalyserLagsTried_s) {
+      double sum = 0.0;
+      std::size_t n = 0;
+      for (std::size_t t = 0; t < prepared_.size(); ++t) {
+        const PreparedTrip& p = prepared_[t];
+        if (!p.co2_usable) continue;
+        const std::vector<double> lagged = first_order_lag(p.trip.time_s, simulated[t].co2_gps, lag_s);
+        for (std::size_t i = 0; i < p.trip.size(); ++i) {
+          if (!std::isfinite(lagged[i]) || !std::isfinite(p.co2_gps[i])) continue;
+          sum += std::abs(lagged[i] - p.co2_gps[i]);
+          ++n;
         }
-        if (n > 0) best = std::min(best, sum / static_cast<double>(n));
       }
-      return std::isfinite(best) ? best : 0.0;
-    };
+      if (n > 0) best = std::min(best, sum / static_cast<double>(n));
+    }
+    return std::isfinite(best) ? best : 0.0;
+  }
+
+  // The model's CO2 against the measured in consecutive windows of `window_s`, mean absolute error of
+  // the windows' grams per second: the analyser's lag and a time shift move CO2 within a window, not
+  // between windows, so what differs is how much the model burns over each stretch of driving.
+  double window_co2_mae(double window_s) const {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (const PreparedTrip& p : prepared_) {
+      if (!p.co2_usable) continue;
+      const SimulatedSignals simulated =
+          simulated_per_sample(p.trip, simulate(params_, p.trip, options_.simulation, true));
+      double model_g = 0.0, measured_g = 0.0, start_s = p.trip.time_s.front();
+      for (std::size_t i = 0; i + 1 < p.trip.size(); ++i) {
+        const double dt_s = p.trip.time_s[i + 1] - p.trip.time_s[i];
+        if (std::isfinite(simulated.co2_gps[i]) && std::isfinite(p.co2_gps[i])) {
+          model_g += simulated.co2_gps[i] * dt_s;
+          measured_g += p.co2_gps[i] * dt_s;
+        }
+        if (p.trip.time_s[i + 1] - start_s >= window_s) {
+          sum += std::abs(model_g - measured_g) / (p.trip.time_s[i + 1] - start_s);
+          ++n;
+          model_g = measured_g = 0.0;
+          start_s = p.trip.time_s[i + 1];
+        }
+      }
+    }
+    return n > 0 ? sum / static_cast<double>(n) : 0.0;
+  }
+
+  struct RateChoice {
+    double value = 0.0, mae = std::numeric_limits<double>::infinity(), first_mae = 0.0;
+  };
+  // Of the candidate values of one parameter (set by `apply`), the one whose refitted Willans line
+  // reproduces the measured CO2 best by `error` (the first on a tie); the Willans line is then fitted
+  // for it, its record replacing the one before.
+  template <class Apply, class Error>
+  RateChoice choose_by_co2(std::initializer_list<double> candidates, Apply apply, Error error) {
     const std::size_t fitted = result_.fitted.size(), not_fitted = result_.not_fitted.size();
     const WillansParams start = params_.willans;
-    double best_delay = 0.0, best_mae = 1e18, zero_mae = 0.0;
-    for (const double delay_s : {0.0, 1.0, 2.0, 3.0}) {
-      params_.engine.fuel_cut_delay_s = delay_s;
+    RateChoice choice;
+    for (const double value : candidates) {
+      apply(value);
       params_.willans = start;
       fit_willans();
       result_.fitted.resize(fitted);
       result_.not_fitted.resize(not_fitted);
-      const double mae = rate_mae();
-      if (delay_s == 0.0) zero_mae = mae;
-      if (mae < best_mae - 1e-9) {
-        best_mae = mae;
-        best_delay = delay_s;
+      const double mae = error();
+      if (value == *candidates.begin()) choice.first_mae = mae;
+      if (mae < choice.mae - 1e-9) {
+        choice.mae = mae;
+        choice.value = value;
       }
     }
-    params_.engine.fuel_cut_delay_s = best_delay;
+    apply(choice.value);
     params_.willans = start;
-    // The final Willans fit with that delay replaces the record of the one before.
     std::erase_if(result_.fitted, [](const FitRecord& r) { return r.component == "willans"; });
     std::erase_if(result_.not_fitted, [](const NotFitted& r) { return r.component.rfind("willans", 0) == 0; });
     fit_willans();
-    result_.values.fuel_cut_delay_s = best_delay;
+    return choice;
+  }
+
+  // How the car's power follows the 1 Hz speed trace: each second's own acceleration, or smoothed
+  // over the neighbouring seconds (vehicle_model.hpp), whichever reproduces the measured CO2 of 5-s
+  // windows best. A dyno's measured speed is followed second by second; a trace with jitter, or a
+  // speed signal of its own, may be followed smoothly. Per second, the analyser's lag after a time
+  // shift smears like a smoothing would (on data made without one, it chose one): over 5 s it moves
+  // nothing. Bags cannot tell it.
+  void fit_trace_smoothing() {
+    if (!result_.values.willans || !any_co2_rate()) {
+      refuse("speed_trace", "no per-second co2_gps, fuel_gps or fuel_ccps: the smoothing needs the rate");
+      return;
+    }
+    const RateChoice choice = choose_by_co2(
+        {0.0, 0.5, 1.0}, [this](double smoothing) { params_.trace_acceleration_smoothing = smoothing; },
+        [this] { return window_co2_mae(kSmoothingWindow_s); });
+    result_.values.trace_acceleration_smoothing = choice.value;
+    result_.fitted.push_back(
+        {"speed_trace", "trace_acceleration_smoothing", "the measured CO2 rate",
+         format("%.1f (0: each second's own acceleration; CO2 of 5-s windows, MAE %.4f g/s, %.4f g/s at 0)",
+                choice.value, choice.mae, choice.first_mae)});
+  }
+
+  // The overrun fuel cut-off's delay, from per-second CO2 or fuel: the delay (0 to 3 s) whose
+  // refitted Willans line reproduces the measured rate best. Bags cannot tell it.
+  void fit_fuel_cut_delay() {
+    if (!result_.values.willans || !any_co2_rate()) {
+      refuse("fuel_cut", "no per-second co2_gps, fuel_gps or fuel_ccps: the cut-off delay needs the rate");
+      return;
+    }
+    const RateChoice choice = choose_by_co2(
+        {0.0, 1.0, 2.0, 3.0}, [this](double delay_s) { params_.engine.fuel_cut_delay_s = delay_s; },
+        [this] { return lagged_co2_rate_mae(); });
+    result_.values.fuel_cut_delay_s = choice.value;
     result_.fitted.push_back(
         {"fuel_cut", "engine.fuel_cut_delay_s", "the measured CO2 rate on overrun",
-         format("%.0f s of overrun before the cut (CO2 rate MAE %.3f g/s; %.3f g/s without a delay)", best_delay,
-                best_mae, zero_mae)});
+         format("%.0f s of overrun before the cut (CO2 rate MAE %.3f g/s; %.3f g/s without a delay)", choice.value,
+                choice.mae, choice.first_mae)});
   }
 
   void compute_quality() {

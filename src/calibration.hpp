@@ -42,6 +42,7 @@ struct CalibratedValues {
   std::optional<double> electric_load_w;
   std::optional<StartStopFit> start_stop;
   std::optional<double> fuel_cut_delay_s;
+  std::optional<double> trace_acceleration_smoothing;
 };
 
 // Writes the fitted values into a model (a generic one, or one already calibrated).
@@ -50,7 +51,7 @@ void apply_calibration(const CalibratedValues& values, VehicleParams& params);
 // What was fitted, from which signals; and what was not, with the reason.
 struct FitRecord {
   std::string component;   // "willans", "gears", "idle_speed", "thermal", "electrics", "start_stop", "fuel_cut",
-                           // "time_shift"
+                           // "speed_trace", "time_shift"
   std::string parameters;  // e.g. "a, b, c, a2, l, l2"
   std::string signals;     // e.g. "fuel_ccps (1403 samples, hot part)"
   std::string detail;      // the values, briefly

@@ -69,6 +69,19 @@ double start_ambient_c(const Trip& trip, const SimulationOptions& options) {
   return kDefaultAmbient_c;
 }
 
+double trace_acceleration_mps2(const Trip& trip, std::size_t k, double smoothing) {
+  const auto own = [&trip](std::size_t i) {
+    return kmh_to_mps(trip.speed_kmh[i + 1] - trip.speed_kmh[i]) / (trip.time_s[i + 1] - trip.time_s[i]);
+  };
+  const double this_interval = own(k);
+  if (smoothing == 0.0) return this_interval;
+  // Central differences at samples k and k+1, averaged: ¼ of each neighbour interval, ½ of this one.
+  const double before = k > 0 ? own(k - 1) : this_interval;
+  const double after = k + 2 < trip.size() ? own(k + 1) : this_interval;
+  const double smoothed = 0.25 * before + 0.5 * this_interval + 0.25 * after;
+  return this_interval + smoothing * (smoothed - this_interval);
+}
+
 double start_coolant_c(const Trip& trip, const SimulationOptions& options) {
   if (options.start_coolant_c) return *options.start_coolant_c;
   if (trip.start_coolant_c) return *trip.start_coolant_c;
@@ -94,6 +107,7 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
     const double altitude1_m = trip.altitude_m.empty() || std::isnan(trip.altitude_m[k + 1]) ? altitude0_m
                                                                                                : trip.altitude_m[k + 1];
     const long substeps = options.step_s > 0.0 ? std::max(1L, std::lround((t1 - t0) / options.step_s)) : 1L;
+    const double accel_mps2 = trace_acceleration_mps2(trip, k, params.trace_acceleration_smoothing);
     const double h_s = (t1 - t0) / static_cast<double>(substeps);
     StepInput input;
     input.grade_pct = grade_pct[k];
@@ -103,7 +117,7 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
       const double va_mps = v0_mps + f0 * (v1_mps - v0_mps), vb_mps = v0_mps + f1 * (v1_mps - v0_mps);
       const double time_s = t0 + f0 * (t1 - t0);
       input.speed_mps = 0.5 * (va_mps + vb_mps);
-      input.accel_mps2 = (vb_mps - va_mps) / h_s;
+      input.accel_mps2 = accel_mps2;
       input.altitude_m = altitude0_m + (f0 + f1) / 2.0 * (altitude1_m - altitude0_m);
       const bool cold = state.coolant_c < kColdEngineCoolant_c;
       const StepOutput out = step(params, state, input, h_s);

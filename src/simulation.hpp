@@ -69,6 +69,11 @@ double start_coolant_c(const Trip& trip, const SimulationOptions& options);
 // Ambient temperature of the trip's first sample: the option, else the trip's column, else 23 °C.
 double start_ambient_c(const Trip& trip, const SimulationOptions& options);
 
+// The acceleration of interval k (samples k to k+1) that drives the model, for the vehicle's
+// trace_acceleration_smoothing (vehicle_model.hpp): the interval's own at 0, the mean of the central
+// differences at samples k and k+1 at 1. A trip's end intervals use their own for the missing neighbour.
+double trace_acceleration_mps2(const Trip& trip, std::size_t k, double smoothing);
+
 // Road grade per sample: the grade column where given, else from altitude over at least 20 m of road,
 // clamped to ±25 %; 0 without either.
 std::vector<double> trip_grade_pct(const Trip& trip);

@@ -32,6 +32,12 @@ struct VehicleParams {
   ThermalParams thermal;
   ElectricsParams electrics;
   Effects effects;
+  // How a trip's 1 Hz speed trace drives the model (simulate_trip): 0, each interval's own acceleration
+  // (exact for a speed linear between samples, as a dyno drives a cycle); 1, the mean of the central
+  // differences at its two samples (CO2MPAS differentiates a trace so), which follows a trace's
+  // second-to-second jitter less; in between, blended. Calibrated from per-second fuel; SUMO's own
+  // steps are not smoothed.
+  double trace_acceleration_smoothing = 0.0;
 };
 
 struct VehicleState {

@@ -71,6 +71,7 @@ json fitted_json(const CalibratedValues& v) {
   }
   if (v.electric_load_w) fitted["electric_load_w"] = *v.electric_load_w;
   if (v.fuel_cut_delay_s) fitted["fuel_cut_delay_s"] = *v.fuel_cut_delay_s;
+  if (v.trace_acceleration_smoothing) fitted["trace_acceleration_smoothing"] = *v.trace_acceleration_smoothing;
   if (v.start_stop) {
     fitted["start_stop"] = {{"enabled", v.start_stop->enabled},
                             {"activation_s", v.start_stop->activation_s},
@@ -201,10 +202,10 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
   CalibratedValues values;
   for (const auto& [key, value] : fitted.items()) {
     if (key != "willans" && key != "idle_speed_rpm" && key != "gears" && key != "thermal" && key != "electric_load_w" &&
-        key != "start_stop" && key != "fuel_cut_delay_s") {
+        key != "start_stop" && key != "fuel_cut_delay_s" && key != "trace_acceleration_smoothing") {
       reader.fail(key,
-                  "unknown; expected willans, idle_speed_rpm, gears, thermal, electric_load_w, start_stop or "
-                  "fuel_cut_delay_s");
+                  "unknown; expected willans, idle_speed_rpm, gears, thermal, electric_load_w, start_stop, "
+                  "fuel_cut_delay_s or trace_acceleration_smoothing");
     }
   }
   if (fitted.contains("willans")) {
@@ -261,6 +262,8 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
     values.electric_load_w = reader.number(fitted, "", "electric_load_w", 0.0, 1e4);
   if (fitted.contains("fuel_cut_delay_s"))
     values.fuel_cut_delay_s = reader.number(fitted, "", "fuel_cut_delay_s", 0.0, 30.0);
+  if (fitted.contains("trace_acceleration_smoothing"))
+    values.trace_acceleration_smoothing = reader.number(fitted, "", "trace_acceleration_smoothing", 0.0, 1.0);
   if (fitted.contains("start_stop")) {
     const json& s = reader.object(fitted, "start_stop");
     StartStopFit fit;

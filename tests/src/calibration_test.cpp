@@ -189,6 +189,20 @@ TEST(Calibration, TellsAFuelCutDelayFromAnAnalysersLag) {
   }
 }
 
+// How the car follows the speed trace, told from the CO2 of 5-s windows: an analyser's lag (after the
+// time shift) smears the per-second rate as a smoothing would, but moves nothing between windows.
+TEST(Calibration, TellsATraceSmoothingFromAnAnalysersLag) {
+  for (const double true_smoothing : {0.0, 1.0}) {
+    VehicleParams truth = true_car();
+    truth.trace_acceleration_smoothing = true_smoothing;
+    const std::vector<MeasuredTrip> trips{{measured_wltc(truth, Noise{}, 0.0, 1.5), {}}};
+    const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
+    ASSERT_TRUE(result.values.trace_acceleration_smoothing);
+    EXPECT_EQ(*result.values.trace_acceleration_smoothing, true_smoothing);
+    EXPECT_EQ(result.params.trace_acceleration_smoothing, true_smoothing);
+  }
+}
+
 TEST(Calibration, FromBagsFitsOnlyWhatFourValuesSupport) {
   const VehicleParams truth = true_car();
   Trip trip = measured_wltc(truth, Noise{});

@@ -28,14 +28,10 @@ class HiddenEffectTest : public ::testing::TestWithParam<Case> {};
 
 // The goals: the hidden effect is named, its strength within 30 % of the truth, the gap (mean
 // absolute trip error) down by 70 %. Measured for all cases by `diagnosis_goals` (docs/validation.md).
-// Met in all but these three, which the base model's own error still limits; for them the hidden effect
-// must still be the best candidate, and named with the gap narrowed, except the diesel's cold start,
-// which explains 49 % of the held-out residual, just short of the 50 % needed to be named.
-bool short_of_the_goals(const Case& c) {
-  return (c.car == "gasoline_manual" && c.effect == "cold_start") ||
-         (c.car == "diesel_automatic" && (c.effect == "cold_start" || c.effect == "altitude_engine"));
-}
-bool may_stay_unnamed(const Case& c) { return c.car == "diesel_automatic" && c.effect == "cold_start"; }
+// Met in all but the cold start on both cars, which the base model's own error still limits (its cold
+// penalty is smaller than the generator's): there the hidden effect must still be the best candidate,
+// and named with the gap narrowed.
+bool short_of_the_goals(const Case& c) { return c.effect == "cold_start"; }
 
 TEST_P(HiddenEffectTest, IsTheBestCandidateAndIsNamed) {
   const Case& c = GetParam();
@@ -46,10 +42,6 @@ TEST_P(HiddenEffectTest, IsTheBestCandidateAndIsNamed) {
   ASSERT_EQ(result.trips.size(), 5u);
   ASSERT_GE(result.candidates.size(), 2u);
   EXPECT_EQ(result.candidates[0].effect, c.effect) << result.evidence;
-  if (may_stay_unnamed(c) && result.effect == "none") {
-    EXPECT_GE(result.candidates[0].explained_share, 0.4) << result.evidence;
-    return;
-  }
   ASSERT_EQ(result.effect, c.effect) << result.evidence;
   EXPECT_EQ(result.model.effects.*(find_effect(c.effect)->strength), result.strength);
   EXPECT_GT(result.strength * strength, 0.0) << "the sign of the effect";

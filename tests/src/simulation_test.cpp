@@ -154,6 +154,48 @@ TEST(Simulation, Ftp75IsWeightedFromItsBags) {
   EXPECT_GT(bag1.co2_gkm(), bag3.co2_gkm()) << "bag 1 starts cold, bag 3 after a 10-minute soak";
 }
 
+// The trace smoothing (VehicleParams::trace_acceleration_smoothing): on a steady ramp it changes
+// nothing; on a trace that jitters by ±1 km/h from second to second it follows the jitter less, so
+// less fuel is burnt in the seconds that happen to accelerate (the seconds that brake save only down
+// to the cut-off); and over a cycle it keeps the wheel energy.
+TEST(Simulation, TraceSmoothingChangesNothingOnARamp) {
+  Trip ramp;
+  for (int i = 0; i <= 10; ++i) {
+    ramp.time_s.push_back(i);
+    ramp.speed_kmh.push_back(3.6 * i);  // 1 m/s²
+  }
+  for (std::size_t k = 0; k + 1 < ramp.size(); ++k) {
+    EXPECT_NEAR(trace_acceleration_mps2(ramp, k, 0.0), 1.0, 1e-12);
+    EXPECT_NEAR(trace_acceleration_mps2(ramp, k, 1.0), 1.0, 1e-12);
+  }
+}
+
+TEST(Simulation, TraceSmoothingFollowsJitterLess) {
+  Trip trip;
+  for (int i = 0; i <= 600; ++i) {
+    trip.time_s.push_back(i);
+    trip.speed_kmh.push_back(100.0 + (i % 2 == 0 ? -1.0 : 1.0));
+  }
+  EXPECT_NEAR(trace_acceleration_mps2(trip, 100, 1.0), 0.0, 1e-12);  // ¼·(+) + ½·(−) + ¼·(+)
+  VehicleParams own = calibration("paper_vehicle_1.vehicle.json"), smoothed = own;
+  smoothed.trace_acceleration_smoothing = 1.0;
+  SimulationOptions warm;
+  warm.start_coolant_c = own.thermal.thermostat_c;
+  VehicleState a = initial_state(own, 90.0), b = initial_state(smoothed, 90.0);
+  const double own_g = simulate_trip(own, a, trip, warm).co2_g;
+  const double smoothed_g = simulate_trip(smoothed, b, trip, warm).co2_g;
+  EXPECT_LT(smoothed_g, 0.99 * own_g);
+}
+
+TEST(Simulation, TraceSmoothingKeepsTheWheelEnergyOfACycle) {
+  VehicleParams own = small_gasoline(), smoothed = own;
+  smoothed.trace_acceleration_smoothing = 1.0;
+  const TestProcedure wltc = cycle("wltc3b");
+  const double own_kwh = simulate_procedure(own, wltc, {}).segments[0].wheel_energy_kwh;
+  const double smoothed_kwh = simulate_procedure(smoothed, wltc, {}).segments[0].wheel_energy_kwh;
+  EXPECT_NEAR(smoothed_kwh / own_kwh, 1.0, 0.005);
+}
+
 TEST(Simulation, GradeFromAltitude) {
   Trip trip;
   for (int i = 0; i <= 100; ++i) {

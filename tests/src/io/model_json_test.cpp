@@ -34,6 +34,7 @@ CalibrationResult some_calibration(const VehicleParams& generic) {
   v.thermal = t;
   v.electric_load_w = 250.0;
   v.start_stop = StartStopFit{true, 45.0, 60.0};
+  v.trace_acceleration_smoothing = 0.5;
   result.params = generic;
   apply_calibration(v, result.params);
   result.fitted.push_back({"willans", "a, l", "co2_gps of x.csv", "a ..."});
@@ -79,6 +80,7 @@ TEST(ModelJson, RoundTripsTheFittedValues) {
   EXPECT_DOUBLE_EQ(p.electrics.electric_load_w, 250.0);
   EXPECT_TRUE(p.electrics.start_stop);
   EXPECT_DOUBLE_EQ(p.electrics.start_stop_activation_s, 45.0);
+  EXPECT_DOUBLE_EQ(p.trace_acceleration_smoothing, 0.5);
   // Everything not fitted is the spec's generic model.
   EXPECT_DOUBLE_EQ(p.road_load.f0_n, generic.params.road_load.f0_n);
   EXPECT_DOUBLE_EQ(p.road_load.mass_kg, generic.params.road_load.mass_kg);
