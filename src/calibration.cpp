@@ -37,7 +37,15 @@ constexpr double kColdExponentBounds[2] = {0.5, 12.0};
 constexpr int kWillansL2 = 3;  // index of l2 in the shape block {b, c, a2, l2}
 // Analyser + transport time constants (s) tried when a delay is told from a lag: none to a slow bench.
 constexpr double kAnalyserLagsTried_s[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
-constexpr double kSmoothingWindow_s = 5.0;  // the trace smoothing is told on CO2 over windows this long
+constexpr double kSmoothingWindow_s = 5.0;
+// The converter's stall speed tried, as factors on the generic; a factor must lower the engine-speed
+// error at launch by this share to replace the generic.
+constexpr double kConverterStallFactors[] = {0.5, 0.6, 0.7, 0.85, 1.15, 1.3};
+constexpr double kConverterMinGain = 0.01;
+// The warm engine: coolant within this of the Willans line's target (the warm-up's long tail above
+// 70 °C belongs to the cold penalty); its part and the warm-up's are each met in CO2, in this many turns.
+constexpr double kWarmWithin_c = 5.0;
+constexpr int kSplitTotalRounds = 4;  // the trace smoothing is told on CO2 over windows this long
 
 std::string format(const char* pattern, auto... values) {
   char text[512];
@@ -186,6 +194,7 @@ void apply_calibration(const CalibratedValues& values, VehicleParams& params) {
   if (values.electric_load_w) params.electrics.electric_load_w = *values.electric_load_w;
   if (values.fuel_cut_delay_s) params.engine.fuel_cut_delay_s = *values.fuel_cut_delay_s;
   if (values.trace_acceleration_smoothing) params.trace_acceleration_smoothing = *values.trace_acceleration_smoothing;
+  if (values.converter_stall_speed_rpm) params.drivetrain.converter_stall_speed_rpm = *values.converter_stall_speed_rpm;
   if (values.start_stop) {
     params.electrics.start_stop = values.start_stop->enabled;
     if (values.start_stop->enabled) {
@@ -350,6 +359,7 @@ class Calibrator {
   CalibrationResult run() {
     fit_idle_speed();
     fit_gears();
+    fit_converter_stall();
     fit_electrics();
     fit_start_stop();
     // Coolant and fuel depend on each other: the warm-up follows the fuel burnt, the cold-start fuel
@@ -709,6 +719,62 @@ class Calibrator {
     return n > 0 ? sum / static_cast<double>(n) : 0.0;
   }
 
+  // A torque converter's slip below lock-up, from the engine speed while the car accelerates there: the
+  // stall speed (docs/model.md) of the generic converter scaled, whichever factor reproduces the measured
+  // engine speed best, kept at the generic unless 1 % better. CO2MPAS, too, identifies its converter on
+  // the engine speed.
+  void fit_converter_stall() {
+    if (!params_.drivetrain.torque_converter) return;  // a clutch: nothing to fit
+    if (std::none_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.engine_speed_usable; })) {
+      refuse("converter", "no usable engine_speed_rpm signal: the converter's slip needs the engine speed");
+      return;
+    }
+    const double generic_rpm = params_.drivetrain.converter_stall_speed_rpm;
+    std::size_t samples = 0;
+    const auto launch_rpm_mae = [&] {
+      double sum = 0.0;
+      samples = 0;
+      for (const PreparedTrip& p : prepared_) {
+        if (!p.engine_speed_usable) continue;
+        const Trip& t = p.trip;
+        const SimulatedSignals s = simulated_per_sample(t, simulate(params_, t, options_.simulation, true));
+        for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+          const bool open_and_pulling = t.speed_kmh[i] > 0.0 &&
+                                        kmh_to_mps(t.speed_kmh[i]) < params_.drivetrain.converter_lockup_speed_mps &&
+                                        t.speed_kmh[i + 1] > t.speed_kmh[i];
+          if (!open_and_pulling || !std::isfinite(t.engine_speed_rpm[i]) || !std::isfinite(s.engine_speed_rpm[i]))
+            continue;
+          sum += std::abs(s.engine_speed_rpm[i] - t.engine_speed_rpm[i]);
+          ++samples;
+        }
+      }
+      return samples > 0 ? sum / static_cast<double>(samples) : 0.0;
+    };
+    const double generic_mae = launch_rpm_mae();
+    if (samples < kMinFuelSamples) {
+      refuse("converter", format("%zu samples accelerating below the converter's lock-up with the engine speed "
+                                 "measured; expected at least %zu",
+                                 samples, kMinFuelSamples));
+      return;
+    }
+    double best_rpm = generic_rpm, best_mae = generic_mae;
+    for (const double factor : kConverterStallFactors) {
+      params_.drivetrain.converter_stall_speed_rpm = factor * generic_rpm;
+      const double mae = launch_rpm_mae();
+      if (mae < best_mae) {
+        best_mae = mae;
+        best_rpm = factor * generic_rpm;
+      }
+    }
+    if (best_mae > (1.0 - kConverterMinGain) * generic_mae) best_rpm = generic_rpm, best_mae = generic_mae;
+    params_.drivetrain.converter_stall_speed_rpm = best_rpm;
+    result_.values.converter_stall_speed_rpm = best_rpm;
+    result_.fitted.push_back({"converter", "drivetrain.converter_stall_speed_rpm",
+                              format("engine_speed_rpm accelerating below lock-up (%zu samples)", samples),
+                              format("%.0f rpm (generic %.0f); engine speed MAE there %.0f rpm, %.0f at the generic",
+                                     best_rpm, generic_rpm, best_mae, generic_mae)});
+  }
+
   void fit_electrics() {
     std::vector<double> load_a;
     std::string used;
@@ -943,8 +1009,7 @@ class Calibrator {
   }
 
   // Per trip the fuelled steps of a simulation with the current model, for the Willans fit.
-  std::vector<FuelSample> fuel_samples(const PreparedTrip& p) const {
-    const TripResult sim = simulate(params_, p.trip, options_.simulation, true);
+  std::vector<FuelSample> fuel_samples(const PreparedTrip& p, const TripResult& sim) const {
     const Trip& t = p.trip;
     std::vector<FuelSample> samples;
     const double co2_per_fuel = params_.fuel_constants.co2_g_per_fuel_g;
@@ -972,6 +1037,27 @@ class Calibrator {
     return samples;
   }
 
+  // The measured CO2 (g) of a trip's steps, split by the coolant the simulation has at each step's start:
+  // the warm engine's, within kWarmWithin_c of the Willans line's target, and the warm-up's.
+  struct WarmthSplit {
+    double warm_g = 0.0, warm_up_g = 0.0;
+  };
+  WarmthSplit measured_by_warmth(const PreparedTrip& p, const TripResult& sim) const {
+    WarmthSplit split;
+    const Trip& t = p.trip;
+    std::size_t k = 0;
+    for (std::size_t s = 0; s < sim.history.size(); ++s) {
+      const StepRecord& r = sim.history[s];
+      while (k + 1 < t.size() && r.time_s >= t.time_s[k + 1] - 1e-9) ++k;
+      if (!std::isfinite(p.co2_gps[k])) continue;
+      const double next_s = s + 1 < sim.history.size() ? sim.history[s + 1].time_s : t.time_s.back();
+      const double coolant_c = s == 0 ? sim.start_coolant_c : sim.history[s - 1].output.coolant_c;
+      (warm(coolant_c) ? split.warm_g : split.warm_up_g) += p.co2_gps[k] * (next_s - r.time_s);
+    }
+    return split;
+  }
+  bool warm(double coolant_c) const { return coolant_c >= params_.willans.target_coolant_c - kWarmWithin_c; }
+
   void fit_willans() {
     bool per_second = false, bags = false;
     for (const PreparedTrip& p : prepared_) {
@@ -995,11 +1081,19 @@ class Calibrator {
 
     // Two passes: the coolant the model simulates depends on the fuel it burns.
     for (int pass = 0; pass < 2; ++pass) {
-      std::vector<FuelSample> hot, cold_part;
+      std::vector<FuelSample> hot, cold_part, warm_samples, warm_up_samples;
       std::vector<BagResidual> bag_residuals, trip_totals;
+      WarmthSplit measured_split;
       for (const PreparedTrip& p : prepared_) {
-        const std::vector<FuelSample> samples = fuel_samples(p);
+        const TripResult sim = simulate(params_, p.trip, options_.simulation, true);
+        const std::vector<FuelSample> samples = fuel_samples(p, sim);
         if (p.co2_usable) {
+          const WarmthSplit split = measured_by_warmth(p, sim);
+          measured_split.warm_g += split.warm_g;
+          measured_split.warm_up_g += split.warm_up_g;
+          for (const FuelSample& f : samples) {
+            if (std::isfinite(f.measured_fuel_gps)) (warm(f.coolant_c) ? warm_samples : warm_up_samples).push_back(f);
+          }
           for (const FuelSample& f : samples) {
             if (!std::isfinite(f.measured_fuel_gps)) continue;
             (f.coolant_c < kColdEngineCoolant_c ? cold_part : hot).push_back(f);
@@ -1165,27 +1259,51 @@ class Calibrator {
       }
       // The trips' totals exactly: the least-squares fit can stall short of them (the robust
       // per-second residuals, a parameter at its bound), and the g/km is what a calibration is for.
-      // The efficiency a scales the fuel of every step alike; solved by the secant method.
-      if (!trip_totals.empty()) {
-        const auto total_error = [&](double a) {
-          const double trial_line[2] = {a, line[1]};
-          double predicted = 0.0, measured = 0.0;
-          for (const BagResidual& t : trip_totals) {
-            for (const FuelSample& f : t.samples) {
-              predicted +=
-                  willans_fuel_gps(trial_line, shape, cold, f.bmep_bar, f.cm_mps, f.tn, f.speed_rpm, capacity, lhv) *
-                  f.duration_s * co2_per_fuel;
-            }
-            measured += t.measured_gkm * t.distance_km;
-          }
-          return predicted / measured - 1.0;
-        };
-        double a0 = line[0], a1 = line[0] * 1.01, e0 = total_error(a0), e1 = total_error(a1);
-        for (int k = 0; k < 20 && std::abs(e1) > 1e-6 && e1 != e0; ++k) {
-          const double a2_next = std::clamp(a1 - e1 * (a1 - a0) / (e1 - e0), kWillansLower[0], kWillansUpper[0]);
-          a0 = a1, e0 = e1, a1 = a2_next, e1 = total_error(a1);
+      // The efficiency a scales the fuel of every step alike, the cold exponent only the warm-up's.
+      // With a warm-up and a warm engine both measured, each part's CO2 is met on its own: a warm
+      // part matched by a, the warm-up by the exponent. One total met by a alone moved the warm engine's
+      // light-load error into the cold penalty (the generator's lab test: hot WLTC +0.5 / +0.9 %, the
+      // cold extra 25–35 % short). Both solved by the secant method, in turn.
+      const auto predicted_g = [&](const std::vector<FuelSample>& part, double a, double exponent) {
+        const double trial_line[2] = {a, line[1]};
+        const double trial_cold[1] = {exponent};
+        double grams = 0.0;
+        for (const FuelSample& f : part) {
+          grams +=
+              willans_fuel_gps(trial_line, shape, trial_cold, f.bmep_bar, f.cm_mps, f.tn, f.speed_rpm, capacity, lhv) *
+              f.duration_s * co2_per_fuel;
         }
-        if (std::abs(e1) < std::abs(total_error(line[0]))) line[0] = a1;
+        return grams;
+      };
+      const auto secant = [](auto error, double x, double lo, double hi) {
+        double x0 = x, x1 = x * 1.01, e0 = error(x0), e1 = error(x1);
+        for (int k = 0; k < 20 && std::abs(e1) > 1e-6 && e1 != e0; ++k) {
+          const double next = std::clamp(x1 - e1 * (x1 - x0) / (e1 - e0), lo, hi);
+          x0 = x1, e0 = e1, x1 = next, e1 = error(x1);
+        }
+        return std::abs(e1) < std::abs(error(x)) ? x1 : x;
+      };
+      const bool split_totals = cold_part.size() >= kMinFuelSamples && warm_samples.size() >= kMinFuelSamples &&
+                                warm_up_samples.size() >= kMinFuelSamples && measured_split.warm_g > 0.0 &&
+                                measured_split.warm_up_g > 0.0;
+      if (split_totals) {
+        for (int round = 0; round < kSplitTotalRounds; ++round) {
+          line[0] =
+              secant([&](double a) { return predicted_g(warm_samples, a, cold[0]) / measured_split.warm_g - 1.0; },
+                     line[0], kWillansLower[0], kWillansUpper[0]);
+          cold[0] = secant(
+              [&](double t) { return predicted_g(warm_up_samples, line[0], t) / measured_split.warm_up_g - 1.0; },
+              cold[0], kColdExponentBounds[0], kColdExponentBounds[1]);
+        }
+      } else if (!trip_totals.empty()) {
+        double measured = 0.0;
+        std::vector<FuelSample> all;
+        for (const BagResidual& t : trip_totals) {
+          all.insert(all.end(), t.samples.begin(), t.samples.end());
+          measured += t.measured_gkm * t.distance_km;
+        }
+        line[0] = secant([&](double a) { return predicted_g(all, a, cold[0]) / measured - 1.0; }, line[0],
+                         kWillansLower[0], kWillansUpper[0]);
       }
       w.a = line[0];
       w.l = line[1];

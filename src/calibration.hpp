@@ -1,6 +1,6 @@
 // Calibration from measured data (the paper's LDC and RWDC): a vehicle's generic model is fitted to
 // one or more measured trips, each component from the signals that support it, in the methodology's
-// order: time shifts, idle speed and gears (engine speed), electrics (currents), start-stop
+// order: time shifts, idle speed, gears and a converter's slip (engine speed), electrics (currents), start-stop
 // (engine-off periods), the thermal model (coolant), then the Willans line on the hot part, the
 // cold-start term on the cold part, and all together. A component the data cannot support is not
 // fitted, and the reason is given; nothing unfitted is reported as fitted.
@@ -43,6 +43,7 @@ struct CalibratedValues {
   std::optional<StartStopFit> start_stop;
   std::optional<double> fuel_cut_delay_s;
   std::optional<double> trace_acceleration_smoothing;
+  std::optional<double> converter_stall_speed_rpm;
 };
 
 // Writes the fitted values into a model (a generic one, or one already calibrated).
@@ -51,7 +52,7 @@ void apply_calibration(const CalibratedValues& values, VehicleParams& params);
 // What was fitted, from which signals; and what was not, with the reason.
 struct FitRecord {
   std::string component;   // "willans", "gears", "idle_speed", "thermal", "electrics", "start_stop", "fuel_cut",
-                           // "speed_trace", "time_shift"
+                           // "speed_trace", "converter", "time_shift"
   std::string parameters;  // e.g. "a, b, c, a2, l, l2"
   std::string signals;     // e.g. "fuel_ccps (1403 samples, hot part)"
   std::string detail;      // the values, briefly

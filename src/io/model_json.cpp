@@ -72,6 +72,7 @@ json fitted_json(const CalibratedValues& v) {
   if (v.electric_load_w) fitted["electric_load_w"] = *v.electric_load_w;
   if (v.fuel_cut_delay_s) fitted["fuel_cut_delay_s"] = *v.fuel_cut_delay_s;
   if (v.trace_acceleration_smoothing) fitted["trace_acceleration_smoothing"] = *v.trace_acceleration_smoothing;
+  if (v.converter_stall_speed_rpm) fitted["converter_stall_speed_rpm"] = *v.converter_stall_speed_rpm;
   if (v.start_stop) {
     fitted["start_stop"] = {{"enabled", v.start_stop->enabled},
                             {"activation_s", v.start_stop->activation_s},
@@ -202,10 +203,11 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
   CalibratedValues values;
   for (const auto& [key, value] : fitted.items()) {
     if (key != "willans" && key != "idle_speed_rpm" && key != "gears" && key != "thermal" && key != "electric_load_w" &&
-        key != "start_stop" && key != "fuel_cut_delay_s" && key != "trace_acceleration_smoothing") {
+        key != "start_stop" && key != "fuel_cut_delay_s" && key != "trace_acceleration_smoothing" &&
+        key != "converter_stall_speed_rpm") {
       reader.fail(key,
                   "unknown; expected willans, idle_speed_rpm, gears, thermal, electric_load_w, start_stop, "
-                  "fuel_cut_delay_s or trace_acceleration_smoothing");
+                  "fuel_cut_delay_s, trace_acceleration_smoothing or converter_stall_speed_rpm");
     }
   }
   if (fitted.contains("willans")) {
@@ -264,6 +266,8 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
     values.fuel_cut_delay_s = reader.number(fitted, "", "fuel_cut_delay_s", 0.0, 30.0);
   if (fitted.contains("trace_acceleration_smoothing"))
     values.trace_acceleration_smoothing = reader.number(fitted, "", "trace_acceleration_smoothing", 0.0, 1.0);
+  if (fitted.contains("converter_stall_speed_rpm"))
+    values.converter_stall_speed_rpm = reader.number(fitted, "", "converter_stall_speed_rpm", 300.0, 6000.0);
   if (fitted.contains("start_stop")) {
     const json& s = reader.object(fitted, "start_stop");
     StartStopFit fit;

@@ -203,6 +203,33 @@ TEST(Calibration, TellsATraceSmoothingFromAnAnalysersLag) {
   }
 }
 
+// A torque converter's slip at launch, from the engine speed below lock-up: the stall speed of a car
+// whose converter slips less (or as much) as the generic one.
+TEST(Calibration, FitsAConvertersStallSpeedFromTheEngineSpeedAtLaunch) {
+  VehicleSpec spec = test::small_gasoline_spec();
+  spec.transmission.type = TransmissionType::automatic;
+  spec.transmission.gears = 6;
+  const VehicleParams generic = generic_calibration(spec).params;
+  CalibrationOptions options;
+  options.spec_gear_count = 6;
+  for (const double factor : {0.6, 1.0}) {
+    VehicleParams truth = generic;
+    truth.drivetrain.converter_stall_speed_rpm *= factor;
+    const std::vector<MeasuredTrip> trips{{measured_wltc(truth, Noise{}), {}}};
+    const CalibrationResult result = calibrate(generic, trips, options);
+    ASSERT_TRUE(result.values.converter_stall_speed_rpm) << factor;
+    EXPECT_NEAR(*result.values.converter_stall_speed_rpm / generic.drivetrain.converter_stall_speed_rpm, factor, 0.1)
+        << factor;
+  }
+}
+
+TEST(Calibration, AManualHasNoConverterToFit) {
+  const std::vector<MeasuredTrip> trips{{measured_wltc(true_car(), Noise{}), {}}};
+  const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
+  EXPECT_FALSE(result.values.converter_stall_speed_rpm);
+  for (const NotFitted& n : result.not_fitted) EXPECT_NE(n.component, "converter");
+}
+
 TEST(Calibration, FromBagsFitsOnlyWhatFourValuesSupport) {
   const VehicleParams truth = true_car();
   Trip trip = measured_wltc(truth, Noise{});

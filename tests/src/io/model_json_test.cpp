@@ -35,6 +35,7 @@ CalibrationResult some_calibration(const VehicleParams& generic) {
   v.electric_load_w = 250.0;
   v.start_stop = StartStopFit{true, 45.0, 60.0};
   v.trace_acceleration_smoothing = 0.5;
+  v.converter_stall_speed_rpm = 1700.0;
   result.params = generic;
   apply_calibration(v, result.params);
   result.fitted.push_back({"willans", "a, l", "co2_gps of x.csv", "a ..."});
@@ -81,6 +82,7 @@ TEST(ModelJson, RoundTripsTheFittedValues) {
   EXPECT_TRUE(p.electrics.start_stop);
   EXPECT_DOUBLE_EQ(p.electrics.start_stop_activation_s, 45.0);
   EXPECT_DOUBLE_EQ(p.trace_acceleration_smoothing, 0.5);
+  EXPECT_DOUBLE_EQ(p.drivetrain.converter_stall_speed_rpm, 1700.0);
   // Everything not fitted is the spec's generic model.
   EXPECT_DOUBLE_EQ(p.road_load.f0_n, generic.params.road_load.f0_n);
   EXPECT_DOUBLE_EQ(p.road_load.mass_kg, generic.params.road_load.mass_kg);
