@@ -37,7 +37,7 @@ constexpr double kColdExponentBounds[2] = {0.5, 12.0};
 constexpr int kWillansL2 = 3;  // index of l2 in the shape block {b, c, a2, l2}
 // Analyser + transport time constants (s) tried when a delay is told from a lag: none to a slow bench.
 constexpr double kAnalyserLagsTried_s[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
-constexpr double kSmoothingWindow_s = 5.0;
+constexpr double kSmoothingWindow_s = 5.0;  // the trace smoothing is told on CO2 over windows this long
 // The converter's stall speed tried, as factors on the generic; a factor must lower the engine-speed
 // error at launch by this share to replace the generic.
 constexpr double kConverterStallFactors[] = {0.5, 0.6, 0.7, 0.85, 1.15, 1.3};
@@ -45,7 +45,7 @@ constexpr double kConverterMinGain = 0.01;
 // The warm engine: coolant within this of the Willans line's target (the warm-up's long tail above
 // 70 °C belongs to the cold penalty); its part and the warm-up's are each met in CO2, in this many turns.
 constexpr double kWarmWithin_c = 5.0;
-constexpr int kSplitTotalRounds = 4;  // the trace smoothing is told on CO2 over windows this long
+constexpr int kSplitTotalRounds = 4;
 
 std::string format(const char* pattern, auto... values) {
   char text[512];
