@@ -1008,23 +1008,36 @@ class Calibrator {
     if (std::getenv("LAB2ROAD_DEBUG_CERES")) std::fprintf(stderr, "%s\n", summary.BriefReport().c_str());
   }
 
-  // Per trip the fuelled steps of a simulation with the current model, for the Willans fit.
-  std::vector<FuelSample> fuel_samples(const PreparedTrip& p, const TripResult& sim) const {
+  // The measured CO2 (g) of a trip's steps, split by the coolant the simulation has at each step's start:
+  // the warm engine's, within kWarmWithin_c of the Willans line's target, and the warm-up's.
+  struct WarmthSplit {
+    double warm_g = 0.0, warm_up_g = 0.0;
+  };
+  // Per trip, from one simulation with the current model: its fuelled steps, for the Willans fit, and
+  // the measured CO2 of all its steps split by warmth (empty without a per-second rate).
+  struct FuelSteps {
+    std::vector<FuelSample> fuelled;
+    WarmthSplit measured;
+  };
+  FuelSteps fuel_steps(const PreparedTrip& p, const TripResult& sim) const {
     const Trip& t = p.trip;
-    std::vector<FuelSample> samples;
+    FuelSteps steps;
     const double co2_per_fuel = params_.fuel_constants.co2_g_per_fuel_g;
     std::size_t k = 0;
     for (std::size_t s = 0; s < sim.history.size(); ++s) {
       const StepRecord& r = sim.history[s];
       while (k + 1 < t.size() && r.time_s >= t.time_s[k + 1] - 1e-9) ++k;
       const double next_s = s + 1 < sim.history.size() ? sim.history[s + 1].time_s : t.time_s.back();
+      // The coolant at the step's start, as the step uses it.
+      const double coolant_c = s == 0 ? sim.start_coolant_c : sim.history[s - 1].output.coolant_c;
+      if (p.co2_usable && std::isfinite(p.co2_gps[k])) {
+        (warm(coolant_c) ? steps.measured.warm_g : steps.measured.warm_up_g) += p.co2_gps[k] * (next_s - r.time_s);
+      }
       if (!r.output.engine_on || r.output.fuel_cut) continue;
       FuelSample f;
       f.speed_rpm = r.output.engine_speed_rpm;
       f.bmep_bar = bmep_bar(std::max(0.0, r.output.engine_power_kw), f.speed_rpm, params_.engine.capacity_cc);
       f.cm_mps = mean_piston_speed_mps(params_.engine.stroke_mm, f.speed_rpm);
-      // The coolant at the step's start, as the step uses it.
-      const double coolant_c = s == 0 ? sim.start_coolant_c : sim.history[s - 1].output.coolant_c;
       f.coolant_c = coolant_c;
       f.tn = std::min(1.0, celsius_to_kelvin(coolant_c) / celsius_to_kelvin(params_.willans.target_coolant_c));
       f.duration_s = next_s - r.time_s;
@@ -1032,29 +1045,9 @@ class Calibrator {
       for (std::size_t b = 0; b < p.source->bags.size(); ++b) {
         if (r.time_s >= p.source->bags[b].start_s && r.time_s < p.source->bags[b].end_s) f.bag = static_cast<int>(b);
       }
-      samples.push_back(f);
+      steps.fuelled.push_back(f);
     }
-    return samples;
-  }
-
-  // The measured CO2 (g) of a trip's steps, split by the coolant the simulation has at each step's start:
-  // the warm engine's, within kWarmWithin_c of the Willans line's target, and the warm-up's.
-  struct WarmthSplit {
-    double warm_g = 0.0, warm_up_g = 0.0;
-  };
-  WarmthSplit measured_by_warmth(const PreparedTrip& p, const TripResult& sim) const {
-    WarmthSplit split;
-    const Trip& t = p.trip;
-    std::size_t k = 0;
-    for (std::size_t s = 0; s < sim.history.size(); ++s) {
-      const StepRecord& r = sim.history[s];
-      while (k + 1 < t.size() && r.time_s >= t.time_s[k + 1] - 1e-9) ++k;
-      if (!std::isfinite(p.co2_gps[k])) continue;
-      const double next_s = s + 1 < sim.history.size() ? sim.history[s + 1].time_s : t.time_s.back();
-      const double coolant_c = s == 0 ? sim.start_coolant_c : sim.history[s - 1].output.coolant_c;
-      (warm(coolant_c) ? split.warm_g : split.warm_up_g) += p.co2_gps[k] * (next_s - r.time_s);
-    }
-    return split;
+    return steps;
   }
   bool warm(double coolant_c) const { return coolant_c >= params_.willans.target_coolant_c - kWarmWithin_c; }
 
@@ -1085,18 +1078,15 @@ class Calibrator {
       std::vector<BagResidual> bag_residuals, trip_totals;
       WarmthSplit measured_split;
       for (const PreparedTrip& p : prepared_) {
-        const TripResult sim = simulate(params_, p.trip, options_.simulation, true);
-        const std::vector<FuelSample> samples = fuel_samples(p, sim);
+        const FuelSteps steps = fuel_steps(p, simulate(params_, p.trip, options_.simulation, true));
+        const std::vector<FuelSample>& samples = steps.fuelled;
         if (p.co2_usable) {
-          const WarmthSplit split = measured_by_warmth(p, sim);
-          measured_split.warm_g += split.warm_g;
-          measured_split.warm_up_g += split.warm_up_g;
-          for (const FuelSample& f : samples) {
-            if (std::isfinite(f.measured_fuel_gps)) (warm(f.coolant_c) ? warm_samples : warm_up_samples).push_back(f);
-          }
+          measured_split.warm_g += steps.measured.warm_g;
+          measured_split.warm_up_g += steps.measured.warm_up_g;
           for (const FuelSample& f : samples) {
             if (!std::isfinite(f.measured_fuel_gps)) continue;
             (f.coolant_c < kColdEngineCoolant_c ? cold_part : hot).push_back(f);
+            (warm(f.coolant_c) ? warm_samples : warm_up_samples).push_back(f);
           }
           // The trip's total as one more residual: per-second noise and delays must not bias the g/km.
           BagResidual total{{}, 0.0, 0.0, co2_per_fuel, capacity, lhv};
