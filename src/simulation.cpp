@@ -107,17 +107,16 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
     const double altitude1_m = trip.altitude_m.empty() || std::isnan(trip.altitude_m[k + 1]) ? altitude0_m
                                                                                                : trip.altitude_m[k + 1];
     const long substeps = options.step_s > 0.0 ? std::max(1L, std::lround((t1 - t0) / options.step_s)) : 1L;
-    const double accel_mps2 = trace_acceleration_mps2(trip, k, params.trace_acceleration_smoothing);
     const double h_s = (t1 - t0) / static_cast<double>(substeps);
     StepInput input;
     input.grade_pct = grade_pct[k];
+    input.accel_mps2 = trace_acceleration_mps2(trip, k, params.trace_acceleration_smoothing);
     input.ambient_c = ambient.at(k);
     for (long j = 0; j < substeps; ++j) {
       const double f0 = double(j) / double(substeps), f1 = double(j + 1) / double(substeps);
       const double va_mps = v0_mps + f0 * (v1_mps - v0_mps), vb_mps = v0_mps + f1 * (v1_mps - v0_mps);
       const double time_s = t0 + f0 * (t1 - t0);
       input.speed_mps = 0.5 * (va_mps + vb_mps);
-      input.accel_mps2 = accel_mps2;
       input.altitude_m = altitude0_m + (f0 + f1) / 2.0 * (altitude1_m - altitude0_m);
       const bool cold = state.coolant_c < kColdEngineCoolant_c;
       const StepOutput out = step(params, state, input, h_s);
