@@ -34,6 +34,10 @@ constexpr std::size_t kMinFuelSamples = 60;
 // Physical bounds of the Willans line's efficiency a and friction l (bar), and the cold exponent.
 constexpr double kWillansLower[2] = {0.25, -6.0}, kWillansUpper[2] = {0.7, -0.8};
 constexpr double kColdExponentBounds[2] = {0.5, 12.0};
+constexpr double kColdScaleBounds[2] = {0.05, 20.0};
+constexpr double kColdShapeExponents[] = {0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
+constexpr double kColdShapeStretch_s = 30.0;  // the warm-up's course is compared over stretches this long
+constexpr double kColdShapeMinGain = 0.01;
 constexpr int kWillansL2 = 3;  // index of l2 in the shape block {b, c, a2, l2}
 // Analyser + transport time constants (s) tried when a delay is told from a lag: none to a slow bench.
 constexpr double kAnalyserLagsTried_s[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
@@ -69,7 +73,7 @@ bool has(const std::vector<double>& signal) { return !signal.empty(); }
 // ---------------------------------------------------------------------------------------------
 // The Willans line as a template, for Ceres' automatic derivatives. Same equation as fuel.cpp.
 template <typename T>
-T willans_fuel_gps(const T* line /*a, l*/, const T* shape /*b, c, a2, l2*/, const T* cold_exponent, double bmep_bar,
+T willans_fuel_gps(const T* line /*a, l*/, const T* shape /*b, c, a2, l2*/, const T* cold /*t, k*/, double bmep_bar,
                    double cm_mps, double tn, double speed_rpm, double capacity_cc, double lhv_kj_per_kg) {
   const T& a = line[0];
   const T& l = line[1];
@@ -77,9 +81,9 @@ T willans_fuel_gps(const T* line /*a, l*/, const T* shape /*b, c, a2, l2*/, cons
   const T& c = shape[1];
   const T& a2 = shape[2];
   const T& l2 = shape[3];
-  const T cold = tn < 1.0 ? T(1.0) * pow(T(tn), -cold_exponent[0]) : T(1.0);
+  const T cold_multiplier = tn < 1.0 ? T(1.0) + cold[1] * (pow(T(tn), -cold[0]) - T(1.0)) : T(1.0);
   const T linear = a + (b + c * cm_mps) * cm_mps;
-  const T constant = (l + l2 * cm_mps * cm_mps) * cold - bmep_bar;
+  const T constant = (l + l2 * cm_mps * cm_mps) * cold_multiplier - bmep_bar;
   const T discriminant = linear * linear - 4.0 * a2 * constant;
   T x;
   if (ceres::abs(a2) < T(1e-12)) {
@@ -195,6 +199,8 @@ void apply_calibration(const CalibratedValues& values, VehicleParams& params) {
   if (values.fuel_cut_delay_s) params.engine.fuel_cut_delay_s = *values.fuel_cut_delay_s;
   if (values.trace_acceleration_smoothing) params.trace_acceleration_smoothing = *values.trace_acceleration_smoothing;
   if (values.converter_stall_speed_rpm) params.drivetrain.converter_stall_speed_rpm = *values.converter_stall_speed_rpm;
+  if (values.converter_standstill_torque_nm)
+    params.drivetrain.converter_standstill_torque_nm = *values.converter_standstill_torque_nm;
   if (values.start_stop) {
     params.electrics.start_stop = values.start_stop->enabled;
     if (values.start_stop->enabled) {
@@ -374,6 +380,7 @@ class Calibrator {
       }
     }
     fit_trace_smoothing();
+    fit_converter_drag();
     fit_fuel_cut_delay();
     if (result_.fitted.empty() || only_time_shifts()) {
       std::string reasons;
@@ -1066,7 +1073,7 @@ class Calibrator {
     WillansParams w = params_.willans;
     const bool extended = options_.extended_willans_shape;
     if (!extended) w.b = w.c = w.a2 = 0.0;
-    double line[2] = {w.a, w.l}, shape[4] = {w.b, w.c, w.a2, w.l2}, cold[1] = {w.cold_exponent};
+    double line[2] = {w.a, w.l}, shape[4] = {w.b, w.c, w.a2, w.l2}, cold[2] = {w.cold_exponent, w.cold_scale};
     const double capacity = params_.engine.capacity_cc, lhv = params_.fuel_constants.lower_heating_value_kj_per_kg;
     const double co2_per_fuel = params_.fuel_constants.co2_g_per_fuel_g;
     std::size_t hot_samples = 0, cold_samples = 0, bag_count = 0;
@@ -1161,11 +1168,13 @@ class Calibrator {
         if (problem.HasParameterBlock(cold)) {
           problem.SetParameterLowerBound(cold, 0, kColdExponentBounds[0]);
           problem.SetParameterUpperBound(cold, 0, kColdExponentBounds[1]);
+          // Rates and bags fit the exponent; the scale is told on the warm-up's course (below).
+          if (!problem.IsParameterBlockConstant(cold)) problem.SetManifold(cold, new ceres::SubsetManifold(2, {1}));
         }
       };
       const auto add_totals = [&](ceres::Problem& problem) {
         for (const BagResidual& t : trip_totals) {
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 1>(new BagResidual(t)),
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 2>(new BagResidual(t)),
                                    nullptr, line, shape, cold);
         }
       };
@@ -1173,7 +1182,7 @@ class Calibrator {
         for (const FuelSample& f : samples) {
           // Noise of a per-second fuel measurement: a floor plus a share of the rate.
           const double noise = 0.02 + 0.05 * std::abs(f.measured_fuel_gps);
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FuelRateResidual, 1, 2, 4, 1>(
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FuelRateResidual, 1, 2, 4, 2>(
                                        new FuelRateResidual{f, capacity, lhv, noise}),
                                    new ceres::HuberLoss(2.0), line, shape, cold);
         }
@@ -1182,7 +1191,7 @@ class Calibrator {
         // Bags: a handful of values. a and l with 2+ bags, the cold exponent with 3+ and a cold part.
         ceres::Problem problem;
         for (BagResidual& b : bag_residuals) {
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 1>(new BagResidual(b)),
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 2>(new BagResidual(b)),
                                    nullptr, line, shape, cold);
         }
         problem.SetParameterBlockConstant(shape);
@@ -1254,9 +1263,9 @@ class Calibrator {
       // part matched by a, the warm-up by the exponent. One total met by a alone moved the warm engine's
       // light-load error into the cold penalty (the generator's lab test: hot WLTC +0.5 / +0.9 %, the
       // cold extra 25–35 % short). Both solved by the secant method, in turn.
-      const auto predicted_g = [&](const std::vector<FuelSample>& part, double a, double exponent) {
+      const auto predicted_g = [&](const std::vector<FuelSample>& part, double a, double exponent, double scale) {
         const double trial_line[2] = {a, line[1]};
-        const double trial_cold[1] = {exponent};
+        const double trial_cold[2] = {exponent, scale};
         double grams = 0.0;
         for (const FuelSample& f : part) {
           grams +=
@@ -1276,14 +1285,72 @@ class Calibrator {
       const bool split_totals = cold_part.size() >= kMinFuelSamples && warm_samples.size() >= kMinFuelSamples &&
                                 warm_up_samples.size() >= kMinFuelSamples && measured_split.warm_g > 0.0 &&
                                 measured_split.warm_up_g > 0.0;
-      if (split_totals) {
+      const auto warm_error = [&](double a) {
+        return predicted_g(warm_samples, a, cold[0], cold[1]) / measured_split.warm_g - 1.0;
+      };
+      const auto warm_up_error = [&](double exponent, double scale) {
+        return predicted_g(warm_up_samples, line[0], exponent, scale) / measured_split.warm_up_g - 1.0;
+      };
+      // The warm part met by a, the warm-up by the exponent (CO2MPAS's form, k = 1) or, with the
+      // exponent held, by the scale.
+      const auto meet_split_totals = [&](bool by_scale) {
         for (int round = 0; round < kSplitTotalRounds; ++round) {
-          line[0] =
-              secant([&](double a) { return predicted_g(warm_samples, a, cold[0]) / measured_split.warm_g - 1.0; },
-                     line[0], kWillansLower[0], kWillansUpper[0]);
-          cold[0] = secant(
-              [&](double t) { return predicted_g(warm_up_samples, line[0], t) / measured_split.warm_up_g - 1.0; },
-              cold[0], kColdExponentBounds[0], kColdExponentBounds[1]);
+          line[0] = secant(warm_error, line[0], kWillansLower[0], kWillansUpper[0]);
+          if (by_scale) {
+            cold[1] = secant([&](double k) { return warm_up_error(cold[0], k); }, cold[1], kColdScaleBounds[0],
+                             kColdScaleBounds[1]);
+          } else {
+            cold[0] = secant([&](double t) { return warm_up_error(t, cold[1]); }, cold[0], kColdExponentBounds[0],
+                             kColdExponentBounds[1]);
+          }
+        }
+      };
+      // How the warm-up's CO2 runs over its 30-s stretches of fuelled driving, for a cold penalty
+      // (exponent, scale): the sum of squared errors in grams.
+      const auto warm_up_course_sse = [&](double exponent, double scale) {
+        const double trial_cold[2] = {exponent, scale};
+        double sse = 0.0, model_g = 0.0, measured_g = 0.0, stretch_s = 0.0;
+        for (const FuelSample& f : warm_up_samples) {
+          model_g += willans_fuel_gps(line, shape, trial_cold, f.bmep_bar, f.cm_mps, f.tn, f.speed_rpm, capacity, lhv) *
+                     f.duration_s;
+          measured_g += f.measured_fuel_gps * f.duration_s;
+          stretch_s += f.duration_s;
+          if (stretch_s >= kColdShapeStretch_s) {
+            sse += (model_g - measured_g) * (model_g - measured_g);
+            model_g = measured_g = stretch_s = 0.0;
+          }
+        }
+        return sse;
+      };
+      if (split_totals) {
+        cold[1] = 1.0;
+        meet_split_totals(false);
+        // The cold penalty's shape. With k = 1 the exponent that meets the warm-up's CO2 also fixes how
+        // the penalty fades; a trip that starts colder or warms slower than the lab's meets that shape
+        // (the generator's diesel: 1.3 times its penalty in a road trip's first two minutes at 8 °C,
+        // 0.5–0.7 times it above 50 °C). Each exponent of kColdShapeExponents with the scale that meets the
+        // warm-up's CO2 is scored on the warm-up's course; CO2MPAS's form is kept unless one is 1 %
+        // better.
+        double best_exponent = cold[0], best_scale = 1.0;
+        const double co2mpas_sse = warm_up_course_sse(cold[0], 1.0);
+        double best_sse = co2mpas_sse;
+        for (const double exponent : kColdShapeExponents) {
+          const double scale = secant([&](double k) { return warm_up_error(exponent, k); }, 1.0, kColdScaleBounds[0],
+                                      kColdScaleBounds[1]);
+          if (std::abs(warm_up_error(exponent, scale)) > 1e-3) continue;  // the scale's bounds cannot meet it
+          const double sse = warm_up_course_sse(exponent, scale);
+          if (sse < best_sse) best_sse = sse, best_exponent = exponent, best_scale = scale;
+        }
+        const bool shaped = best_sse <= (1.0 - kColdShapeMinGain) * co2mpas_sse;
+        if (shaped) {
+          cold[0] = best_exponent, cold[1] = best_scale;
+          meet_split_totals(true);
+        }
+        if (pass == 1) {
+          stages += format(
+              "; warm part and warm-up met apart; the cold penalty's shape on the warm-up's 30-s "
+              "stretches: %s (squared error %.3g g², %.3g with k = 1)",
+              shaped ? "exponent and scale" : "CO2MPAS's k = 1", shaped ? best_sse : co2mpas_sse, co2mpas_sse);
         }
       } else if (!trip_totals.empty()) {
         double measured = 0.0;
@@ -1292,7 +1359,7 @@ class Calibrator {
           all.insert(all.end(), t.samples.begin(), t.samples.end());
           measured += t.measured_gkm * t.distance_km;
         }
-        line[0] = secant([&](double a) { return predicted_g(all, a, cold[0]) / measured - 1.0; }, line[0],
+        line[0] = secant([&](double a) { return predicted_g(all, a, cold[0], cold[1]) / measured - 1.0; }, line[0],
                          kWillansLower[0], kWillansUpper[0]);
       }
       w.a = line[0];
@@ -1302,6 +1369,7 @@ class Calibrator {
       w.a2 = shape[2];
       w.l2 = shape[3];
       w.cold_exponent = cold[0];
+      w.cold_scale = cold[1];
       params_.willans = w;
     }
     result_.values.willans = w;
@@ -1319,9 +1387,11 @@ class Calibrator {
     check("a", w.a, kWillansLower[0], kWillansUpper[0]);
     check("l", w.l, kWillansLower[1], kWillansUpper[1]);
     check("cold exponent", w.cold_exponent, kColdExponentBounds[0], kColdExponentBounds[1]);
-    result_.fitted.push_back({"willans", "willans.a, b, c, a2, l, l2, cold_exponent", sources + "; " + stages,
-                              format("a %.4f, b %.5f, c %.6f, a2 %.5f, l %.3f, l2 %.5f, t %.2f%s", w.a, w.b, w.c, w.a2,
-                                     w.l, w.l2, w.cold_exponent, at_bounds.c_str())});
+    check("cold scale", w.cold_scale, kColdScaleBounds[0], kColdScaleBounds[1]);
+    result_.fitted.push_back({"willans", "willans.a, b, c, a2, l, l2, cold_exponent, cold_scale",
+                              sources + "; " + stages,
+                              format("a %.4f, b %.5f, c %.6f, a2 %.5f, l %.3f, l2 %.5f, t %.2f, k %.2f%s", w.a, w.b,
+                                     w.c, w.a2, w.l, w.l2, w.cold_exponent, w.cold_scale, at_bounds.c_str())});
   }
 
   bool any_co2_rate() const {
@@ -1389,10 +1459,10 @@ class Calibrator {
     double value = 0.0, mae = std::numeric_limits<double>::infinity(), first_mae = 0.0;
   };
   // Of the candidate values of one parameter (set by `apply`), the one whose refitted Willans line
-  // reproduces the measured CO2 best by `error` (the first on a tie); the Willans line is then fitted
-  // for it, its record replacing the one before.
+  // reproduces the measured CO2 best by `error`; the first (the default) unless another is better by
+  // `min_gain` of its error. The Willans line is then fitted for it, its record replacing the one before.
   template <class Apply, class Error>
-  RateChoice choose_by_co2(std::initializer_list<double> candidates, Apply apply, Error error) {
+  RateChoice choose_by_co2(std::initializer_list<double> candidates, Apply apply, Error error, double min_gain = 0.0) {
     const std::size_t fitted = result_.fitted.size(), not_fitted = result_.not_fitted.size();
     const WillansParams start = params_.willans;
     RateChoice choice;
@@ -1408,6 +1478,10 @@ class Calibrator {
         choice.mae = mae;
         choice.value = value;
       }
+    }
+    if (choice.mae > (1.0 - min_gain) * choice.first_mae) {
+      choice.value = *candidates.begin();
+      choice.mae = choice.first_mae;
     }
     apply(choice.value);
     params_.willans = start;
@@ -1436,6 +1510,38 @@ class Calibrator {
         {"speed_trace", "trace_acceleration_smoothing", "the measured CO2 rate",
          format("%.1f (0: each second's own acceleration; CO2 of 5-s windows, MAE %.4f g/s, %.4f g/s at 0)",
                 choice.value, choice.mae, choice.first_mae)});
+  }
+
+  // A torque converter's drag at rest (the car standing in Drive), from the CO2 of 5-s windows with the
+  // Willans line refitted: the generic drag, shares of it, or none (a neutral-idle control), kept at the
+  // generic unless 1 % better. Only with the engine speed measured: then the idle speed is the car's
+  // own, and the standstills' fuel tells the drag. Without it (the Camry's tests), the drag absorbed
+  // the idle's share of the friction and took the car's HWFET prediction from +1.5 to +3.5 %.
+  void fit_converter_drag() {
+    if (!params_.drivetrain.torque_converter) return;  // a clutch: nothing drags at rest
+    if (!result_.values.willans || !any_co2_rate()) {
+      refuse("converter.drag", "no per-second co2_gps, fuel_gps or fuel_ccps: the drag at rest needs the rate");
+      return;
+    }
+    if (std::none_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.engine_speed_usable; })) {
+      refuse("converter.drag",
+             "no usable engine_speed_rpm signal: the drag at rest is told from the standstills' fuel only where "
+             "the idle speed is measured");
+      return;
+    }
+    const double generic_nm = params_.drivetrain.converter_standstill_torque_nm;
+    // Shares of the generic drag; 0 is a neutral-idle control, which decouples the converter while the
+    // car stands with the brake on.
+    const RateChoice choice = choose_by_co2(
+        {1.0, 0.75, 0.5, 0.25, 0.0},
+        [this, generic_nm](double share) { params_.drivetrain.converter_standstill_torque_nm = share * generic_nm; },
+        [this] { return window_co2_mae(kSmoothingWindow_s); }, kConverterMinGain);
+    const double drag_nm = choice.value * generic_nm;
+    result_.values.converter_standstill_torque_nm = drag_nm;
+    result_.fitted.push_back(
+        {"converter", "drivetrain.converter_standstill_torque_nm", "the measured CO2 rate",
+         format("%.1f N·m at rest (generic %.1f; CO2 of 5-s windows, MAE %.4f g/s, %.4f g/s at the generic)", drag_nm,
+                generic_nm, choice.mae, choice.first_mae)});
   }
 
   // The overrun fuel cut-off's delay, from per-second CO2 or fuel: the delay (0 to 3 s) whose

@@ -52,7 +52,7 @@ WillansParams default_willans(FuelType fuel, bool turbo) {
 double cold_friction_multiplier(const WillansParams& willans, double coolant_c, double cold_start_factor) {
   const double tn = std::min(1.0, celsius_to_kelvin(coolant_c) / celsius_to_kelvin(willans.target_coolant_c));
   if (tn >= 1.0) return 1.0;
-  return 1.0 + (1.0 + cold_start_factor) * (std::pow(tn, -willans.cold_exponent) - 1.0);
+  return 1.0 + (1.0 + cold_start_factor) * willans.cold_scale * (std::pow(tn, -willans.cold_exponent) - 1.0);
 }
 
 double fuel_mep_bar(const WillansParams& willans, double bmep_bar, double cm_mps, double cold_multiplier) {

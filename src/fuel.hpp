@@ -1,5 +1,7 @@
 // Fuel: the extended Willans line with the coolant-temperature correction, and fuel → CO2.
-//   BMEP = (a + b·Cm + c·Cm²)·x + a2·x² + (l + l2·Cm²)·Tn^(−t),  Tn = (T + 273)/(T_target + 273) ≤ 1
+//   BMEP = (a + b·Cm + c·Cm²)·x + a2·x² + (l + l2·Cm²)·(1 + k·(Tn^(−t) − 1)),
+//   Tn = (T + 273)/(T_target + 273) ≤ 1; CO2MPAS's form is k = 1, where the exponent t sets both how
+//   large the cold penalty is and how it fades as the engine warms.
 // x is the fuel mean effective pressure (fuel energy per displacement and cycle, bar).
 #pragma once
 
@@ -23,6 +25,7 @@ struct WillansParams {
   double l = 0.0, l2 = 0.0;              // friction terms, already scaled by cylinders/4
   double cold_exponent = 3.5;            // t
   double target_coolant_c = 85.0;        // the warm engine's coolant temperature
+  double cold_scale = 1.0;               // k: the cold penalty's size apart from its shape t
 };
 
 // CO2MPAS's initial guesses by engine type, with gasoline factors fitted on the EPA test cars. The
@@ -30,7 +33,7 @@ struct WillansParams {
 // overpredicts it by 80 %, so friction is per displacement here (docs/validation.md).
 WillansParams default_willans(FuelType fuel, bool turbo);
 
-// Tn^(−t) scaled by the cold_start effect: 1 for a warm engine, > 1 when cold.
+// 1 + k·(Tn^(−t) − 1), its cold part scaled by the cold_start effect: 1 for a warm engine, > 1 when cold.
 double cold_friction_multiplier(const WillansParams& willans, double coolant_c, double cold_start_factor);
 
 // Solves the Willans quadratic for x ≥ 0 (bar). Above the curve's maximum, x is held at the vertex.

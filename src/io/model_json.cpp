@@ -49,6 +49,7 @@ json fitted_json(const CalibratedValues& v) {
                          {"l", w.l},
                          {"l2", w.l2},
                          {"cold_exponent", w.cold_exponent},
+                         {"cold_scale", w.cold_scale},
                          {"target_coolant_c", w.target_coolant_c}};
   }
   if (v.idle_speed_rpm) fitted["idle_speed_rpm"] = *v.idle_speed_rpm;
@@ -73,6 +74,7 @@ json fitted_json(const CalibratedValues& v) {
   if (v.fuel_cut_delay_s) fitted["fuel_cut_delay_s"] = *v.fuel_cut_delay_s;
   if (v.trace_acceleration_smoothing) fitted["trace_acceleration_smoothing"] = *v.trace_acceleration_smoothing;
   if (v.converter_stall_speed_rpm) fitted["converter_stall_speed_rpm"] = *v.converter_stall_speed_rpm;
+  if (v.converter_standstill_torque_nm) fitted["converter_standstill_torque_nm"] = *v.converter_standstill_torque_nm;
   if (v.start_stop) {
     fitted["start_stop"] = {{"enabled", v.start_stop->enabled},
                             {"activation_s", v.start_stop->activation_s},
@@ -204,10 +206,11 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
   for (const auto& [key, value] : fitted.items()) {
     if (key != "willans" && key != "idle_speed_rpm" && key != "gears" && key != "thermal" && key != "electric_load_w" &&
         key != "start_stop" && key != "fuel_cut_delay_s" && key != "trace_acceleration_smoothing" &&
-        key != "converter_stall_speed_rpm") {
+        key != "converter_stall_speed_rpm" && key != "converter_standstill_torque_nm") {
       reader.fail(key,
                   "unknown; expected willans, idle_speed_rpm, gears, thermal, electric_load_w, start_stop, "
-                  "fuel_cut_delay_s, trace_acceleration_smoothing or converter_stall_speed_rpm");
+                  "fuel_cut_delay_s, trace_acceleration_smoothing, converter_stall_speed_rpm or "
+                  "converter_standstill_torque_nm");
     }
   }
   if (fitted.contains("willans")) {
@@ -221,6 +224,7 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
     willans.l = reader.number(w, p, "l", -10.0, 0.0);
     willans.l2 = reader.number(w, p, "l2", -0.5, 0.0);
     willans.cold_exponent = reader.number(w, p, "cold_exponent", 0.0, 20.0);
+    willans.cold_scale = reader.number(w, p, "cold_scale", 0.0, 50.0);
     willans.target_coolant_c = reader.number(w, p, "target_coolant_c", 40.0, 130.0);
     values.willans = willans;
   }
@@ -268,6 +272,8 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
     values.trace_acceleration_smoothing = reader.number(fitted, "", "trace_acceleration_smoothing", 0.0, 1.0);
   if (fitted.contains("converter_stall_speed_rpm"))
     values.converter_stall_speed_rpm = reader.number(fitted, "", "converter_stall_speed_rpm", 300.0, 6000.0);
+  if (fitted.contains("converter_standstill_torque_nm"))
+    values.converter_standstill_torque_nm = reader.number(fitted, "", "converter_standstill_torque_nm", 0.0, 200.0);
   if (fitted.contains("start_stop")) {
     const json& s = reader.object(fitted, "start_stop");
     StartStopFit fit;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -119,6 +120,47 @@ TEST(Calibration, RecoversTheWillansLineFromNoisyPerSecondCo2) {
   EXPECT_GT(std::abs(hot_cycle_gkm(small_gasoline(), "hwfet") / hot_cycle_gkm(truth, "hwfet") - 1.0), 0.03);
 }
 
+// A cold start from `start_c` (ambient as cold), g/km: where a cold penalty's shape shows beyond the lab's.
+double cold_cycle_gkm(const VehicleParams& params, const char* name, double start_c) {
+  SimulationOptions sim;
+  sim.start_coolant_c = start_c;
+  sim.ambient_c = start_c;
+  return simulate_procedure(params, cycle(name), sim).co2_gkm;
+}
+
+// The cold penalty's size and shape from the warm-up's course: a car whose penalty fades evenly as the
+// engine warms (exponent 0.5, the scale giving CO2MPAS-form's penalty at 23 °C) gets a shape that
+// follows it, and so predicts a colder start; a car of CO2MPAS's form keeps k = 1.
+TEST(Calibration, TellsTheColdPenaltysShapeFromTheWarmUp) {
+  VehicleParams even = true_car();
+  const double tn_23 = (23.0 + 273.15) / (even.willans.target_coolant_c + 273.15);
+  even.willans.cold_scale = (std::pow(tn_23, -2.5) - 1.0) / (std::pow(tn_23, -0.5) - 1.0);
+  even.willans.cold_exponent = 0.5;
+  for (const VehicleParams& truth : {even, true_car()}) {
+    const std::vector<MeasuredTrip> trips{{measured_wltc(truth, Noise{}), {}}};
+    const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
+    const WillansParams& fitted = result.params.willans;
+    const bool co2mpas_form = truth.willans.cold_scale == 1.0;
+    if (co2mpas_form) {
+      EXPECT_EQ(fitted.cold_scale, 1.0);
+      EXPECT_NEAR(fitted.cold_exponent, truth.willans.cold_exponent, 0.5);
+    } else {
+      EXPECT_GT(fitted.cold_scale, 2.0);
+      EXPECT_LE(fitted.cold_exponent, 1.0);
+    }
+    // The penalty at 40 and 60 °C within 6 % of the truth's (the two shapes differ by 6 and 12 % there),
+    // and an 8 °C start within 0.5 %.
+    for (const double coolant_c : {40.0, 60.0}) {
+      EXPECT_NEAR((cold_friction_multiplier(fitted, coolant_c, 0.0) - 1.0) /
+                      (cold_friction_multiplier(truth.willans, coolant_c, 0.0) - 1.0),
+                  1.0, 0.06)
+          << coolant_c << " °C, k " << truth.willans.cold_scale;
+    }
+    EXPECT_NEAR(cold_cycle_gkm(result.params, "wltc3b", 8.0) / cold_cycle_gkm(truth, "wltc3b", 8.0), 1.0, 0.005)
+        << "k " << truth.willans.cold_scale;
+  }
+}
+
 TEST(Calibration, ExtendedShapeFitsCo2mpasTermsWhenAsked) {
   VehicleParams truth = true_car();
   const VehicleParams generic = small_gasoline();
@@ -223,11 +265,58 @@ TEST(Calibration, FitsAConvertersStallSpeedFromTheEngineSpeedAtLaunch) {
   }
 }
 
+// A converter's drag at rest, from the standstills' CO2 with the engine speed measured: a car whose
+// converter drags a quarter of the generic torque (or as much), and one that decouples at rest. One
+// WLTC tells it to half the generic drag: its 13 % of standstill trade the drag against the friction.
+TEST(Calibration, FitsAConvertersDragAtRestFromTheStandstillsFuel) {
+  VehicleSpec spec = test::small_gasoline_spec();
+  spec.transmission.type = TransmissionType::automatic;
+  spec.transmission.gears = 6;
+  const VehicleParams generic = generic_calibration(spec).params;
+  CalibrationOptions options;
+  options.spec_gear_count = 6;
+  for (const double share : {0.0, 0.25, 1.0}) {
+    VehicleParams truth = generic;
+    truth.drivetrain.converter_standstill_torque_nm *= share;
+    const std::vector<MeasuredTrip> trips{{measured_wltc(truth, Noise{}), {}}};
+    const CalibrationResult result = calibrate(generic, trips, options);
+    ASSERT_TRUE(result.values.converter_standstill_torque_nm) << share;
+    EXPECT_NEAR(*result.values.converter_standstill_torque_nm / generic.drivetrain.converter_standstill_torque_nm,
+                share, 0.5)
+        << share;
+    EXPECT_EQ(result.params.drivetrain.converter_standstill_torque_nm, *result.values.converter_standstill_torque_nm);
+  }
+}
+
+// Without the engine speed the idle speed is generic, and a drag fitted on the standstills would take
+// up the idle's friction error: the drag stays generic, and the calibration says why.
+TEST(Calibration, WithoutTheEngineSpeedTheConvertersDragStaysGeneric) {
+  VehicleSpec spec = test::small_gasoline_spec();
+  spec.transmission.type = TransmissionType::automatic;
+  spec.transmission.gears = 6;
+  const VehicleParams generic = generic_calibration(spec).params;
+  CalibrationOptions options;
+  options.spec_gear_count = 6;
+  VehicleParams truth = generic;
+  truth.drivetrain.converter_standstill_torque_nm *= 0.25;
+  Trip trip = measured_wltc(truth, Noise{});
+  trip.engine_speed_rpm.clear();
+  const std::vector<MeasuredTrip> trips{{trip, {}}};
+  const CalibrationResult result = calibrate(generic, trips, options);
+  EXPECT_FALSE(result.values.converter_standstill_torque_nm);
+  EXPECT_EQ(result.params.drivetrain.converter_standstill_torque_nm, generic.drivetrain.converter_standstill_torque_nm);
+  const auto refused = std::find_if(result.not_fitted.begin(), result.not_fitted.end(),
+                                    [](const NotFitted& n) { return n.component == "converter.drag"; });
+  ASSERT_NE(refused, result.not_fitted.end());
+  EXPECT_NE(refused->reason.find("engine_speed_rpm"), std::string::npos) << refused->reason;
+}
+
 TEST(Calibration, AManualHasNoConverterToFit) {
   const std::vector<MeasuredTrip> trips{{measured_wltc(true_car(), Noise{}), {}}};
   const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
   EXPECT_FALSE(result.values.converter_stall_speed_rpm);
-  for (const NotFitted& n : result.not_fitted) EXPECT_NE(n.component, "converter");
+  EXPECT_FALSE(result.values.converter_standstill_torque_nm);
+  for (const NotFitted& n : result.not_fitted) EXPECT_EQ(n.component.rfind("converter", 0), std::string::npos);
 }
 
 TEST(Calibration, FromBagsFitsOnlyWhatFourValuesSupport) {

@@ -28,11 +28,6 @@ class HiddenEffectTest : public ::testing::TestWithParam<Case> {};
 
 // The goals: the hidden effect is named, its strength within 30 % of the truth, the gap (mean
 // absolute trip error) down by 70 %. Measured for all cases by `diagnosis_goals` (docs/validation.md).
-// Met in all but the diesel's cold start, which the base model's own error still limits: there the
-// hidden effect must still be the best candidate; it explains 37 % of the held-out residual and may
-// stay unnamed (50 % needed), and its true strength would leave more than 30 % of the gap too.
-bool short_of_the_goals(const Case& c) { return c.car == "diesel_automatic" && c.effect == "cold_start"; }
-
 TEST_P(HiddenEffectTest, IsTheBestCandidateAndIsNamed) {
   const Case& c = GetParam();
   const double strength = truth::hidden_strengths().at(c.effect);
@@ -42,22 +37,9 @@ TEST_P(HiddenEffectTest, IsTheBestCandidateAndIsNamed) {
   ASSERT_EQ(result.trips.size(), 5u);
   ASSERT_GE(result.candidates.size(), 2u);
   EXPECT_EQ(result.candidates[0].effect, c.effect) << result.evidence;
-  if (short_of_the_goals(c)) {
-    // Short because of the base model, not the diagnosis: the true strength itself leaves more than
-    // 30 % of the gap (the base model's own error on the trips), and a fitted one closes as much.
-    const double true_mae_pct = test::mae_with_effect_pct(base, road, c.effect, strength);
-    EXPECT_GT(true_mae_pct, 0.3 * result.before_mae_pct) << "the truth meets the goal now: assert all goals here";
-    EXPECT_GE(result.candidates[0].explained_share, 0.3) << result.evidence;
-    if (result.effect == "none") return;
-    EXPECT_LE(result.after_mae_pct, true_mae_pct + 0.1) << result.evidence;
-  }
   ASSERT_EQ(result.effect, c.effect) << result.evidence;
   EXPECT_EQ(result.model.effects.*(find_effect(c.effect)->strength), result.strength);
   EXPECT_GT(result.strength * strength, 0.0) << "the sign of the effect";
-  if (short_of_the_goals(c)) {
-    EXPECT_LT(result.after_mae_pct, 0.8 * result.before_mae_pct) << result.evidence;
-    return;
-  }
   EXPECT_NEAR(result.strength / strength, 1.0, 0.3) << result.evidence;
   EXPECT_LE(result.after_mae_pct, 0.3 * result.before_mae_pct) << result.evidence;
 }

@@ -123,6 +123,23 @@ TEST(Fuel, ColdMultiplierIsTnToTheMinusT) {
   EXPECT_NEAR(cold_friction_multiplier(w, 20.0, 0.0), std::pow(tn, -w.cold_exponent), 1e-9);
 }
 
+// The scale k sets the penalty's size apart from its shape: 1 + k·(Tn^(−t) − 1). A small exponent
+// with a large scale fades more evenly as the engine warms than CO2MPAS's form (k = 1) of the same
+// size when cold.
+TEST(Fuel, ColdScaleSetsTheSizeApartFromTheShape) {
+  WillansParams w = default_willans(FuelType::diesel, true);
+  const double tn = (20.0 + 273.15) / (w.target_coolant_c + 273.15);
+  w.cold_scale = 2.5;
+  EXPECT_NEAR(cold_friction_multiplier(w, 20.0, 0.0) - 1.0, 2.5 * (std::pow(tn, -w.cold_exponent) - 1.0), 1e-9);
+  EXPECT_EQ(cold_friction_multiplier(w, w.target_coolant_c, 0.0), 1.0);
+  WillansParams co2mpas = default_willans(FuelType::diesel, true), even = co2mpas;
+  even.cold_exponent = 0.5;
+  even.cold_scale = (std::pow(tn, -co2mpas.cold_exponent) - 1.0) / (std::pow(tn, -even.cold_exponent) - 1.0);
+  EXPECT_NEAR(cold_friction_multiplier(even, 20.0, 0.0), cold_friction_multiplier(co2mpas, 20.0, 0.0), 1e-9);
+  EXPECT_GT(cold_friction_multiplier(even, 60.0, 0.0), cold_friction_multiplier(co2mpas, 60.0, 0.0));
+  EXPECT_LT(cold_friction_multiplier(even, 0.0, 0.0), cold_friction_multiplier(co2mpas, 0.0, 0.0));
+}
+
 TEST(Fuel, ColdMultiplierFallsAsTheEngineWarms) {
   const WillansParams w = default_willans(FuelType::gasoline, false);
   double previous = cold_friction_multiplier(w, -20.0, 0.0);

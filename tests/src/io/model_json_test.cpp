@@ -36,6 +36,7 @@ CalibrationResult some_calibration(const VehicleParams& generic) {
   v.start_stop = StartStopFit{true, 45.0, 60.0};
   v.trace_acceleration_smoothing = 0.5;
   v.converter_stall_speed_rpm = 1700.0;
+  v.converter_standstill_torque_nm = 3.5;
   result.params = generic;
   apply_calibration(v, result.params);
   result.fitted.push_back({"willans", "a, l", "co2_gps of x.csv", "a ..."});
@@ -83,6 +84,7 @@ TEST(ModelJson, RoundTripsTheFittedValues) {
   EXPECT_DOUBLE_EQ(p.electrics.start_stop_activation_s, 45.0);
   EXPECT_DOUBLE_EQ(p.trace_acceleration_smoothing, 0.5);
   EXPECT_DOUBLE_EQ(p.drivetrain.converter_stall_speed_rpm, 1700.0);
+  EXPECT_DOUBLE_EQ(p.drivetrain.converter_standstill_torque_nm, 3.5);
   // Everything not fitted is the spec's generic model.
   EXPECT_DOUBLE_EQ(p.road_load.f0_n, generic.params.road_load.f0_n);
   EXPECT_DOUBLE_EQ(p.road_load.mass_kg, generic.params.road_load.mass_kg);
