@@ -245,15 +245,24 @@ TEST(Calibration, TellsATraceSmoothingFromAnAnalysersLag) {
   }
 }
 
-// A torque converter's slip at launch, from the engine speed below lock-up: the stall speed of a car
-// whose converter slips less (or as much) as the generic one.
-TEST(Calibration, FitsAConvertersStallSpeedFromTheEngineSpeedAtLaunch) {
+// The small gasoline car with a 6-speed torque-converter automatic, generic, and its gear count.
+VehicleParams generic_automatic() {
   VehicleSpec spec = test::small_gasoline_spec();
   spec.transmission.type = TransmissionType::automatic;
   spec.transmission.gears = 6;
-  const VehicleParams generic = generic_calibration(spec).params;
+  return generic_calibration(spec).params;
+}
+CalibrationOptions with_six_gears() {
   CalibrationOptions options;
   options.spec_gear_count = 6;
+  return options;
+}
+
+// A torque converter's slip at launch, from the engine speed below lock-up: the stall speed of a car
+// whose converter slips less (or as much) as the generic one.
+TEST(Calibration, FitsAConvertersStallSpeedFromTheEngineSpeedAtLaunch) {
+  const VehicleParams generic = generic_automatic();
+  const CalibrationOptions options = with_six_gears();
   for (const double factor : {0.6, 1.0}) {
     VehicleParams truth = generic;
     truth.drivetrain.converter_stall_speed_rpm *= factor;
@@ -269,12 +278,8 @@ TEST(Calibration, FitsAConvertersStallSpeedFromTheEngineSpeedAtLaunch) {
 // converter drags a quarter of the generic torque (or as much), and one that decouples at rest. One
 // WLTC tells it to half the generic drag: its 13 % of standstill trade the drag against the friction.
 TEST(Calibration, FitsAConvertersDragAtRestFromTheStandstillsFuel) {
-  VehicleSpec spec = test::small_gasoline_spec();
-  spec.transmission.type = TransmissionType::automatic;
-  spec.transmission.gears = 6;
-  const VehicleParams generic = generic_calibration(spec).params;
-  CalibrationOptions options;
-  options.spec_gear_count = 6;
+  const VehicleParams generic = generic_automatic();
+  const CalibrationOptions options = with_six_gears();
   for (const double share : {0.0, 0.25, 1.0}) {
     VehicleParams truth = generic;
     truth.drivetrain.converter_standstill_torque_nm *= share;
@@ -291,12 +296,8 @@ TEST(Calibration, FitsAConvertersDragAtRestFromTheStandstillsFuel) {
 // Without the engine speed the idle speed is generic, and a drag fitted on the standstills would take
 // up the idle's friction error: the drag stays generic, and the calibration says why.
 TEST(Calibration, WithoutTheEngineSpeedTheConvertersDragStaysGeneric) {
-  VehicleSpec spec = test::small_gasoline_spec();
-  spec.transmission.type = TransmissionType::automatic;
-  spec.transmission.gears = 6;
-  const VehicleParams generic = generic_calibration(spec).params;
-  CalibrationOptions options;
-  options.spec_gear_count = 6;
+  const VehicleParams generic = generic_automatic();
+  const CalibrationOptions options = with_six_gears();
   VehicleParams truth = generic;
   truth.drivetrain.converter_standstill_torque_nm *= 0.25;
   Trip trip = measured_wltc(truth, Noise{});
