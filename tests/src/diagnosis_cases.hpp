@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -33,23 +34,28 @@ inline CalibrationOptions lab_calibration_options(const truth::TrueCar& car) {
   return options;
 }
 
-inline std::vector<MeasuredTrip> measured_lab_test(const truth::TrueCar& car) {
-  return {{truth::lab_test(car, truth::kLabSeed), {}}};
+// The seeds draw the measurement noise and the hills' phases; the tests use the defaults.
+inline std::vector<MeasuredTrip> measured_lab_test(const truth::TrueCar& car, std::uint32_t seed = truth::kLabSeed) {
+  return {{truth::lab_test(car, seed), {}}};
 }
 
-inline VehicleParams calibrated_on_lab(const truth::TrueCar& car) {
-  return calibrate(generic_calibration(car.spec).params, measured_lab_test(car), lab_calibration_options(car)).params;
+inline VehicleParams calibrated_on_lab(const truth::TrueCar& car, std::uint32_t seed = truth::kLabSeed) {
+  return calibrate(generic_calibration(car.spec).params, measured_lab_test(car, seed), lab_calibration_options(car))
+      .params;
 }
 
-inline std::vector<MeasuredTrip> measured_road_trips(const truth::TrueCar& car, const truth::HiddenEffect& hidden) {
+inline std::vector<MeasuredTrip> measured_road_trips(const truth::TrueCar& car, const truth::HiddenEffect& hidden,
+                                                     std::uint32_t seed = truth::kRoadSeed) {
   std::vector<MeasuredTrip> road;
-  for (Trip& trip : truth::road_trips(car, hidden, truth::kRoadSeed)) road.push_back({std::move(trip), {}});
+  for (Trip& trip : truth::road_trips(car, hidden, seed)) road.push_back({std::move(trip), {}});
   return road;
 }
 
 // One case: the base model calibrated on the lab test, asked about the road trips with `hidden` in them.
-inline DiagnosisResult diagnose_hidden(const truth::TrueCar& car, const truth::HiddenEffect& hidden) {
-  return diagnose(calibrated_on_lab(car), measured_road_trips(car, hidden), {});
+inline DiagnosisResult diagnose_hidden(const truth::TrueCar& car, const truth::HiddenEffect& hidden,
+                                       std::uint32_t lab_seed = truth::kLabSeed,
+                                       std::uint32_t road_seed = truth::kRoadSeed) {
+  return diagnose(calibrated_on_lab(car, lab_seed), measured_road_trips(car, hidden, road_seed), {});
 }
 
 // Mean absolute trip error (%) of `base` with `effect` added at `strength`: with the hidden effect's
