@@ -532,7 +532,7 @@ class Calibrator {
           if (std::isfinite(g)) top = std::max(top, static_cast<int>(std::lround(g)));
         }
       }
-      if (top > kMaxGears || (!p_has_engine_speed() && top > params_.gearbox.gear_count)) {
+      if (top > kMaxGears || (!any_engine_speed() && top > params_.gearbox.gear_count)) {
         refuse("gears", format("the gear signal reaches gear %d; the model has %d gears and no engine speed to tell "
                                "the ratios of the others",
                                top, params_.gearbox.gear_count));
@@ -644,7 +644,7 @@ class Calibrator {
     double rule_mae = 1e18;
     std::string rule_how;
     // Without engine speed (a gear signal alone) there is nothing to compare the rule with: the table.
-    for (int step = 0; step <= 45 && p_has_engine_speed(); ++step) {
+    for (int step = 0; step <= 45 && any_engine_speed(); ++step) {
       const double share = 0.02 + 0.01 * step;  // of the range from idle to rated speed
       GearStrategy candidate = strategy;
       if (params_.gearbox.type == TransmissionType::manual) {
@@ -693,13 +693,13 @@ class Calibrator {
                                        .c_str()
                                  : "",
                 how.c_str(),
-                p_has_engine_speed() ? format(": engine speed MAE %.0f rpm moving (speed table %.0f, rule %.0f)",
-                                              best_mae, table_mae, rule_mae)
-                                           .c_str()
-                                     : " (no engine speed: ratios from the spec or generic)")});
+                any_engine_speed() ? format(": engine speed MAE %.0f rpm moving (speed table %.0f, rule %.0f)",
+                                            best_mae, table_mae, rule_mae)
+                                         .c_str()
+                                   : " (no engine speed: ratios from the spec or generic)")});
   }
 
-  bool p_has_engine_speed() const {
+  bool any_engine_speed() const {
     return std::any_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.engine_speed_usable; });
   }
 
@@ -732,7 +732,7 @@ class Calibrator {
   // the engine speed.
   void fit_converter_stall() {
     if (!params_.drivetrain.torque_converter) return;  // a clutch: nothing to fit
-    if (std::none_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.engine_speed_usable; })) {
+    if (!any_engine_speed()) {
       refuse("converter", "no usable engine_speed_rpm signal: the converter's slip needs the engine speed");
       return;
     }
@@ -1523,7 +1523,7 @@ class Calibrator {
       refuse("converter.drag", "no per-second co2_gps, fuel_gps or fuel_ccps: the drag at rest needs the rate");
       return;
     }
-    if (std::none_of(prepared_.begin(), prepared_.end(), [](const PreparedTrip& p) { return p.engine_speed_usable; })) {
+    if (!any_engine_speed()) {
       refuse("converter.drag",
              "no usable engine_speed_rpm signal: the drag at rest is told from the standstills' fuel only where "
              "the idle speed is measured");

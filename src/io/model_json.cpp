@@ -1,9 +1,12 @@
 #include "io/model_json.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "io/input_error.hpp"
 #include "units.hpp"
@@ -203,14 +206,25 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
   const FittedReader reader(source);
   if (!fitted.is_object()) throw InputError(source, "key 'fitted'", "expected an object");
   CalibratedValues values;
+  // The keys fitted_json writes; the message lists them as "a, b, … or z".
+  static constexpr std::array<std::string_view, 10> kKeys = {"willans",
+                                                             "idle_speed_rpm",
+                                                             "gears",
+                                                             "thermal",
+                                                             "electric_load_w",
+                                                             "start_stop",
+                                                             "fuel_cut_delay_s",
+                                                             "trace_acceleration_smoothing",
+                                                             "converter_stall_speed_rpm",
+                                                             "converter_standstill_torque_nm"};
   for (const auto& [key, value] : fitted.items()) {
-    if (key != "willans" && key != "idle_speed_rpm" && key != "gears" && key != "thermal" && key != "electric_load_w" &&
-        key != "start_stop" && key != "fuel_cut_delay_s" && key != "trace_acceleration_smoothing" &&
-        key != "converter_stall_speed_rpm" && key != "converter_standstill_torque_nm") {
-      reader.fail(key,
-                  "unknown; expected willans, idle_speed_rpm, gears, thermal, electric_load_w, start_stop, "
-                  "fuel_cut_delay_s, trace_acceleration_smoothing, converter_stall_speed_rpm or "
-                  "converter_standstill_torque_nm");
+    if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
+      std::string expected = "unknown; expected ";
+      for (std::size_t i = 0; i < kKeys.size(); ++i) {
+        expected += i == 0 ? "" : (i + 1 == kKeys.size() ? " or " : ", ");
+        expected += kKeys[i];
+      }
+      reader.fail(key, expected);
     }
   }
   if (fitted.contains("willans")) {
