@@ -66,6 +66,7 @@ add_library(lab2road_coupling
   plugin/fleet.cpp
   plugin/fleet_run.cpp
   plugin/network_geometry.cpp
+  plugin/process.cpp
   plugin/replay.cpp
   plugin/run_outputs.cpp
   plugin/study.cpp

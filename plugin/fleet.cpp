@@ -55,10 +55,13 @@ std::vector<std::filesystem::path> sumocfg_inputs(const std::filesystem::path& s
   if (!doc.load_file(sumocfg.c_str())) return files;  // SUMO reports a malformed configuration itself
   const pugi::xml_node input = doc.child("configuration").child("input");
   const std::string value = input.child(key).attribute("value").value();
+  // As SUMO reads a file list: comma-separated, each name trimmed; a space inside a name is kept.
   std::istringstream list(value);
   for (std::string item; std::getline(list, item, ',');) {
-    std::istringstream words(item);
-    for (std::string word; words >> word;) files.push_back(resolve(sumocfg, word));
+    const std::size_t begin = item.find_first_not_of(" \t\r\n");
+    if (begin == std::string::npos) continue;
+    const std::size_t end = item.find_last_not_of(" \t\r\n");
+    files.push_back(resolve(sumocfg, item.substr(begin, end + 1 - begin)));
   }
   return files;
 }

@@ -199,7 +199,9 @@ std::vector<StudyRun> study_runs(const Study& study, const std::filesystem::path
     for (const int seed : study.seeds) {
       StudyRun run{v.name, seed, out_dir / v.name / ("seed_" + std::to_string(seed)), {}};
       std::vector<std::string>& a = run.arguments;
-      a = {study.scenario.string(), "--out", run.out_dir.string(), "--seed", std::to_string(seed), "--quiet"};
+      // Paths as --key=PATH: a path that begins with '-' is still a value, not an option.
+      a = {"--scenario=" + study.scenario.string(), "--out=" + run.out_dir.string(), "--seed", std::to_string(seed),
+           "--quiet"};
       if (study.end_s) a.insert(a.end(), {"--end", number_text(*study.end_s)});
       const RunChanges& c = v.changes;
       if (c.ambient_c) a.insert(a.end(), {"--ambient-c", number_text(*c.ambient_c)});
@@ -208,7 +210,7 @@ std::vector<StudyRun> study_runs(const Study& study, const std::filesystem::path
       if (c.demand_scale) a.insert(a.end(), {"--demand-scale", number_text(*c.demand_scale)});
       for (const auto& [name, strength] : c.effects)
         a.insert(a.end(), {"--effect", name + "=" + number_text(strength)});
-      if (c.fleet) a.insert(a.end(), {"--fleet", c.fleet->string()});
+      if (c.fleet) a.push_back("--fleet=" + c.fleet->string());
       for (const auto& [target, kmh] : c.speed_limits_kmh)
         a.insert(a.end(), {"--speed-limit", target + "=" + number_text(kmh)});
       runs.push_back(std::move(run));

@@ -304,16 +304,9 @@ int diagnose_command(int argc, const char* const* argv) {
   write_file_atomically(dir / "report.json", report_json(result, names, diagnosis.min_explained_share).dump(2) + "\n");
   write_file_atomically(dir / "residuals.csv", residuals_csv(result, names));
 
-  const std::filesystem::path script = scripts_dir() / "plot_diagnosis.py";
-  bool plotted = false;
-  if (std::filesystem::exists(script)) {
-    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string command = python + " '" + script.string() + "' '" + dir.string() + "' > /dev/null";
-    plotted = std::system(command.c_str()) == 0;
-    if (!plotted) std::cerr << "lab2road diagnose: warning: the plots failed (" << command << "); the report stands\n";
-  } else {
-    std::cerr << "lab2road diagnose: warning: no plots: " << script << " not found (set LAB2ROAD_SCRIPTS_DIR)\n";
-  }
+  const std::string plot_warning = run_plot_script("plot_diagnosis.py", {dir});
+  const bool plotted = plot_warning.empty();
+  if (!plotted) std::cerr << "lab2road diagnose: warning: " << plot_warning << "; the report stands\n";
   write_file_atomically(dir / "report.md", report_markdown(result, names, base_name, plotted));
 
   std::printf("%s\n\neffect   %s", result.evidence.c_str(), result.effect.c_str());

@@ -10,6 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/bags_csv.hpp"
 #include "io/trip_csv.hpp"
+#include "process.hpp"
 #include "units.hpp"
 
 namespace lab2road::cli {
@@ -125,6 +126,16 @@ std::filesystem::path scripts_dir() {
   return exe_dir / ".." / "scripts";
 }
 
+std::string run_plot_script(const std::string& name, const std::vector<std::filesystem::path>& paths) {
+  const std::filesystem::path script = scripts_dir() / name;
+  if (!std::filesystem::exists(script)) return "no plots: " + script.string() + " not found (set LAB2ROAD_SCRIPTS_DIR)";
+  std::vector<std::string> command{plot_python(), std::filesystem::absolute(script).string()};
+  for (const std::filesystem::path& path : paths) command.push_back(std::filesystem::absolute(path).string());
+  const ProcessResult result = run_program(command);
+  if (result.succeeded()) return "";
+  return "the plots failed (" + command_text(command) + ": " + result.describe() + ")";
+}
+
 std::vector<std::string> write_validation_report(const std::filesystem::path& dir, const ValidationReport& report,
                                                  const std::vector<MeasuredTrip>& measured) {
   std::filesystem::create_directories(dir);
@@ -147,16 +158,8 @@ std::vector<std::string> write_validation_report(const std::filesystem::path& di
   write_file_atomically(dir / "validation.json", validation_json(report, true).dump(2) + "\n");
 
   std::vector<std::string> warnings;
-  const std::filesystem::path script = scripts_dir() / "plot_validation.py";
-  if (!std::filesystem::exists(script)) {
-    warnings.push_back("no plots: " + script.string() + " not found (set LAB2ROAD_SCRIPTS_DIR)");
-    return warnings;
-  }
-  // Debian's python3 has matplotlib (python3-matplotlib); another python3 on PATH may not.
-  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command = python + " '" + script.string() + "' '" + dir.string() + "' > /dev/null";
-  if (std::system(command.c_str()) != 0) {
-    warnings.push_back("the plots failed (" + command + "); the numbers and time series are written");
+  if (std::string warning = run_plot_script("plot_validation.py", {dir}); !warning.empty()) {
+    warnings.push_back(warning + "; the numbers and time series are written");
   }
   return warnings;
 }

@@ -39,4 +39,9 @@ std::string csv_number(double value, const char* format);
 // scripts/ beside the executable's tree, or $LAB2ROAD_SCRIPTS_DIR.
 std::filesystem::path scripts_dir();
 
+// Runs the plot script scripts_dir()/NAME on `paths` (made absolute, so that none reads as an option)
+// from an argument vector, no shell. Empty when the plots were made; else the warning, with the
+// command as a person would type it and the script's last line of output.
+std::string run_plot_script(const std::string& name, const std::vector<std::filesystem::path>& paths);
+
 }  // namespace lab2road::cli

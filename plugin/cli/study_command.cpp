@@ -1,6 +1,5 @@
 // `lab2road study STUDY.json --out DIR [--jobs N]`: every variant × seed of a study as its own
 // `lab2road run` process (libsumo holds one simulation per process), N at a time; then the comparison.
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,6 +22,7 @@
 #include "fleet.hpp"
 #include "io/atomic_file.hpp"
 #include "measured_data.hpp"
+#include "process.hpp"
 #include "study.hpp"
 
 namespace lab2road::cli {
@@ -31,25 +31,13 @@ namespace po = boost::program_options;
 
 namespace {
 
-// Starts `lab2road run ARGS` with its output in run_dir/run.log; returns the child's pid.
+// Starts `lab2road run ARGS` (this very executable) with its output in run_dir/run.log; returns the
+// child's pid.
 pid_t start_run(const StudyRun& run) {
   std::filesystem::create_directories(run.out_dir);
-  const std::string log = (run.out_dir / "run.log").string();
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd >= 0) {
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    close(fd);
-  }
-  std::vector<std::string> words{"lab2road", "run"};
-  words.insert(words.end(), run.arguments.begin(), run.arguments.end());
-  std::vector<char*> argv;
-  for (std::string& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  execv("/proc/self/exe", argv.data());
-  _exit(127);
+  std::vector<std::string> command{std::filesystem::read_symlink("/proc/self/exe").string(), "run"};
+  command.insert(command.end(), run.arguments.begin(), run.arguments.end());
+  return start_program(command, run.out_dir / "run.log");
 }
 
 std::string last_line(const std::filesystem::path& log) {
@@ -213,13 +201,9 @@ int study_command(int argc, const char* const* argv) {
   }
   // The plots: a bar chart of the variants, a map of each variant's CO2 difference per edge.
   const auto nets = sumocfg_inputs(study.scenario, "net-file");
-  const std::filesystem::path script = scripts_dir() / "plot_study.py";
-  if (!nets.empty() && std::filesystem::exists(script)) {
-    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string command =
-        python + " '" + script.string() + "' '" + dir.string() + "' '" + nets.front().string() + "' > /dev/null";
-    if (std::system(command.c_str()) != 0)
-      std::cerr << "lab2road study: warning: the plots failed (" << command << ")\n";
+  if (!nets.empty()) {
+    if (const std::string warning = run_plot_script("plot_study.py", {dir, nets.front()}); !warning.empty())
+      std::cerr << "lab2road study: warning: " << warning << "\n";
   }
   for (const std::string& f : failed) std::cerr << "lab2road study: failed: " << f << "\n";
   std::cout << comparison_markdown(study, comparison, failed);

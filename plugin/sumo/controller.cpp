@@ -9,18 +9,31 @@
 #include <libsumo/libsumo.h>
 #endif
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
+#include <cerrno>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <numbers>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "accounting.hpp"
 #include "fleet_run.hpp"
 #include "io/input_error.hpp"
 #include "network_geometry.hpp"
+#include "process.hpp"
 #include "run_outputs.hpp"
 #include "simulation.hpp"
 #include "speed_limits.hpp"
@@ -72,6 +85,81 @@ std::vector<std::string> sumo_command(const RunOptions& options) {
   return command;
 }
 
+#ifdef LAB2ROAD_TRACI
+// A free TCP port on the loopback for sumo-gui's TraCI server (the kernel picks it).
+int free_loopback_port() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  const bool ok = fd >= 0 && bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0 &&
+                  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) == 0;
+  if (fd >= 0) close(fd);
+  if (!ok) throw std::runtime_error(std::string("no free TCP port for sumo-gui: ") + std::strerror(errno));
+  return ntohs(address.sin_port);
+}
+
+std::string last_log_line(const std::filesystem::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+// libtraci's Simulation::start joins the command into one string for popen(), a shell: a scenario
+// named `x';id;'.sumocfg` would run `id`. So sumo-gui starts here from its argument vector (its
+// output in OUT/sumo-gui.log) and libtraci connects to it; a sumo-gui that exits first (a scenario
+// it cannot load) is an error with its last line, not a minute of retries.
+pid_t start_sumo(const RunOptions& options) {
+  // A write to sumo-gui's closed socket (it quit, or was never there) is an error to report, not a
+  // signal that ends lab2road.
+  std::signal(SIGPIPE, SIG_IGN);
+  const int port = free_loopback_port();
+  std::vector<std::string> command = sumo_command(options);
+  command.insert(command.end(), {"--remote-port", std::to_string(port)});
+  std::filesystem::create_directories(options.out_dir);
+  const std::filesystem::path log = options.out_dir / "sumo-gui.log";
+  const pid_t pid = start_program(command, log);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (;;) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      ProcessResult ended = process_result_from_status(status);
+      ended.output = last_log_line(log);
+      throw InputError(options.sumocfg.string(), "",
+                       "sumo-gui could not load the scenario (" + ended.describe() + "; its output: " + log.string() +
+                           ")");
+    }
+    try {
+      S::Simulation::init(port, 0);
+      return pid;
+    } catch (...) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        kill(pid, SIGTERM);
+        wait_for_program(pid);
+        throw std::runtime_error("sumo-gui did not open its TraCI port within 60 s (its output: " + log.string() + ")");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+}
+#else
+// Embedded: libsumo loads the scenario in this process from the argument vector, no process at all.
+pid_t start_sumo(const RunOptions& options) {
+  S::Simulation::start(sumo_command(options));
+  return 0;
+}
+#endif
+
+// Closes the connection (TraCI) or the simulation (libsumo), and waits for sumo-gui to quit.
+void close_sumo(pid_t sumo_gui) {
+  S::Simulation::close();
+  if (sumo_gui > 0) wait_for_program(sumo_gui);
+}
+
 }  // namespace
 
 RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop) {
@@ -85,8 +173,9 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   const std::vector<EdgeSpeedLimit> speed_limits =
       net_files.empty() ? std::vector<EdgeSpeedLimit>{} : resolve_speed_limits(net_files.front(), options.speed_limits);
 
+  pid_t sumo_gui = 0;
   try {
-    S::Simulation::start(sumo_command(options));
+    sumo_gui = start_sumo(options);
   } catch (const libsumo::TraCIException& error) {
     // SUMO has printed its own message on stderr already; this says which file and that we stop.
     throw InputError(options.sumocfg.string(), "", std::string("SUMO could not load the scenario: ") + error.what());
@@ -211,10 +300,10 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
       S::Simulation::step();
     }
   } catch (...) {
-    S::Simulation::close();
+    close_sumo(sumo_gui);
     throw;
   }
-  S::Simulation::close();
+  close_sumo(sumo_gui);
   progress(true);
 
   running.finish();

@@ -11,6 +11,8 @@
 #include <unistd.h>
 #include <vector>
 
+#include "process.hpp"
+
 namespace lab2road::test {
 
 struct CliRun {
@@ -31,6 +33,15 @@ inline CliRun run_cli_command(const std::string& command_line, bool with_stderr 
 
 inline CliRun run_cli(const std::string& arguments, bool with_stderr = true) {
   return run_cli_command(std::string(LAB2ROAD_BINARY) + " " + arguments, with_stderr);
+}
+
+// The built lab2road with these arguments, from an argument vector: no shell reads them (for the
+// tests of hostile file names). Standard output and error together.
+inline CliRun run_cli_words(const std::vector<std::string>& arguments) {
+  std::vector<std::string> command{LAB2ROAD_BINARY};
+  command.insert(command.end(), arguments.begin(), arguments.end());
+  const ProcessResult result = run_program(command);
+  return {result.started ? result.exit_code : -1, result.output};
 }
 
 inline std::string source_path(const std::string& relative) { return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative; }
