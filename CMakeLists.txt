@@ -18,9 +18,8 @@ if(LAB2ROAD_WERROR)
   add_compile_options(-Werror)
 endif()
 
-# The shared data (cycles, measured trips) lives beside the source tree: ../shared/data.
-get_filename_component(LAB2ROAD_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
-set(LAB2ROAD_SHARED_DATA_DIR "${LAB2ROAD_SHARED_DATA_DIR}" CACHE PATH "Directory of the shared data (cycles, trips)")
+# The data (cycles, measured trips) the tests and benchmarks read: data/ of the sources.
+set(LAB2ROAD_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -58,7 +57,7 @@ add_library(lab2road_model
 target_include_directories(lab2road_model PUBLIC src)
 target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json PRIVATE Ceres::ceres)
 target_compile_definitions(lab2road_model PRIVATE
-  LAB2ROAD_DEFAULT_CYCLES_DIR="${LAB2ROAD_SHARED_DATA_DIR}/cycles")
+  LAB2ROAD_DEFAULT_CYCLES_DIR="${LAB2ROAD_DATA_DIR}/cycles")
 
 # The SUMO coupling: accounting, fleet and outputs are SUMO-free; the controller runs libsumo.
 add_library(lab2road_coupling
@@ -119,7 +118,7 @@ if(LAB2ROAD_BUILD_BENCHMARKS)
   add_executable(model_bench tests/bench/step_bench.cpp)
   target_link_libraries(model_bench PRIVATE lab2road_model benchmark::benchmark)
   target_compile_definitions(model_bench PRIVATE
-    LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
+    LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}"
     LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   # diagnose() on the independent test-data generator: its time per case, and the issue's goals per case.
   add_executable(diagnose_bench tests/bench/diagnose_bench.cpp)
@@ -131,11 +130,11 @@ if(LAB2ROAD_BUILD_BENCHMARKS)
   target_link_libraries(diagnosis_base_error PRIVATE lab2road_model)
   foreach(target diagnose_bench diagnosis_goals diagnosis_base_error)
     target_include_directories(${target} PRIVATE tests/src)
-    target_compile_definitions(${target} PRIVATE LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}")
+    target_compile_definitions(${target} PRIVATE LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}")
   endforeach()
   add_executable(calibrate_bench tests/bench/calibrate_bench.cpp)  # calibrate() on a WLTP test and a UDDS
   target_link_libraries(calibrate_bench PRIVATE lab2road_model benchmark::benchmark)
   target_compile_definitions(calibrate_bench PRIVATE
-    LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
+    LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}"
     LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

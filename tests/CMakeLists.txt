@@ -31,7 +31,7 @@ add_executable(model_tests
 )
 target_link_libraries(model_tests PRIVATE lab2road_model GTest::gtest_main)
 target_compile_definitions(model_tests PRIVATE
-  LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
+  LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}"
   LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 
@@ -41,7 +41,7 @@ target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtes
 add_dependencies(cli_tests lab2road)
 target_compile_definitions(cli_tests PRIVATE
   LAB2ROAD_BINARY="$<TARGET_FILE:lab2road>"
-  LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
+  LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}"
   LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
 

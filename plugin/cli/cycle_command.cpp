@@ -112,7 +112,7 @@ int cycle_command(int argc, const char* const* argv) {
       ("effect", po::value(&effects)->composing(), ("switch on an effect, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())
       ("timeseries", po::value(&timeseries_path), "write the per-step signals to this CSV")
       ("json", "print one JSON object on stdout instead of the table")
-      ("cycles-dir", po::value(&cycles_dir), "directory of the cycle CSVs (default: $LAB2ROAD_CYCLES_DIR or ../shared/data/cycles)");
+      ("cycles-dir", po::value(&cycles_dir), "directory of the cycle CSVs (default: $LAB2ROAD_CYCLES_DIR or data/cycles)");
   add_road_load_options(options, road_load_arguments);
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, options), vm);

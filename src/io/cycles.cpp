@@ -8,7 +8,7 @@
 #include "io/trip_csv.hpp"
 
 #ifndef LAB2ROAD_DEFAULT_CYCLES_DIR
-#define LAB2ROAD_DEFAULT_CYCLES_DIR "../shared/data/cycles"
+#define LAB2ROAD_DEFAULT_CYCLES_DIR "data/cycles"
 #endif
 
 namespace lab2road {
@@ -67,7 +67,7 @@ TestProcedure load_procedure(const std::string& name_or_path, const std::filesys
     if (!std::filesystem::exists(path)) {
       throw InputError(path.string(), "", std::string("cycle '") + cycle.name +
                                               "' not found; set LAB2ROAD_CYCLES_DIR or --cycles-dir to the directory "
-                                              "of the cycle CSVs (../shared/data/cycles)");
+                                              "of the cycle CSVs (data/cycles)");
     }
     Trip trip = read_trip_csv(path);
     trip.phases = cycle.phases;

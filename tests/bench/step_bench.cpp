@@ -21,7 +21,7 @@ VehicleParams vehicle(int index) {
 
 // The step inputs of WLTC 3b, as the simulation feeds them.
 std::vector<StepInput> wltc_inputs() {
-  const TestProcedure procedure = load_procedure("wltc3b", std::string(LAB2ROAD_SHARED_DATA_DIR) + "/cycles");
+  const TestProcedure procedure = load_procedure("wltc3b", std::string(LAB2ROAD_DATA_DIR) + "/cycles");
   SimulationOptions options;
   options.record_history = true;
   const VehicleParams params = vehicle(0);

@@ -36,7 +36,7 @@ CliRun run(const std::string& arguments, bool with_stderr = true) {
 }
 
 std::string calibration(const std::string& file) { return lab2road::test::source_path("calibrations/" + file); }
-std::string data(const std::string& relative) { return std::string(LAB2ROAD_SHARED_DATA_DIR) + "/" + relative; }
+std::string data(const std::string& relative) { return std::string(LAB2ROAD_DATA_DIR) + "/" + relative; }
 
 // The CO2MPAS demo car: its two type-approval tests (WLTC 3b), and the test conditions of each from
 // co2mpas_demo/conventional_inputs.csv (test_mass; f0, f1, f2 of the columns WLTP-H and WLTP-L).

@@ -42,7 +42,7 @@ TEST(CliCycle, EveryNamedCycleRuns) {
 }
 
 TEST(CliCycle, ReadsATripByPathAndWritesTheTimeseries) {
-  const std::string trip = std::string(LAB2ROAD_SHARED_DATA_DIR) + "/real/anl_d3_2018_toyota_camry/61811013_hwfet_x2.trip.csv";
+  const std::string trip = std::string(LAB2ROAD_DATA_DIR) + "/real/anl_d3_2018_toyota_camry/61811013_hwfet_x2.trip.csv";
   const auto timeseries = std::filesystem::temp_directory_path() / "lab2road_cli_test_timeseries.csv";
   std::filesystem::remove(timeseries);
   const CliRun r = run("cycle --vehicle " + calibration("camry_2018_xle.vehicle.json") + " --cycle " + trip +

@@ -8,8 +8,8 @@
 namespace lab2road::test {
 namespace {
 
-const std::string kDemo = std::string(LAB2ROAD_SHARED_DATA_DIR) + "/co2mpas_demo/";
-const std::string kCamry = std::string(LAB2ROAD_SHARED_DATA_DIR) + "/real/anl_d3_2018_toyota_camry/";
+const std::string kDemo = std::string(LAB2ROAD_DATA_DIR) + "/co2mpas_demo/";
+const std::string kCamry = std::string(LAB2ROAD_DATA_DIR) + "/real/anl_d3_2018_toyota_camry/";
 const std::string kModelH = source_path("calibrations/co2mpas_demo_wltp_h.model.json");
 const std::string kWltpL = "--trip " + kDemo + "conventional_wltp_l.csv --trip-bags " +
                            source_path("calibrations/co2mpas_demo_wltp_l.bags.csv");

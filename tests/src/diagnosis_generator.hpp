@@ -435,7 +435,7 @@ inline const Trip& cycle_trip(const std::string& name) {
   static std::map<std::string, Trip> cache;
   auto found = cache.find(name);
   if (found == cache.end()) {
-    const std::string dir = std::string(LAB2ROAD_SHARED_DATA_DIR) + "/cycles";
+    const std::string dir = std::string(LAB2ROAD_DATA_DIR) + "/cycles";
     found = cache.emplace(name, load_procedure(name, dir).segments[0].trip).first;
   }
   return found->second;

@@ -16,7 +16,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-std::string shared(const std::string& relative) { return std::string(LAB2ROAD_SHARED_DATA_DIR) + "/" + relative; }
+std::string shared(const std::string& relative) { return std::string(LAB2ROAD_DATA_DIR) + "/" + relative; }
 
 // 0 to duration_s at 1 Hz, the speed always changing: up and down between 20 and 80 km/h at 2 km/h/s.
 // Engine speed follows it in one gear (30 rpm per km/h), so a healthy engine speed never holds a value.

@@ -13,7 +13,7 @@
 
 namespace lab2road::test {
 
-inline std::string shared_data(const std::string& relative) { return std::string(LAB2ROAD_SHARED_DATA_DIR) + "/" + relative; }
+inline std::string shared_data(const std::string& relative) { return std::string(LAB2ROAD_DATA_DIR) + "/" + relative; }
 inline std::string source_file(const std::string& relative) { return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative; }
 
 // Every vehicle spec in calibrations/, sorted.

@@ -11,7 +11,7 @@
 namespace lab2road {
 namespace {
 
-const std::filesystem::path kCyclesDir = std::string(LAB2ROAD_SHARED_DATA_DIR) + "/cycles";
+const std::filesystem::path kCyclesDir = std::string(LAB2ROAD_DATA_DIR) + "/cycles";
 
 double distance_km(const Trip& trip) {
   double metres = 0.0;
@@ -156,7 +156,7 @@ TEST(Cycles, CycleNamesListsAllNine) {
 
 TEST(Cycles, TripFileByPathIsOneSegmentNamedByItsStem) {
   const std::string path =
-      std::string(LAB2ROAD_SHARED_DATA_DIR) + "/real/anl_d3_2018_toyota_camry/61811012_udds_warm.trip.csv";
+      std::string(LAB2ROAD_DATA_DIR) + "/real/anl_d3_2018_toyota_camry/61811012_udds_warm.trip.csv";
   const TestProcedure procedure = load_procedure(path, kCyclesDir);
   EXPECT_EQ(procedure.name, "61811012_udds_warm.trip");
   ASSERT_EQ(procedure.segments.size(), 1u);

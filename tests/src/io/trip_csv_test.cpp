@@ -26,7 +26,7 @@ std::string error_of(const std::string& text) {
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-std::string shared(const std::string& relative) { return std::string(LAB2ROAD_SHARED_DATA_DIR) + "/" + relative; }
+std::string shared(const std::string& relative) { return std::string(LAB2ROAD_DATA_DIR) + "/" + relative; }
 
 TEST(TripCsv, ReadsTheRequiredColumns) {
   const Trip trip = parse_trip_csv("time_s,speed_kmh\n0,0\n1,3.6\n2,7.2\n", kSource);

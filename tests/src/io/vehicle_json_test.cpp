@@ -58,7 +58,7 @@ TEST(VehicleJson, CalibrationFilesParse) {
 }
 
 TEST(VehicleJson, SharedDataVehicleFileParses) {
-  const VehicleSpecFile file = read_vehicle_spec(std::string(LAB2ROAD_SHARED_DATA_DIR) +
+  const VehicleSpecFile file = read_vehicle_spec(std::string(LAB2ROAD_DATA_DIR) +
                                                  "/real/anl_d3_2018_toyota_camry/camry_2018_xle.vehicle.json");
   EXPECT_EQ(file.spec.fuel, FuelType::gasoline);
   EXPECT_EQ(file.spec.transmission.type, TransmissionType::automatic);
