@@ -18,8 +18,10 @@ if(LAB2ROAD_WERROR)
   add_compile_options(-Werror)
 endif()
 
-# The data (cycles, measured trips) the tests and benchmarks read: data/ of the sources.
+# The data (cycles, measured trips) the tests and benchmarks read: data/ of the sources. The program
+# itself never compiles a path in: plugin/cli/install_paths.cpp finds it at run time.
 set(LAB2ROAD_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
+include(cmake/install_layout.cmake)  # the install destinations, before the targets that use them
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -54,10 +56,12 @@ add_library(lab2road_model
   src/io/model_json.cpp
   src/io/vehicle_json.cpp
 )
-target_include_directories(lab2road_model PUBLIC src)
+# Installed as include/lab2road/<the path under src/>: its headers include each other so (io/trip.hpp).
+target_include_directories(lab2road_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lab2road> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json PRIVATE Ceres::ceres)
-target_compile_definitions(lab2road_model PRIVATE
-  LAB2ROAD_DEFAULT_CYCLES_DIR="${LAB2ROAD_DATA_DIR}/cycles")
+set_target_properties(lab2road_model PROPERTIES EXPORT_NAME model)
+add_library(lab2road::model ALIAS lab2road_model)
 
 # The SUMO coupling: accounting, fleet and outputs are SUMO-free; the controller runs libsumo.
 add_library(lab2road_coupling
@@ -93,8 +97,10 @@ add_executable(lab2road
   plugin/cli/diagnose_command.cpp
   plugin/cli/study_command.cpp
   plugin/cli/measured_data.cpp
+  plugin/cli/install_paths.cpp
 )
 target_include_directories(lab2road PRIVATE plugin)
+target_compile_definitions(lab2road PRIVATE ${LAB2ROAD_INSTALL_PATH_DEFINITIONS})
 # `lab2road study` under mpirun/srun: the ranks share the runs (Open MPI from Debian; optional).
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
@@ -105,6 +111,8 @@ target_link_libraries(lab2road PRIVATE lab2road_coupling Boost::program_options 
 add_dependencies(lab2road lab2road_sumo lab2road_traci)
 set(LAB2ROAD_SUMO_HOME "/usr/share/sumo" CACHE PATH "SUMO_HOME when the environment has none")
 target_compile_definitions(lab2road PRIVATE LAB2ROAD_VERSION="${PROJECT_VERSION}" LAB2ROAD_SUMO_HOME="${LAB2ROAD_SUMO_HOME}")
+
+include(cmake/install.cmake)  # cmake --install, the CMake package, CPack
 
 if(LAB2ROAD_BUILD_TESTS)
   enable_testing()

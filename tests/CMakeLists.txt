@@ -54,3 +54,15 @@ gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60)
 # The plotting script of `validate --report`, on a synthetic report directory.
 add_test(NAME PlotValidation.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_validation_test.py)
 add_test(NAME PlotDiagnosis.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_diagnosis_test.py)
+
+# The command line's unit-testable parts (the executable itself is tested by running it, above).
+add_executable(cli_unit_tests plugin/cli/install_paths_test.cpp ${CMAKE_SOURCE_DIR}/plugin/cli/install_paths.cpp)
+target_include_directories(cli_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugin)
+target_compile_definitions(cli_unit_tests PRIVATE ${LAB2ROAD_INSTALL_PATH_DEFINITIONS})
+target_link_libraries(cli_unit_tests PRIVATE GTest::gtest_main)
+gtest_discover_tests(cli_unit_tests DISCOVERY_TIMEOUT 60)
+
+# The installed program and library, used from a fresh prefix (scripts/test-install). It compiles: run alone.
+add_test(NAME Install.PrefixExampleAndInstalledCli COMMAND ${CMAKE_SOURCE_DIR}/scripts/test-install ${CMAKE_BINARY_DIR})
+set_tests_properties(Install.PrefixExampleAndInstalledCli PROPERTIES
+  LABELS install RUN_SERIAL TRUE TIMEOUT 900 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

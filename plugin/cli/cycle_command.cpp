@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "install_paths.hpp"
 #include "vehicle_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/cycles.hpp"
@@ -112,7 +113,7 @@ int cycle_command(int argc, const char* const* argv) {
       ("effect", po::value(&effects)->composing(), ("switch on an effect, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())
       ("timeseries", po::value(&timeseries_path), "write the per-step signals to this CSV")
       ("json", "print one JSON object on stdout instead of the table")
-      ("cycles-dir", po::value(&cycles_dir), "directory of the cycle CSVs (default: $LAB2ROAD_CYCLES_DIR or data/cycles)");
+      ("cycles-dir", po::value(&cycles_dir), "directory of the cycle CSVs (default: $LAB2ROAD_CYCLES_DIR, else cycles/ in the data directory: $LAB2ROAD_DATA_DIR, data/ of the build tree or share/lab2road/data/ of the install)");
   add_road_load_options(options, road_load_arguments);
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, options), vm);
@@ -129,7 +130,7 @@ int cycle_command(int argc, const char* const* argv) {
   Effects asked;
   for (const std::string& effect : effects) set_effect_from_assignment(asked, effect);
   vehicle.params.effects = combined(vehicle.params.effects, asked);  // on top of a diagnosed model's
-  const TestProcedure procedure = load_procedure(cycle, cycles_dir.empty() ? default_cycles_dir() : std::filesystem::path(cycles_dir));
+  const TestProcedure procedure = load_procedure(cycle, cycles_dir.empty() ? cli::cycles_dir() : std::filesystem::path(cycles_dir));
 
   SimulationOptions sim;
   sim.step_s = step_s;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "install_paths.hpp"
 #include "io/atomic_file.hpp"
 #include "io/bags_csv.hpp"
 #include "io/trip_csv.hpp"
@@ -115,15 +116,7 @@ nlohmann::json validation_json(const ValidationReport& report, bool with_report_
             {"std_abs_error_pct", optional_number(s.std_abs_error_pct)}}}};
 }
 
-std::filesystem::path scripts_dir() {
-  if (const char* dir = std::getenv("LAB2ROAD_SCRIPTS_DIR"); dir && *dir) return dir;
-  std::error_code error;
-  const auto exe_dir = std::filesystem::read_symlink("/proc/self/exe", error).parent_path();
-  for (const auto& candidate : {exe_dir / ".." / "scripts", exe_dir / ".." / ".." / "scripts"}) {
-    if (std::filesystem::exists(candidate / "plot_validation.py")) return std::filesystem::weakly_canonical(candidate);
-  }
-  return exe_dir / ".." / "scripts";
-}
+std::filesystem::path scripts_dir() { return install_dir(InstallDir::scripts); }
 
 std::vector<std::string> write_validation_report(const std::filesystem::path& dir, const ValidationReport& report,
                                                  const std::vector<MeasuredTrip>& measured) {

@@ -36,7 +36,7 @@ std::vector<std::string> unique_trip_names(const std::vector<std::string>& files
 // A CSV cell: the number in the format, empty when not finite (not measured).
 std::string csv_number(double value, const char* format);
 
-// scripts/ beside the executable's tree, or $LAB2ROAD_SCRIPTS_DIR.
+// The plotting scripts: $LAB2ROAD_SCRIPTS_DIR, scripts/ of the build tree, share/lab2road/scripts (install_paths.hpp).
 std::filesystem::path scripts_dir();
 
 }  // namespace lab2road::cli

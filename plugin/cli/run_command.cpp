@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "environment_options.hpp"
+#include "install_paths.hpp"
 #include "sumo/controller.hpp"
 
 namespace lab2road::cli {
@@ -15,11 +16,10 @@ namespace po = boost::program_options;
 
 namespace {
 
-// A SUMO controller module, beside the executable (build tree) or in LAB2ROAD_MODULE_DIR: embedded
-// libsumo for `run`, the TraCI client for `gui`.
+// A SUMO controller module: $LAB2ROAD_MODULE_DIR, beside the executable (build tree) or in
+// <prefix>/lib/lab2road (install_paths.hpp): embedded libsumo for `run`, the TraCI client for `gui`.
 RunScenarioFunction load_controller(bool gui) {
-  std::filesystem::path dir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
-  if (const char* override_dir = std::getenv("LAB2ROAD_MODULE_DIR")) dir = override_dir;
+  const std::filesystem::path dir = install_dir(InstallDir::modules);
   const std::filesystem::path module = dir / (gui ? "liblab2road_traci.so" : "liblab2road_sumo.so");
   const char* entry = gui ? kRunScenarioTraciSymbol : kRunScenarioSymbol;
   void* handle = dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);

@@ -2,14 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
 
 #include "io/input_error.hpp"
 #include "io/trip_csv.hpp"
-
-#ifndef LAB2ROAD_DEFAULT_CYCLES_DIR
-#define LAB2ROAD_DEFAULT_CYCLES_DIR "data/cycles"
-#endif
 
 namespace lab2road {
 
@@ -48,11 +43,6 @@ Trip first_seconds(const Trip& trip, double end_s) {
 
 }  // namespace
 
-std::filesystem::path default_cycles_dir() {
-  if (const char* dir = std::getenv("LAB2ROAD_CYCLES_DIR"); dir != nullptr && *dir != '\0') return dir;
-  return LAB2ROAD_DEFAULT_CYCLES_DIR;
-}
-
 std::string cycle_names() {
   std::string names;
   for (const auto& cycle : named_cycles()) names += std::string(names.empty() ? "" : ", ") + cycle.name;
@@ -67,7 +57,7 @@ TestProcedure load_procedure(const std::string& name_or_path, const std::filesys
     if (!std::filesystem::exists(path)) {
       throw InputError(path.string(), "", std::string("cycle '") + cycle.name +
                                               "' not found; set LAB2ROAD_CYCLES_DIR or --cycles-dir to the directory "
-                                              "of the cycle CSVs (data/cycles)");
+                                              "of the cycle CSVs (data/cycles of the sources, share/lab2road/data/cycles of an install)");
     }
     Trip trip = read_trip_csv(path);
     trip.phases = cycle.phases;

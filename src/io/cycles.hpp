@@ -27,13 +27,11 @@ struct TestProcedure {
   bool hot_start = false;  // the procedure starts with a warm engine (HWFET, US06 follow a warm-up)
 };
 
-// The directory of the cycle CSVs: $LAB2ROAD_CYCLES_DIR, else the shared data beside the source tree.
-std::filesystem::path default_cycles_dir();
-
 // The names `load_procedure` knows, for --help and messages.
 std::string cycle_names();
 
-// A named cycle from `cycles_dir`, or any trip CSV by path (one segment, its own phases: none).
+// A named cycle from `cycles_dir` (the caller says where: the library has no built-in place; the CLI's
+// is plugin/cli/install_paths.hpp), or any trip CSV by path (one segment, its own phases: none).
 // Throws InputError for an unknown name or a bad file.
 TestProcedure load_procedure(const std::string& name_or_path, const std::filesystem::path& cycles_dir);
 

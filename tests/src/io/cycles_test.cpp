@@ -176,9 +176,5 @@ TEST(Cycles, MissingCyclesDirectoryIsAnInputErrorSayingWhereToLook) {
   }
 }
 
-TEST(Cycles, DefaultCyclesDirectoryHoldsTheCycles) {
-  EXPECT_TRUE(std::filesystem::exists(default_cycles_dir() / "wltc_class3b.csv")) << default_cycles_dir();
-}
-
 }  // namespace
 }  // namespace lab2road
