@@ -62,7 +62,11 @@ target_compile_definitions(cli_unit_tests PRIVATE ${LAB2ROAD_INSTALL_PATH_DEFINI
 target_link_libraries(cli_unit_tests PRIVATE GTest::gtest_main)
 gtest_discover_tests(cli_unit_tests DISCOVERY_TIMEOUT 60)
 
-# The installed program and library, used from a fresh prefix (scripts/test-install). It compiles: run alone.
+# The installed program and library, used from a fresh prefix (scripts/test-install), and a copy of the
+# tracked files built with nothing beside it (scripts/test-standalone). Both compile: run alone.
 add_test(NAME Install.PrefixExampleAndInstalledCli COMMAND ${CMAKE_SOURCE_DIR}/scripts/test-install ${CMAKE_BINARY_DIR})
-set_tests_properties(Install.PrefixExampleAndInstalledCli PROPERTIES
-  LABELS install RUN_SERIAL TRUE TIMEOUT 900 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+add_test(NAME Standalone.CloneWithoutShared COMMAND ${CMAKE_SOURCE_DIR}/scripts/test-standalone)
+set_tests_properties(Install.PrefixExampleAndInstalledCli PROPERTIES LABELS install)
+set_tests_properties(Standalone.CloneWithoutShared PROPERTIES LABELS standalone)
+set_tests_properties(Install.PrefixExampleAndInstalledCli Standalone.CloneWithoutShared PROPERTIES
+  RUN_SERIAL TRUE TIMEOUT 900 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
