@@ -31,7 +31,7 @@ add_executable(model_tests
 )
 target_link_libraries(model_tests PRIVATE lab2road_model GTest::gtest_main)
 target_compile_definitions(model_tests PRIVATE
-  LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
+  LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}"
   LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 
@@ -42,7 +42,7 @@ target_link_libraries(cli_tests PRIVATE lab2road_coupling GTest::gtest_main)
 add_dependencies(cli_tests lab2road)
 target_compile_definitions(cli_tests PRIVATE
   LAB2ROAD_BINARY="$<TARGET_FILE:lab2road>"
-  LAB2ROAD_SHARED_DATA_DIR="${LAB2ROAD_SHARED_DATA_DIR}"
+  LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}"
   LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
 
@@ -55,3 +55,19 @@ gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60)
 # The plotting script of `validate --report`, on a synthetic report directory.
 add_test(NAME PlotValidation.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_validation_test.py)
 add_test(NAME PlotDiagnosis.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_diagnosis_test.py)
+
+# The command line's unit-testable parts (the executable itself is tested by running it, above).
+add_executable(cli_unit_tests plugin/cli/install_paths_test.cpp ${CMAKE_SOURCE_DIR}/plugin/cli/install_paths.cpp)
+target_include_directories(cli_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugin)
+target_compile_definitions(cli_unit_tests PRIVATE ${LAB2ROAD_INSTALL_PATH_DEFINITIONS})
+target_link_libraries(cli_unit_tests PRIVATE GTest::gtest_main)
+gtest_discover_tests(cli_unit_tests DISCOVERY_TIMEOUT 60)
+
+# The installed program and library, used from a fresh prefix (scripts/test-install), and a copy of the
+# tracked files built with nothing beside it (scripts/test-standalone). Both compile: run alone.
+add_test(NAME Install.PrefixExampleAndInstalledCli COMMAND ${CMAKE_SOURCE_DIR}/scripts/test-install ${CMAKE_BINARY_DIR})
+add_test(NAME Standalone.CloneWithoutShared COMMAND ${CMAKE_SOURCE_DIR}/scripts/test-standalone)
+set_tests_properties(Install.PrefixExampleAndInstalledCli PROPERTIES LABELS install)
+set_tests_properties(Standalone.CloneWithoutShared PROPERTIES LABELS standalone)
+set_tests_properties(Install.PrefixExampleAndInstalledCli Standalone.CloneWithoutShared PROPERTIES
+  RUN_SERIAL TRUE TIMEOUT 900 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
