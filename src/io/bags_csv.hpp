@@ -1,4 +1,4 @@
-// Reads the per-phase results of a lab test (bag values) of ../shared/formats/README.md: a CSV with the
+// Reads the per-phase results of a lab test (bag values) of docs/input_formats.md: a CSV with the
 // columns phase,start_s,end_s,co2_gkm, one row per phase, e.g. calibrations/co2mpas_demo_wltp_h.bags.csv.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Reads the trip CSV of ../shared/formats/README.md.
+// Reads the trip CSV of docs/input_formats.md.
 #pragma once
 
 #include <filesystem>

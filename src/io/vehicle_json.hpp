@@ -1,4 +1,4 @@
-// Reads the vehicle-spec JSON (`*.vehicle.json`, ../shared/formats/README.md) into a VehicleSpec, and
+// Reads the vehicle-spec JSON (`*.vehicle.json`, docs/input_formats.md) into a VehicleSpec, and
 // loads a vehicle model from a file the user names.
 #pragma once
 

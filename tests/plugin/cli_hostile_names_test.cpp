@@ -11,7 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kData = LAB2ROAD_SHARED_DATA_DIR;
+const std::string kData = LAB2ROAD_DATA_DIR;
 const std::string kHillDir = source_path("tests/plugin/scenarios/hill_road/");
 
 // A folder of its own per test, and the files that a shell reading a hostile name would create: in
