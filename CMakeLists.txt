@@ -48,6 +48,7 @@ add_library(lab2road_model
   src/calibration.cpp
   src/diagnosis.cpp
   src/io/atomic_file.cpp
+  src/io/output_text.cpp
   src/io/input_file.cpp
   src/io/cycles.cpp
   src/io/trip_csv.cpp

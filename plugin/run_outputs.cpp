@@ -2,10 +2,13 @@
 
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/output_text.hpp"
 
 namespace lab2road {
 
@@ -18,25 +21,11 @@ std::string number(double value) {
   return text;
 }
 
-std::string xml_escape(const std::string& text) {
-  std::string escaped;
-  for (const char c : text) {
-    switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      default: escaped += c;
-    }
-  }
-  return escaped;
-}
-
 double gkm(const Totals& totals) { return totals.distance_km > 0.0 ? totals.co2_g / totals.distance_km : 0.0; }
 double sumo_gkm(const Totals& totals) { return totals.distance_km > 0.0 ? totals.sumo_co2_g / totals.distance_km : 0.0; }
 
 std::string meandata_edge(const std::string& id, const Totals& e) {
-  return "        <edge id=\"" + xml_escape(id) + "\" sampledSeconds=\"" + number(e.vehicle_s) + "\" CO2_abs=\"" +
+  return "        <edge id=\"" + xml_attribute(id) + "\" sampledSeconds=\"" + number(e.vehicle_s) + "\" CO2_abs=\"" +
          number(e.co2_g * 1000.0) + "\" fuel_abs=\"" + number(e.fuel_g * 1000.0) + "\" co2_g=\"" + number(e.co2_g) +
          "\" co2_gkm=\"" + number(gkm(e)) + "\" distance_km=\"" + number(e.distance_km) + "\"/>\n";
 }
@@ -44,6 +33,20 @@ std::string meandata_edge(const std::string& id, const Totals& e) {
 const char* status_text(const TripRecord& trip) { return trip.status == TripStatus::arrived ? "arrived" : "running_at_end"; }
 
 }  // namespace
+
+void prepare_run_outputs(const std::filesystem::path& out_dir) {
+  std::error_code error;
+  std::filesystem::create_directories(out_dir, error);
+  if (error || !std::filesystem::is_directory(out_dir)) {
+    throw std::runtime_error(out_dir.string() + ": cannot create the output directory" +
+                             (error ? ": " + error.message() : std::string(" (a file is in the way)")));
+  }
+  std::filesystem::remove(out_dir / "summary.json", error);
+  if (error)
+    throw std::runtime_error((out_dir / "summary.json").string() +
+                             ": cannot remove the old summary: " + error.message());
+  remove_stale_temporaries(out_dir);
+}
 
 nlohmann::json environment_json(const RunEnvironment& environment) {
   nlohmann::json road_load = nullptr;
@@ -83,7 +86,7 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
     }
     return xml;
   };
-  std::filesystem::create_directories(out_dir);
+  prepare_run_outputs(out_dir);
   const double interval_s = accounting.interval_s();
   std::ostringstream edges, network, edgedata, edgedata_total;
   std::vector<Totals> edge_totals(accounting.edge_ids().size());
@@ -110,7 +113,7 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
       const Totals& e = accounting.edge(interval, edge);
       if (e.vehicle_s <= 0.0) continue;
       const std::string& id = accounting.edge_ids()[edge];
-      edges << begin << ',' << end << ',' << id << ',' << number(e.co2_g) << ',' << number(e.fuel_g) << ','
+      edges << begin << ',' << end << ',' << csv_field(id) << ',' << number(e.co2_g) << ',' << number(e.fuel_g) << ','
             << number(e.distance_km) << ',' << number(e.vehicle_s) << ',' << number(gkm(e)) << sumo_cells(e) << '\n';
       edgedata << edge_xml(id, e);
       edge_totals[edge].add(e);
@@ -131,16 +134,17 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
   std::size_t arrived = 0, running = 0, teleports = 0;
   for (const TripRecord& trip : accounting.trips()) {
     const Totals& t = trip.totals;
-    vehicles << trip.vehicle_id << ',' << trip.vtype << ',' << trip.model_file << ',' << number(trip.depart_s) << ','
-             << (trip.status == TripStatus::arrived ? number(trip.arrival_s) : "") << ',' << number(t.distance_km)
-             << ',' << number(t.co2_g) << ',' << number(gkm(t)) << ',' << number(t.fuel_g) << ','
-             << number(t.co2_g > 0.0 ? trip.cold_co2_g / t.co2_g : 0.0) << ',' << status_text(trip) << ','
-             << trip.teleports << sumo_cells(t) << '\n';
+    vehicles << csv_field(trip.vehicle_id) << ',' << csv_field(trip.vtype) << ',' << csv_field(trip.model_file) << ','
+             << number(trip.depart_s) << ',' << (trip.status == TripStatus::arrived ? number(trip.arrival_s) : "")
+             << ',' << number(t.distance_km) << ',' << number(t.co2_g) << ',' << number(gkm(t)) << ','
+             << number(t.fuel_g) << ',' << number(t.co2_g > 0.0 ? trip.cold_co2_g / t.co2_g : 0.0) << ','
+             << status_text(trip) << ',' << trip.teleports << sumo_cells(t) << '\n';
     (trip.status == TripStatus::arrived ? arrived : running) += 1;
     teleports += static_cast<std::size_t>(trip.teleports);
   }
 
   summary["partial"] = report.partial;
+  summary["partial_reason"] = report.partial ? nlohmann::json(report.partial_reason) : nlohmann::json(nullptr);
   summary["totals"] = {{"co2_g", total.co2_g},
                        {"fuel_g", total.fuel_g},
                        {"distance_km", total.distance_km},
@@ -156,11 +160,15 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
   summary["counts"]["teleports"] = teleports;
   summary["counts"]["edges"] = accounting.edge_ids().size();
 
-  write_file_atomically(out_dir / "edges.csv", edges.str());
-  write_file_atomically(out_dir / "network.csv", network.str());
-  write_file_atomically(out_dir / "vehicles.csv", vehicles.str());
-  write_file_atomically(out_dir / "edgedata.xml", edgedata.str());
-  write_file_atomically(out_dir / "edgedata_total.xml", edgedata_total.str());
+  const std::pair<const char*, std::string> files[] = {{"edges.csv", edges.str()},
+                                                       {"network.csv", network.str()},
+                                                       {"vehicles.csv", vehicles.str()},
+                                                       {"edgedata.xml", edgedata.str()},
+                                                       {"edgedata_total.xml", edgedata_total.str()}};
+  for (const auto& [name, content] : files) {
+    write_file_atomically(out_dir / name, content);
+    summary["files"][name] = content.size();
+  }
   // Last: a complete summary.json says the other files are complete.
   write_file_atomically(out_dir / "summary.json", summary.dump(2) + "\n");
 }

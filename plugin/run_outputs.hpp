@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "accounting.hpp"
 #include "run_environment.hpp"
@@ -14,6 +15,7 @@ namespace lab2road {
 // How a run went: what summary.json reports beside the totals.
 struct RunReport {
   bool partial = false;
+  std::string partial_reason;  // why it stopped early (an interrupt, SUMO's error, a truncated input)
   double simulated_s = 0.0;
   double wall_s = 0.0;
   std::size_t vehicle_steps = 0;
@@ -22,9 +24,15 @@ struct RunReport {
 // The run's environment for summary.json ("parameters").
 nlohmann::json environment_json(const RunEnvironment& environment);
 
+// Called before a run starts: creates the directory (an error names it when that is impossible),
+// removes an old summary.json, so that a folder without a fresh complete summary is never taken as
+// complete, and the temporaries a killed writer left (write_file_atomically).
+void prepare_run_outputs(const std::filesystem::path& out_dir);
+
 // `summary` carries what only the caller knows (source, parameters); the report, the number of
 // generic models, the totals and the counts are added here. With `with_sumo_co2`, each file has
-// SUMO's own CO2 beside ours (sumo_co2_g, sumo_co2_gkm).
+// SUMO's own CO2 beside ours (sumo_co2_g, sumo_co2_gkm). summary.json comes last and lists the
+// other files with their sizes ("files"), so that a reader can check they are the ones it describes.
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
                        const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2);
 

@@ -11,6 +11,7 @@
 #include "effects.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
+#include "io/output_text.hpp"
 
 namespace lab2road {
 
@@ -117,6 +118,19 @@ bool same(const RunChanges& a, const RunChanges& b) {
          a.fleet == b.fleet && a.speed_limits_kmh == b.speed_limits_kmh;
 }
 
+// A variant's name is a directory under --out and a field of comparison.csv and of diff_NAME.xml:
+// letters, digits, '_', '.', '-' only, not "." or "..", at most kMaxVariantName characters.
+constexpr std::size_t kMaxVariantName = 64;
+void check_variant_name(const std::string& name, const std::string& source, const std::string& where) {
+  const bool safe =
+      name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") == std::string::npos;
+  if (!safe || name == "." || name == ".." || name.size() > kMaxVariantName) {
+    throw InputError(source, "key '" + where + ".name'",
+                     "'" + name + "': expected 1 to " + std::to_string(kMaxVariantName) +
+                         " letters, digits, '_', '.' or '-' (a directory name; not . or ..)");
+  }
+}
+
 std::string number_text(double x) {
   std::ostringstream out;
   out.precision(10);
@@ -174,10 +188,7 @@ Study parse_study(const std::string& text, const std::filesystem::path& path) {
       throw InputError(source, "key '" + where + ".name'", "missing; every variant has a name");
     }
     const std::string name = v.at("name").get<std::string>();
-    if (name.find_first_of("/\\ ") != std::string::npos) {
-      throw InputError(source, "key '" + where + ".name'",
-                       "'" + name + "': expected no spaces or slashes (a directory name)");
-    }
+    check_variant_name(name, source, where);
     if (!names.insert(name).second)
       throw InputError(source, "key '" + where + ".name'", "'" + name + "' appears twice");
     const RunChanges changes = on_top(baseline, read_changes(v, where, study.file));
@@ -223,7 +234,21 @@ bool run_complete(const std::filesystem::path& run_dir) {
   std::ifstream in(run_dir / "summary.json");
   if (!in) return false;
   const json summary = json::parse(in, nullptr, false);
-  return !summary.is_discarded() && summary.value("partial", true) == false;
+  // Complete: says so (partial false, totals there) and every file it lists is there at its size,
+  // so that files of another run beside an old summary do not pass.
+  if (summary.is_discarded() || !summary.is_object() || !summary.contains("partial") ||
+      summary.at("partial") != false || !summary.contains("totals") || !summary.contains("files") ||
+      !summary.at("files").is_object() || summary.at("files").empty()) {
+    return false;
+  }
+  for (const auto& [name, size] : summary.at("files").items()) {
+    const std::filesystem::path file = run_dir / name;
+    if (!size.is_number_unsigned() || !std::filesystem::is_regular_file(file, error) ||
+        std::filesystem::file_size(file, error) != size.get<std::uintmax_t>() || error) {
+      return false;
+    }
+  }
+  return true;
 }
 
 MeanInterval mean_interval(const std::vector<double>& values) {
@@ -288,10 +313,11 @@ std::string comparison_csv(const std::vector<VariantComparison>& comparison) {
   csv << "variant,runs,co2_kg,co2_kg_ci95,co2_gkm,co2_gkm_ci95,fuel_kg,distance_km,vehicle_h,co2_change_pct,"
          "co2_change_pct_ci95\n";
   for (const VariantComparison& c : comparison) {
-    csv << c.variant << ',' << c.runs << ',' << number_text(c.co2_kg.mean) << ',' << number_text(c.co2_kg.half_width_95)
-        << ',' << number_text(c.co2_gkm.mean) << ',' << number_text(c.co2_gkm.half_width_95) << ','
-        << number_text(c.fuel_kg.mean) << ',' << number_text(c.distance_km.mean) << ',' << number_text(c.vehicle_h.mean)
-        << ',' << number_text(c.co2_change_pct.mean) << ',' << number_text(c.co2_change_pct.half_width_95) << '\n';
+    csv << csv_field(c.variant) << ',' << c.runs << ',' << number_text(c.co2_kg.mean) << ','
+        << number_text(c.co2_kg.half_width_95) << ',' << number_text(c.co2_gkm.mean) << ','
+        << number_text(c.co2_gkm.half_width_95) << ',' << number_text(c.fuel_kg.mean) << ','
+        << number_text(c.distance_km.mean) << ',' << number_text(c.vehicle_h.mean) << ','
+        << number_text(c.co2_change_pct.mean) << ',' << number_text(c.co2_change_pct.half_width_95) << '\n';
   }
   return csv.str();
 }
@@ -331,9 +357,7 @@ std::map<std::string, EdgeTotals> edge_means_by_variant(const Study& study, cons
       std::string line;
       std::getline(in, line);  // header: interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,...
       while (std::getline(in, line)) {
-        std::vector<std::string> cells;
-        std::stringstream row(line);
-        for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+        const std::vector<std::string> cells = csv_record(line);  // an edge id may be quoted
         if (cells.size() < 6) continue;
         sum[cells[2]].first += std::stod(cells[3]);
         sum[cells[2]].second += std::stod(cells[5]);
@@ -363,7 +387,7 @@ std::string edge_comparison_csv(const Study& study, const std::map<std::string, 
     const std::string& name = study.variants[k].name;
     for (const auto& [e, totals] : paired_edges(means.at("baseline"), means.at(name))) {
       const auto& [b, o] = totals;
-      csv << e << ',' << name << ',' << number_text(b.first) << ',' << number_text(o.first) << ','
+      csv << csv_field(e) << ',' << csv_field(name) << ',' << number_text(b.first) << ',' << number_text(o.first) << ','
           << number_text(o.first - b.first) << ','
           << (b.first > 0 ? number_text(100.0 * (o.first / b.first - 1.0)) : "") << ',' << number_text(b.second) << ','
           << number_text(o.second) << '\n';
@@ -375,14 +399,21 @@ std::string edge_comparison_csv(const Study& study, const std::map<std::string, 
 std::string edge_difference_xml(const std::map<std::string, EdgeTotals>& means, const std::string& baseline,
                                 const std::string& variant) {
   std::ostringstream xml;
-  xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- lab2road study: " << variant << " minus " << baseline
+  // An XML comment may not hold "--", which a valid name may: collapsed to one dash there.
+  std::string comment_names;
+  for (const char c : variant + " minus " + baseline) {
+    if (c != '-' || comment_names.empty() || comment_names.back() != '-') comment_names += c;
+  }
+  xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- lab2road study: " << comment_names
       << ", per edge, means over the seeds: co2_g_diff (g), co2_gkm_diff (g per vehicle-km), co2_g_baseline. -->\n"
-      << "<meandata>\n    <interval begin=\"0\" end=\"86400\" id=\"" << variant << "_minus_" << baseline << "\">\n";
+      << "<meandata>\n    <interval begin=\"0\" end=\"86400\" id=\"" << xml_attribute(variant + "_minus_" + baseline)
+      << "\">\n";
   for (const auto& [e, totals] : paired_edges(means.at(baseline), means.at(variant))) {
     const auto& [b, o] = totals;
     const double gkm_b = b.second > 0 ? b.first / b.second : 0.0, gkm_o = o.second > 0 ? o.first / o.second : 0.0;
-    xml << "        <edge id=\"" << e << "\" co2_g_diff=\"" << number_text(o.first - b.first) << "\" co2_gkm_diff=\""
-        << number_text(gkm_o - gkm_b) << "\" co2_g_baseline=\"" << number_text(b.first) << "\"/>\n";
+    xml << "        <edge id=\"" << xml_attribute(e) << "\" co2_g_diff=\"" << number_text(o.first - b.first)
+        << "\" co2_gkm_diff=\"" << number_text(gkm_o - gkm_b) << "\" co2_g_baseline=\"" << number_text(b.first)
+        << "\"/>\n";
   }
   xml << "    </interval>\n</meandata>\n";
   return xml.str();

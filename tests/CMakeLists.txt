@@ -19,6 +19,7 @@ add_executable(model_tests
   src/io/bags_csv_test.cpp
   src/io/cycles_test.cpp
   src/io/atomic_file_test.cpp
+  src/io/output_text_test.cpp
   src/io/input_file_test.cpp
   src/vehicle_model_test.cpp
   src/simulation_test.cpp

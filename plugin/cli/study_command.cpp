@@ -155,6 +155,7 @@ int study_command(int argc, const char* const* argv) {
     check.load_all_named();
   }
   const std::vector<StudyRun> runs = study_runs(study, out_dir);
+  if (world.rank == 0) remove_stale_temporaries(out_dir);  // of a study killed while writing its comparison
   std::vector<const StudyRun*> mine;  // this rank's share: every size-th run
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (static_cast<int>(i % static_cast<std::size_t>(world.size)) == world.rank) mine.push_back(&runs[i]);
@@ -191,7 +192,10 @@ int study_command(int argc, const char* const* argv) {
     running.erase(it);
     ++done;
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !run_complete(run.out_dir)) {
-      failed.push_back(run.variant + " seed " + std::to_string(run.seed) + ": " + last_line(run.out_dir / "run.log"));
+      // A run killed outright (kill -9, the OOM killer) wrote no summary: said, and rerun next time.
+      const std::string how = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) + "; " : "";
+      failed.push_back(run.variant + " seed " + std::to_string(run.seed) + ": " + how +
+                       last_line(run.out_dir / "run.log"));
     }
   }
   if (world.rank == 0) std::fprintf(stderr, "\n");

@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <vector>
 
 #include "io/input_error.hpp"
 
@@ -59,6 +64,67 @@ TEST(Study, BadInputIsNamedBeforeAnythingRuns) {
   EXPECT_NE(error_of("{" + scenario + R"("variant": []})").find("'variant'"), std::string::npos);
   EXPECT_NE(error_of("{" + scenario + R"("variants": [{"name": "x", "ambient_c": 400}]})").find("ambient_c"),
             std::string::npos);
+}
+
+TEST(Study, VariantNamesAreSafeDirectoryAndFieldNames) {
+  const std::string scenario = R"("scenario": "hill.sumocfg", )";
+  const auto error_for_name = [&](const std::string& name_json) {
+    return error_of("{" + scenario + R"("variants": [{"name": )" + name_json + R"(, "ambient_c": 1}]})");
+  };
+  for (const std::string& bad : std::vector<std::string>{R"("..")", R"(".")", R"("a,b\"<x>&")", R"("a/b")", R"("with space")", R"("é")",
+                                "\"" + std::string(65, 'x') + "\""}) {
+    const std::string error = error_for_name(bad);
+    EXPECT_NE(error.find(kStudy.string()), std::string::npos) << bad << ": " << error;
+    EXPECT_NE(error.find("variants[0].name"), std::string::npos) << bad << ": " << error;
+  }
+  for (const std::string& good : std::vector<std::string>{R"("hot_day-2.5")", R"("...")", "\"" + std::string(64, 'x') + "\""}) {
+    EXPECT_EQ(error_for_name(good), "") << good;
+  }
+  EXPECT_NE(error_of("{" + scenario + R"("variants": [{"name": "a", "ambient_c": 1}, {"name": "a", "ambient_c": 2}]})")
+                .find("twice"),
+            std::string::npos);
+}
+
+TEST(Study, WrittenFieldsAreQuotedAndEscaped) {
+  // Edge ids come from the network: a comma or markup in one must not break a row or an attribute.
+  const std::map<std::string, EdgeTotals> means = {{"baseline", {{"e,1\"<&>", {10.0, 1.0}}}},
+                                                   {"v", {{"e,1\"<&>", {12.0, 1.0}}}}};
+  const std::string xml = edge_difference_xml(means, "baseline", "v");
+  EXPECT_NE(xml.find(R"(id="e,1&quot;&lt;&amp;&gt;")"), std::string::npos) << xml;
+  Study study;
+  study.variants = {{"baseline", {}}, {"v", {}}};
+  const std::string csv = edge_comparison_csv(study, means);
+  EXPECT_NE(csv.find("\n\"e,1\"\"<&>\",v,"), std::string::npos) << csv;
+}
+
+// A run directory with a summary.json and the files it lists.
+class RunComplete : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("lab2road_run_complete_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    std::ofstream(dir_ / "edges.csv") << "header\n";
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  void summary(const std::string& text) { std::ofstream(dir_ / "summary.json") << text; }
+  std::filesystem::path dir_;
+};
+
+TEST_F(RunComplete, NeedsACompleteSummaryAndTheFilesItLists) {
+  EXPECT_FALSE(run_complete(dir_)) << "no summary";
+  summary(R"({"partial": false, "totals": {}, "files": {"edges.csv": 7}})");
+  EXPECT_TRUE(run_complete(dir_));
+  summary(R"({"partial": true, "totals": {}, "files": {"edges.csv": 7}})");
+  EXPECT_FALSE(run_complete(dir_)) << "partial";
+  summary(R"({"partial": false, "totals": {}})");
+  EXPECT_FALSE(run_complete(dir_)) << "an older summary without its file list";
+  summary(R"({"partial": false, "totals": {}, "files": {"edges.csv": 8}})");
+  EXPECT_FALSE(run_complete(dir_)) << "a file of another size than the summary says";
+  summary(R"({"partial": false, "totals": {}, "files": {"edges.csv": 7, "vehicles.csv": 1}})");
+  EXPECT_FALSE(run_complete(dir_)) << "a listed file missing";
+  summary(R"({"partial": false, "totals": {}, "files": {"edges.csv": 7}})" + std::string(" trailing"));
+  EXPECT_FALSE(run_complete(dir_)) << "not JSON";
 }
 
 TEST(Study, MeanIntervalIsStudentsT) {
