@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -21,48 +23,108 @@ namespace {
 constexpr double kMaxGrade_pct = 20.0;
 constexpr std::size_t kReadChunk = 1 << 20;
 
-// Yields the fcd file's <timestep> elements one at a time, reading the file in chunks.
+// Yields the fcd file's <timestep> elements one at a time, reading the file in chunks, with the line
+// each starts on (for the errors). At the end, `truncated()` says whether the file stopped before
+// its closing </fcd-export> (SUMO killed while writing it, a copy cut short).
 class TimestepReader {
  public:
   explicit TimestepReader(const std::filesystem::path& path) : in_(path, std::ios::binary), path_(path) {
     if (!in_) throw InputError(path.string(), "", "cannot open the fcd file");
   }
 
-  // The next timestep's XML text; false at the end of the file.
-  bool next(std::string& element) {
+  // The next timestep's XML text and its first line; false at the end of the file.
+  bool next(std::string& element, std::size_t& line) {
     while (true) {
       const std::size_t start = buffer_.find("<timestep", position_);
       if (start != std::string::npos) {
         const std::size_t tag_end = buffer_.find('>', start);
-        if (tag_end != std::string::npos && buffer_[tag_end - 1] == '/') {  // an empty timestep
-          element.assign(buffer_, start, tag_end + 1 - start);
-          position_ = tag_end + 1;
-          return true;
-        }
-        const std::size_t end = tag_end == std::string::npos ? tag_end : buffer_.find("</timestep>", tag_end);
+        const bool empty = tag_end != std::string::npos && buffer_[tag_end - 1] == '/';
+        const std::size_t end = tag_end == std::string::npos || empty ? tag_end : buffer_.find("</timestep>", tag_end);
         if (end != std::string::npos) {
-          element.assign(buffer_, start, end + 11 - start);
-          position_ = end + 11;
+          const std::size_t after = empty ? end + 1 : end + 11;
+          element.assign(buffer_, start, after - start);
+          line = line_at(start);
+          position_ = after;
           return true;
         }
       }
-      if (!in_) return false;
-      buffer_.erase(0, start == std::string::npos ? position_ : start);
+      if (!in_) {
+        rest_ = buffer_.substr(position_);
+        return false;
+      }
+      const std::size_t keep = start == std::string::npos ? position_ : start;
+      buffer_line_ +=
+          static_cast<std::size_t>(std::count(buffer_.begin(), buffer_.begin() + static_cast<long>(keep), '\n'));
+      buffer_.erase(0, keep);
       position_ = 0;
       std::string chunk(kReadChunk, '\0');
       in_.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
       chunk.resize(static_cast<std::size_t>(in_.gcount()));
-      if (chunk.empty()) return false;
       buffer_ += chunk;
     }
+  }
+
+  // After next() said false: what follows the last timestep is not the document's end tag.
+  bool truncated() const {
+    const std::size_t first = rest_.find_first_not_of(" \t\r\n");
+    if (first == std::string::npos) return true;
+    const std::size_t last = rest_.find_last_not_of(" \t\r\n");
+    return rest_.compare(first, last + 1 - first, "</fcd-export>") != 0;
+  }
+
+  // The line of the buffer's byte `offset`, counting from 1.
+  std::size_t line_at(std::size_t offset) const {
+    return buffer_line_ +
+           static_cast<std::size_t>(std::count(buffer_.begin(), buffer_.begin() + static_cast<long>(offset), '\n'));
   }
 
  private:
   std::ifstream in_;
   std::filesystem::path path_;
-  std::string buffer_;
+  std::string buffer_, rest_;
   std::size_t position_ = 0;
+  std::size_t buffer_line_ = 1;  // the line the buffer's first byte is on
 };
+
+// The line of byte `offset` (pugixml's, -1 when unknown) of an element that starts on `line`.
+std::size_t line_in(const std::string& element, std::size_t line, std::ptrdiff_t offset) {
+  const auto end =
+      static_cast<long>(std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, offset)), element.size()));
+  return line + static_cast<std::size_t>(std::count(element.begin(), element.begin() + end, '\n'));
+}
+
+// A vehicle's number attribute, finite and within its physical range; else an InputError naming the
+// file, the line and the attribute.
+double fcd_number(const pugi::xml_node vehicle, const char* attribute, double min, double max, const char* unit,
+                  const std::filesystem::path& fcd, std::size_t line) {
+  const char* text = vehicle.attribute(attribute).value();
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(value) || value < min || value > max) {
+    char expected[160];
+    std::snprintf(expected, sizeof expected, "expected a number from %g to %g %s, got '%s'", min, max, unit, text);
+    throw InputError(fcd.string(),
+                     "line " + std::to_string(line) + ", attribute '" + attribute + "' of vehicle '" +
+                         vehicle.attribute("id").value() + "'",
+                     expected);
+  }
+  return value;
+}
+
+// The timestep's time (s) once its numbers are checked: the time, and each vehicle's speed,
+// acceleration, slope and z, finite and physical (a "nan" would otherwise reach every output).
+double checked_timestep(const pugi::xml_node timestep, const std::string& element, std::size_t line,
+                        const std::filesystem::path& fcd) {
+  const double time_s = fcd_number(timestep, "time", 0.0, 1e9, "s", fcd, line);
+  for (const pugi::xml_node vehicle : timestep.children("vehicle")) {
+    const std::size_t at = line_in(element, line, vehicle.offset_debug());
+    if (vehicle.attribute("speed")) fcd_number(vehicle, "speed", 0.0, 100.0, "m/s", fcd, at);
+    if (vehicle.attribute("acceleration")) fcd_number(vehicle, "acceleration", -50.0, 50.0, "m/s2", fcd, at);
+    if (vehicle.attribute("slope")) fcd_number(vehicle, "slope", -90.0, 90.0, "degrees", fcd, at);
+    if (vehicle.attribute("z")) fcd_number(vehicle, "z", -1000.0, 10000.0, "m", fcd, at);
+  }
+  return time_s;
+}
 
 std::string edge_of_lane(const std::string& lane) {
   const auto underscore = lane.rfind('_');
@@ -77,6 +139,7 @@ RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop
   Fleet fleet(options.scenario, environment.fleet_file, environment.on_missing, environment.effects,
               environment.road_load_override);
   fleet.load_all_named();
+  prepare_run_outputs(options.out_dir);
   Accounting accounting(environment.interval_s);
   FleetRun running(fleet, accounting, environment.departure_coolant_c());
   TimestepReader reader(options.fcd);
@@ -129,17 +192,21 @@ RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop
   pugi::xml_document pending;
   double pending_time_s = std::nan("");
   double dt_s = 0.0;
-  std::size_t timesteps = 0;
-  while (reader.next(element)) {
+  std::size_t timesteps = 0, line = 0;
+  while (reader.next(element, line)) {
     if (stop.load()) {
       report.partial = true;
+      report.partial_reason = "interrupted (SIGINT or SIGTERM)";
       break;
     }
     pugi::xml_document doc;
-    if (!doc.load_buffer(element.data(), element.size())) {
-      throw InputError(options.fcd.string(), "timestep " + std::to_string(timesteps + 1), "not well-formed XML");
+    if (const pugi::xml_parse_result parsed = doc.load_buffer(element.data(), element.size()); !parsed) {
+      const std::size_t at = line_in(element, line, parsed.offset);
+      throw InputError(options.fcd.string(),
+                       "line " + std::to_string(at) + " (timestep " + std::to_string(timesteps + 1) + ")",
+                       std::string("not well-formed XML: ") + parsed.description());
     }
-    const double time_s = doc.child("timestep").attribute("time").as_double();
+    const double time_s = checked_timestep(doc.child("timestep"), element, line, options.fcd);
     ++timesteps;
     if (!std::isnan(pending_time_s)) {
       if (!(time_s > pending_time_s)) {
@@ -151,8 +218,19 @@ RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop
     pending.reset(doc);
     pending_time_s = time_s;
   }
-  if (!report.partial && timesteps > 0) process(pending.child("timestep"), pending_time_s, dt_s > 0.0 ? dt_s : 1.0);
   if (timesteps == 0) throw InputError(options.fcd.string(), "", "no <timestep> elements: is it an fcd-output file?");
+  if (!report.partial) {
+    // Every complete timestep is accounted; a file cut short (SUMO killed while writing it) gives
+    // those outputs marked partial, as an interrupted run does, and the command fails.
+    process(pending.child("timestep"), pending_time_s, dt_s > 0.0 ? dt_s : 1.0);
+    if (reader.truncated()) {
+      report.partial = true;
+      char accounted[128];
+      std::snprintf(accounted, sizeof accounted, "; the %zu complete timesteps up to time %g s are accounted",
+                    timesteps, pending_time_s);
+      report.partial_reason = options.fcd.string() + ": the file ends before </fcd-export> (truncated?)" + accounted;
+    }
+  }
   running.finish();
   report.vehicle_steps = running.vehicle_steps();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

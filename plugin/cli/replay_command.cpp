@@ -37,8 +37,9 @@ int replay_command(int argc, const char* const* argv) {
   replay.out_dir = out_dir;
   apply_environment_options(vm, environment, replay.environment);
   const RunReport report = replay_fcd(replay, stop_on_interrupt());
-  std::cerr << "lab2road replay: " << (report.partial ? "stopped early; partial " : "") << "outputs in " << out_dir
-            << " (" << report.vehicle_steps << " vehicle-steps)\n";
+  std::cerr << "lab2road replay: "
+            << (report.partial ? "stopped early (" + report.partial_reason + "); partial " : std::string())
+            << "outputs in " << out_dir << " (" << report.vehicle_steps << " vehicle-steps)\n";
   return report.partial ? kExitFailure : kExitOk;
 }
 

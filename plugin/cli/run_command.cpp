@@ -84,9 +84,10 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
   // SUMO looks for its data (XML schemas) under SUMO_HOME; Debian installs it here.
   setenv("SUMO_HOME", LAB2ROAD_SUMO_HOME, 0);
   const RunReport report = load_controller(gui)(run, stop_on_interrupt());
-  std::cerr << (gui ? "lab2road gui: " : "lab2road run: ") << (report.partial ? "stopped early; partial " : "") << "outputs in " << out_dir
-            << " (" << report.vehicle_steps << " vehicle-steps, " << report.simulated_s << " s simulated, "
-            << report.wall_s << " s wall)\n";
+  std::cerr << (gui ? "lab2road gui: " : "lab2road run: ")
+            << (report.partial ? "stopped early (" + report.partial_reason + "); partial " : std::string())
+            << "outputs in " << out_dir << " (" << report.vehicle_steps << " vehicle-steps, " << report.simulated_s
+            << " s simulated, " << report.wall_s << " s wall)\n";
   return report.partial ? kExitFailure : kExitOk;
 }
 

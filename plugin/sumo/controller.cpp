@@ -80,6 +80,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   Fleet fleet(options.sumocfg, environment.fleet_file, environment.on_missing, environment.effects,
               environment.road_load_override);
   fleet.load_all_named();  // a bad model file fails before SUMO starts
+  prepare_run_outputs(options.out_dir);  // so does an output folder that cannot be written
   const auto net_files = sumocfg_inputs(options.sumocfg, "net-file");
   const NetworkGeometry geometry = net_files.empty() ? NetworkGeometry() : NetworkGeometry(net_files.front());
   const std::vector<EdgeSpeedLimit> speed_limits =
@@ -121,6 +122,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
     while (S::Simulation::getMinExpectedNumber() > 0 && (end_s < 0 || report.simulated_s < end_s - 1e-9)) {
       if (stop.load()) {
         report.partial = true;
+        report.partial_reason = "interrupted (SIGINT or SIGTERM)";
         break;
       }
       S::Simulation::step();
@@ -210,11 +212,22 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
       S::GUI::screenshot("View #0", options.screenshot.string());
       S::Simulation::step();
     }
-  } catch (...) {
+  } catch (const InputError&) {
     S::Simulation::close();
     throw;
+  } catch (const std::exception& error) {
+    // SUMO failing mid-run (a route it cannot use, a broken input it reads as it goes): what was
+    // simulated until then is accounted and written, marked partial, and the run fails.
+    report.partial = true;
+    char simulated[64];
+    std::snprintf(simulated, sizeof simulated, "SUMO failed after %g s: ", report.simulated_s);
+    report.partial_reason = simulated + std::string(error.what());
   }
-  S::Simulation::close();
+  try {
+    S::Simulation::close();
+  } catch (const std::exception&) {
+    if (!report.partial) throw;  // closing after SUMO's own failure may fail too; the first error is the one to say
+  }
   progress(true);
 
   running.finish();

@@ -1,12 +1,13 @@
 // `lab2road run` on real SUMO (libsumo, embedded) and small real scenarios: nothing is mocked.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
-#include <unistd.h>
 
 #include "cli_support.hpp"
 
@@ -237,6 +238,44 @@ TEST(Replay, SaysWhichFcdAttributesAreMissing) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("acceleration"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--fcd-output.attributes"), std::string::npos) << r.out;
+}
+
+TEST(Replay, ATruncatedFcdGivesItsCompleteTimestepsMarkedPartial) {
+  // SUMO killed while writing its fcd: the file stops mid-line, without </fcd-export>.
+  const std::string full = read_file(write_fcd(kHill, "full_trajectory.xml", "speed,acceleration,slope,z,type,lane"));
+  const auto truncated = temp_file("truncated_trajectory.xml", full.substr(0, full.size() / 2 + 17));
+  const auto out = temp_path("run_truncated");
+  std::filesystem::remove_all(out);
+  const CliRun r = run_cli("replay --fcd " + truncated.string() + " --scenario " + kHill + " --out " + out.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("truncated"), std::string::npos) << r.out;
+  const auto s = summary(out);
+  EXPECT_TRUE(s["partial"].get<bool>());
+  EXPECT_NE(s["partial_reason"].get<std::string>().find(truncated.string()), std::string::npos);
+  expect_conserved(out);
+  // The complete timesteps are accounted: the simulated time reaches the last one before the cut.
+  const std::string kept = full.substr(0, full.size() / 2 + 17);
+  const std::size_t last = kept.rfind("</timestep>");
+  const std::size_t open = kept.rfind("<timestep time=\"", last);
+  const double last_time_s = std::stod(kept.substr(open + 16));
+  EXPECT_NEAR(s["simulated_s"].get<double>(), last_time_s + 1.0, 1e-9);
+}
+
+TEST(Replay, ANonFiniteFcdValueIsAnErrorNamingTheLineAndAttribute) {
+  std::string fcd = read_file(write_fcd(kHill, "nan_trajectory.xml", "speed,acceleration,slope,z,type,lane"));
+  const std::size_t vehicle = fcd.find("<vehicle ", fcd.find("<timestep time=\"50"));
+  const std::size_t speed = fcd.find("speed=\"", vehicle) + 7;
+  fcd.replace(speed, fcd.find('"', speed) - speed, "nan");
+  const auto line = 1 + std::count(fcd.begin(), fcd.begin() + static_cast<long>(vehicle), '\n');
+  const auto file = temp_file("nan_trajectory_edited.xml", fcd);
+  const auto out = temp_path("run_nan");
+  std::filesystem::remove_all(out);
+  const CliRun r = run_cli("replay --fcd " + file.string() + " --scenario " + kHill + " --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(file.string() + ": line " + std::to_string(line) + ", attribute 'speed'"), std::string::npos)
+      << "line " << line << ": " << r.out;
+  EXPECT_NE(r.out.find("got 'nan'"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out / "summary.json"));
 }
 
 TEST(Gui, DrivesSumoGuiOverTraciWithTheSameResults) {
