@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "effects.hpp"
+#include "io/input_error.hpp"
 #include "units.hpp"
 
 namespace lab2road {
@@ -79,6 +80,7 @@ class Diagnoser {
       const std::vector<double> co2 = measured_co2_gps(m.trip, base.fuel_constants);
       if (co2.empty() && !m.bags.empty()) {
         trips_.push_back(prepare_bags(m));
+        refuse_zero_base(trips_.back());
         continue;
       }
       if (co2.empty()) continue;
@@ -92,6 +94,7 @@ class Diagnoser {
       const TripIntegral total = integrate_trip(m.trip, co2, m.trip.time_s.front(), m.trip.time_s.back());
       p.measured_g = total.co2_g;
       p.distance_km = total.distance_km;
+      refuse_zero_base(p);
       trips_.push_back(std::move(p));
     }
     if (trips_.empty()) {
@@ -158,6 +161,18 @@ class Diagnoser {
   }
 
  private:
+  // A trip's gap is a percentage of its measured g/km: with no CO2 or no distance measured there is
+  // no base to take it of (it would read inf % or nan %), so the trip is refused up front.
+  static void refuse_zero_base(const PreparedRoadTrip& p) {
+    if (p.measured_g > 0.0 && p.distance_km > 0.0 && std::isfinite(p.measured_g / p.distance_km)) return;
+    char what[200];
+    std::snprintf(what, sizeof what,
+                  "measures %.3g g of CO2 over %.3g km: a gap in percent of that is not a number; leave the trip "
+                  "out (or check its fuel or CO2 column)",
+                  p.measured_g, p.distance_km);
+    throw InputError(p.trip->source, "", what);
+  }
+
   Simulated simulate(const VehicleParams& params, const PreparedRoadTrip& p) const {
     SimulationOptions sim = options_.simulation;
     sim.record_history = true;

@@ -73,6 +73,24 @@ TEST(Diagnose, CalibratesOnTheLabTripWhenGivenASpec) {
   EXPECT_LT(std::abs(report["trips"][0]["before_error_pct"].get<double>()), 3.0);  // the calibration's own goal
 }
 
+TEST(Diagnose, ATripWithoutMeasuredCo2IsRefusedNotReportedAsNan) {
+  // A trip whose fuel reads 0 throughout: its gap in percent has no base (it would be inf or nan %).
+  std::string csv = "time_s,speed_kmh,fuel_gps\n";
+  for (int t = 0; t <= 600; ++t) {
+    const double speed_kmh = t < 60 ? t * 0.8 : (t < 540 ? 48.0 : (600 - t) * 0.8);
+    csv += std::to_string(t) + "," + std::to_string(speed_kmh) + ",0\n";
+  }
+  const auto trip = temp_file("zero_fuel_trip.csv", csv);
+  const auto dir = temp_path("diagnose_zero_fuel");
+  std::filesystem::remove_all(dir);
+  const CliRun r = run_cli("diagnose --model " + kModelH + " --trip " + trip.string() + " --report " + dir.string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(trip.string()), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not a number"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("inf %"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "report.md"));
+}
+
 TEST(Diagnose, BadArgumentsExitTwoAndSayWhy) {
   const std::string out = " --report " + temp_path("diagnose_bad").string();
   const std::string trip = " --trip " + kCamry + "61811013_hwfet_x2.trip.csv";
