@@ -19,6 +19,7 @@
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
 #include "io/model_json.hpp"
+#include "io/output_text.hpp"
 #include "io/vehicle_json.hpp"
 #include "measured_data.hpp"
 #include "vehicle_options.hpp"
@@ -101,7 +102,7 @@ std::string residuals_csv(const DiagnosisResult& d, const std::vector<std::strin
   for (std::size_t j = 0; j < d.trips.size(); ++j) {
     const TripDiagnosis& t = d.trips[j];
     for (std::size_t i = 0; i < t.time_s.size(); ++i) {
-      csv << names[j];
+      csv << csv_field(names[j]);  // a file name may hold a comma
       for (const auto& [values, format] : {std::pair{&t.time_s, "%.2f"},
                                            {&t.speed_kmh, "%.2f"},
                                            {&t.accel_mps2, "%.3f"},

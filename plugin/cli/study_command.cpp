@@ -1,10 +1,12 @@
 // `lab2road study STUDY.json --out DIR [--jobs N]`: every variant × seed of a study as its own
 // `lab2road run` process (libsumo holds one simulation per process), N at a time; then the comparison.
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -59,6 +61,22 @@ std::string last_line(const std::filesystem::path& log) {
     if (!line.empty()) last = line;
   }
   return last;
+}
+
+// Waits for a run to end. A stop asked of the study alone (SIGTERM from a batch scheduler, which
+// does not signal the process group as a terminal's Ctrl-C does) is passed on to the running runs,
+// once, so that they write their partial outputs now instead of running to their end.
+pid_t wait_for_run(const std::map<pid_t, const StudyRun*>& running, const std::atomic<bool>& stop, bool& passed_on,
+                   int& status) {
+  while (true) {
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid != 0) return pid;
+    if (stop.load() && !passed_on) {
+      for (const auto& [child, run] : running) kill(child, SIGTERM);
+      passed_on = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 // Under mpirun (or srun), each rank takes every size-th run of the list; rank 0 gathers the failures
@@ -166,6 +184,7 @@ int study_command(int argc, const char* const* argv) {
   std::vector<std::string> failed;
   std::map<pid_t, const StudyRun*> running;
   std::size_t next = 0;
+  bool stop_passed_on = false;
   const auto progress = [&] {
     if (world.rank != 0) return;
     std::fprintf(stderr, "\rlab2road study: %zu of %zu runs done (%zu resumed), %zu running, %zu failed%s   ", done,
@@ -184,8 +203,8 @@ int study_command(int argc, const char* const* argv) {
     progress();
     if (running.empty()) break;
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) continue;  // interrupted by the signal: wait again
+    const pid_t pid = wait_for_run(running, stop, stop_passed_on, status);
+    if (pid < 0) continue;
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const StudyRun& run = *it->second;
