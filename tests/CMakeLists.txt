@@ -37,7 +37,8 @@ target_compile_definitions(model_tests PRIVATE
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 
 # Tests of the command-line tool run the built executable, as a user does.
-add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/cli_calibrate_test.cpp plugin/run_test.cpp plugin/cli_diagnose_test.cpp plugin/cli_study_test.cpp)
+add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/cli_calibrate_test.cpp plugin/run_test.cpp plugin/cli_diagnose_test.cpp
+  plugin/cli_study_test.cpp plugin/failure_injection_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(cli_tests lab2road)
 target_compile_definitions(cli_tests PRIVATE
