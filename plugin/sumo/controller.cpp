@@ -154,10 +154,30 @@ pid_t start_sumo(const RunOptions& options) {
 }
 #endif
 
+// Waits for sumo-gui to quit after the connection closed (--quit-on-end): 10 s at most, then it is
+// ended, so that a sumo-gui holding an error dialog open cannot keep lab2road waiting.
+void reap_sumo_gui(pid_t sumo_gui) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  int status = 0;
+  while (waitpid(sumo_gui, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(sumo_gui, SIGTERM);
+      wait_for_program(sumo_gui);
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
 // Closes the connection (TraCI) or the simulation (libsumo), and waits for sumo-gui to quit.
 void close_sumo(pid_t sumo_gui) {
-  S::Simulation::close();
-  if (sumo_gui > 0) wait_for_program(sumo_gui);
+  try {
+    S::Simulation::close();
+  } catch (...) {
+    if (sumo_gui > 0) reap_sumo_gui(sumo_gui);
+    throw;
+  }
+  if (sumo_gui > 0) reap_sumo_gui(sumo_gui);
 }
 
 }  // namespace
@@ -168,6 +188,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   Fleet fleet(options.sumocfg, environment.fleet_file, environment.on_missing, environment.effects,
               environment.road_load_override);
   fleet.load_all_named();  // a bad model file fails before SUMO starts
+  prepare_run_outputs(options.out_dir);  // so does an output folder that cannot be written
   const auto net_files = sumocfg_inputs(options.sumocfg, "net-file");
   const NetworkGeometry geometry = net_files.empty() ? NetworkGeometry() : NetworkGeometry(net_files.front());
   const std::vector<EdgeSpeedLimit> speed_limits =
@@ -210,6 +231,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
     while (S::Simulation::getMinExpectedNumber() > 0 && (end_s < 0 || report.simulated_s < end_s - 1e-9)) {
       if (stop.load()) {
         report.partial = true;
+        report.partial_reason = "interrupted (SIGINT or SIGTERM)";
         break;
       }
       S::Simulation::step();
@@ -299,11 +321,22 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
       S::GUI::screenshot("View #0", options.screenshot.string());
       S::Simulation::step();
     }
-  } catch (...) {
+  } catch (const InputError&) {
     close_sumo(sumo_gui);
     throw;
+  } catch (const std::exception& error) {
+    // SUMO failing mid-run (a route it cannot use, a broken input it reads as it goes): what was
+    // simulated until then is accounted and written, marked partial, and the run fails.
+    report.partial = true;
+    char simulated[64];
+    std::snprintf(simulated, sizeof simulated, "SUMO failed after %g s: ", report.simulated_s);
+    report.partial_reason = simulated + std::string(error.what());
   }
-  close_sumo(sumo_gui);
+  try {
+    close_sumo(sumo_gui);
+  } catch (const std::exception&) {
+    if (!report.partial) throw;  // closing after SUMO's own failure may fail too; the first error is the one to say
+  }
   progress(true);
 
   running.finish();
