@@ -1,5 +1,9 @@
 // `lab2road run`: a SUMO scenario end to end, embedded (libsumo), every vehicle with its own model.
+#include <sys/prctl.h>
+#include <unistd.h>
+
 #include <boost/program_options.hpp>
+#include <csignal>
 #include <cstdlib>
 #include <dlfcn.h>
 #include <fstream>
@@ -29,7 +33,19 @@ RunScenarioFunction load_controller(bool gui) {
   return reinterpret_cast<RunScenarioFunction>(symbol);
 }
 
+// A study's run (LAB2ROAD_STOP_WITH_PARENT names the study's pid) stops, with partial outputs, when its
+// study ends without waiting for it (kill -9, an MPI rank that dies): it must not go on writing into a
+// folder that the study's next start resumes.
+void stop_with_the_study() {
+  const char* study_pid = std::getenv("LAB2ROAD_STOP_WITH_PARENT");
+  if (study_pid == nullptr) return;
+  stop_on_interrupt();  // SIGTERM asks for a stop
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (std::to_string(getppid()) != study_pid) std::raise(SIGTERM);  // the study ended before prctl
+}
+
 int run_or_gui(int argc, const char* const* argv, bool gui) {
+  stop_with_the_study();
   po::options_description options(
       gui ? "lab2road gui: the same as run, in sumo-gui (over TraCI), vehicles coloured by their CO2 rate\n\n"
             "usage: lab2road gui SCENARIO.sumocfg --out DIR [options]\n\noptions"

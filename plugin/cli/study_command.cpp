@@ -36,6 +36,7 @@ namespace {
 // Starts `lab2road run ARGS` (this very executable) with its output in run_dir/run.log; returns the
 // child's pid.
 pid_t start_run(const StudyRun& run) {
+  setenv("LAB2ROAD_STOP_WITH_PARENT", std::to_string(getpid()).c_str(), 1);  // run_command.cpp: ends with us
   std::filesystem::create_directories(run.out_dir);
   std::vector<std::string> command{std::filesystem::read_symlink("/proc/self/exe").string(), "run"};
   command.insert(command.end(), run.arguments.begin(), run.arguments.end());

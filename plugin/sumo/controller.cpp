@@ -19,15 +19,15 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
-#include <csignal>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <thread>
-#include <nlohmann/json.hpp>
 
 #include "accounting.hpp"
 #include "fleet_run.hpp"
@@ -64,7 +64,7 @@ int colour_bin(double co2_gps) {
 }
 libsumo::TraCIColor bin_colour(int bin) {
   static const std::array<libsumo::TraCIColor, 7> colours{
-      libsumo::TraCIColor(0, 170, 0), libsumo::TraCIColor(110, 200, 0), libsumo::TraCIColor(200, 220, 0),
+      libsumo::TraCIColor(0, 170, 0),   libsumo::TraCIColor(110, 200, 0), libsumo::TraCIColor(200, 220, 0),
       libsumo::TraCIColor(255, 200, 0), libsumo::TraCIColor(255, 140, 0), libsumo::TraCIColor(240, 70, 0),
       libsumo::TraCIColor(200, 0, 0)};
   return colours[static_cast<std::size_t>(bin)];
@@ -75,9 +75,11 @@ double result_double(const libsumo::TraCIResults& results, int variable) {
 }
 
 std::vector<std::string> sumo_command(const RunOptions& options) {
-  std::vector<std::string> command{kOverTraci ? "sumo-gui" : "sumo", "-c", options.sumocfg.string(), "--no-step-log",
-                                   "true", "--duration-log.disable", "true"};
-  if (kOverTraci) command.insert(command.end(), {"--start", "true", "--quit-on-end", "true", "--window-size", "1200,800"});
+  std::vector<std::string> command{
+      kOverTraci ? "sumo-gui" : "sumo", "-c",  options.sumocfg.string(), "--no-step-log", "true",
+      "--duration-log.disable",         "true"};
+  if (kOverTraci)
+    command.insert(command.end(), {"--start", "true", "--quit-on-end", "true", "--window-size", "1200,800"});
   if (options.step_length_s) command.insert(command.end(), {"--step-length", std::to_string(*options.step_length_s)});
   if (options.seed) command.insert(command.end(), {"--seed", std::to_string(*options.seed)});
   if (options.demand_scale) command.insert(command.end(), {"--scale", std::to_string(*options.demand_scale)});
@@ -129,9 +131,9 @@ pid_t start_sumo(const RunOptions& options) {
     if (waitpid(pid, &status, WNOHANG) == pid) {
       ProcessResult ended = process_result_from_status(status);
       ended.output = last_log_line(log);
-      throw InputError(options.sumocfg.string(), "",
-                       "sumo-gui could not load the scenario (" + ended.describe() + "; its output: " + log.string() +
-                           ")");
+      throw InputError(
+          options.sumocfg.string(), "",
+          "sumo-gui could not load the scenario (" + ended.describe() + "; its output: " + log.string() + ")");
     }
     try {
       S::Simulation::init(port, 0);
@@ -187,7 +189,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   const RunEnvironment& environment = options.environment;
   Fleet fleet(options.sumocfg, environment.fleet_file, environment.on_missing, environment.effects,
               environment.road_load_override);
-  fleet.load_all_named();  // a bad model file fails before SUMO starts
+  fleet.load_all_named();                // a bad model file fails before SUMO starts
   prepare_run_outputs(options.out_dir);  // so does an output folder that cannot be written
   const auto net_files = sumocfg_inputs(options.sumocfg, "net-file");
   const NetworkGeometry geometry = net_files.empty() ? NetworkGeometry() : NetworkGeometry(net_files.front());
@@ -262,7 +264,9 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
         // Over TraCI: the subscription's values (a new subscription answers from the next step on).
         const auto values = kOverTraci ? subscribed.find(id) : subscribed.end();
         const bool have = values != subscribed.end() && !values->second.empty();
-        const auto get = [&](int variable, auto getter) { return have ? result_double(values->second, variable) : getter(id); };
+        const auto get = [&](int variable, auto getter) {
+          return have ? result_double(values->second, variable) : getter(id);
+        };
         const double speed_mps = get(libsumo::VAR_SPEED, S::Vehicle::getSpeed);
         if (track.route_index < 0) {
           track.previous_speed_mps = speed_mps - get(libsumo::VAR_ACCELERATION, S::Vehicle::getAcceleration) * dt_s;
@@ -276,7 +280,8 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
                  : S::Vehicle::getRouteIndex(id);
         if (route_index != track.route_index) {
           track.route_index = route_index;
-          const std::string road = have ? values->second.at(libsumo::VAR_ROAD_ID)->getString() : S::Vehicle::getRoadID(id);
+          const std::string road =
+              have ? values->second.at(libsumo::VAR_ROAD_ID)->getString() : S::Vehicle::getRoadID(id);
           // Junction-internal edges (":…") count to the edge the vehicle came from.
           if (!road.empty() && (road[0] != ':' || running.edge(i) == kNoEdge)) {
             running.edge(i) = accounting.edge_index(road);
@@ -351,7 +356,8 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   summary["parameters"]["end_s"] = end_s;
   summary["parameters"]["seed"] = options.seed ? nlohmann::json(*options.seed) : nlohmann::json(nullptr);
   summary["parameters"]["speed_limits"] = options.speed_limits;
-  summary["parameters"]["demand_scale"] = options.demand_scale ? nlohmann::json(*options.demand_scale) : nlohmann::json(1.0);
+  summary["parameters"]["demand_scale"] =
+      options.demand_scale ? nlohmann::json(*options.demand_scale) : nlohmann::json(1.0);
   summary["parameters"]["compare_sumo"] = options.compare_sumo_class;
   write_run_outputs(options.out_dir, accounting, summary, report, fleet.generic_vehicle_count(), comparing);
   return report;
@@ -361,12 +367,12 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
 
 #ifdef LAB2ROAD_TRACI
 extern "C" lab2road::RunReport lab2road_run_scenario_traci(const lab2road::RunOptions& options,
-                                                          const std::atomic<bool>& stop) {
+                                                           const std::atomic<bool>& stop) {
   return lab2road::run_scenario(options, stop);
 }
 #else
 extern "C" lab2road::RunReport lab2road_run_scenario(const lab2road::RunOptions& options,
-                                                    const std::atomic<bool>& stop) {
+                                                     const std::atomic<bool>& stop) {
   return lab2road::run_scenario(options, stop);
 }
 #endif

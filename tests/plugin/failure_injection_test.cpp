@@ -335,6 +335,34 @@ bool running(pid_t pid) {
   return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] != 'Z';
 }
 
+TEST(FailureInjection, AStudyKilledOutrightTakesItsRunsWithIt) {
+  // kill -9 of the study (the OOM killer, a lost node): its runs of the town, each many seconds of
+  // traffic, stop at once with partial outputs instead of writing on into folders nobody waits for.
+  const fs::path study = temp_file("town_study_killed.json", R"({"scenario": ")" + kTown + R"(", "seeds": [1],
+      "variants": [{"name": "heavy", "effects": {"payload_mass": 300}}]})");
+  const fs::path dir = fresh_dir("study_killed_outright");
+  const fs::path log = temp_path("study_killed_outright.log");
+  const pid_t pid = spawn({"study", study.string(), "--out", dir.string(), "--jobs", "2"}, log, {}, true);
+  std::vector<pid_t> runs;
+  for (int tries = 0; tries < 400 && runs.size() < 2; ++tries) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    runs = children_of(pid);
+  }
+  ASSERT_EQ(runs.size(), 2u) << read_file(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  kill(pid, SIGKILL);
+  EXPECT_EQ(wait_exit_status(pid), 128 + SIGKILL);
+  for (const pid_t run : runs) {
+    for (int tries = 0; tries < 400 && running(run); ++tries)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_FALSE(running(run)) << "a run of the killed study goes on";
+  }
+  for (const char* run : {"baseline/seed_1", "heavy/seed_1"}) {
+    if (fs::exists(dir / run / "summary.json")) expect_valid_outputs(dir / run, true);
+  }
+  EXPECT_TRUE(temporaries(dir).empty());
+}
+
 // The process of MPI rank `rank` running a study into `dir`, or 0 (from /proc: its environment).
 pid_t mpi_rank_process(int rank, const fs::path& dir) {
   std::error_code error;
@@ -388,10 +416,11 @@ TEST(FailureInjection, AnMpiRankThatDiesIsReportedAndTheStudyResumes) {
   kill(rank1, SIGKILL);
   EXPECT_NE(wait_exit_status(mpirun), 0) << read_file(log);
   EXPECT_NE(read_file(log).find("signal 9"), std::string::npos) << "mpirun says the rank died\n" << read_file(log);
-  // A run the dead rank had started may outlive it (reparented); it is let finish before resuming.
+  // The runs the dead rank had started end with it (LAB2ROAD_STOP_WITH_PARENT), as partial runs.
   for (const pid_t run : its_runs) {
     for (int tries = 0; tries < 300 && running(run); ++tries)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_FALSE(running(run)) << "a run of the dead rank goes on";
   }
   kill(-mpirun, SIGKILL);  // whatever is left of the job
   expect_every_run_valid_or_absent(dir);
