@@ -51,6 +51,8 @@ add_library(lab2road_model
   src/io/atomic_file.cpp
   src/io/output_text.cpp
   src/io/input_file.cpp
+  src/io/json_text.cpp
+  src/io/range.cpp
   src/io/cycles.cpp
   src/io/trip_csv.cpp
   src/io/bags_csv.cpp

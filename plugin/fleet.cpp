@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <pugixml.hpp>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,6 +43,21 @@ VehicleSpec generic_spec(const std::string& vclass) {
   return spec;
 }
 
+// SUMO's built-in vTypes (1.15), which a scenario's vehicles get without a type of their own.
+constexpr const char* kSumoDefaultTypes[] = {"DEFAULT_VEHTYPE",  "DEFAULT_PEDTYPE",  "DEFAULT_BIKETYPE",
+                                             "DEFAULT_TAXITYPE", "DEFAULT_RAILTYPE", "DEFAULT_CONTAINERTYPE"};
+
+// "a, b, c" (at most 20 names, then "…").
+std::string list_of(const std::set<std::string>& names) {
+  std::string text;
+  std::size_t count = 0;
+  for (const std::string& name : names) {
+    if (count++ == 20) return text + ", ...";
+    text += (text.empty() ? "" : ", ") + name;
+  }
+  return text;
+}
+
 bool is_passenger_class(const std::string& vclass) {
   return vclass.empty() || vclass == "passenger" || vclass == "private" || vclass == "taxi" || vclass == "evehicle" ||
          vclass == "custom1" || vclass == "custom2";
@@ -72,9 +88,15 @@ Fleet::Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& 
   std::vector<std::filesystem::path> files = sumocfg_inputs(sumocfg, "additional-files");
   const auto routes = sumocfg_inputs(sumocfg, "route-files");
   files.insert(files.end(), routes.begin(), routes.end());
+  // The scenario's types: a mapping may only name these (known only when the sumocfg could be read).
+  std::set<std::string> scenario_types(std::begin(kSumoDefaultTypes), std::end(kSumoDefaultTypes));
+  const bool types_known = pugi::xml_document().load_file(sumocfg.c_str());
   for (const auto& file : files) {
     pugi::xml_document doc;
     if (!doc.load_file(file.c_str())) continue;  // SUMO itself reports unreadable inputs
+    for (const pugi::xpath_node found : doc.select_nodes("//vType|//vTypeDistribution")) {
+      scenario_types.insert(found.node().attribute("id").value());
+    }
     for (const pugi::xpath_node found : doc.select_nodes("//vType")) {
       const pugi::xml_node vtype = found.node();
       const std::string value = param_value(vtype);
@@ -122,6 +144,11 @@ Fleet::Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& 
       }
       const std::string file = resolve(fleet_file, rest).string();
       const std::string id = line.substr(0, comma);
+      if (types_known && !scenario_types.count(id)) {
+        throw InputError(fleet_file.string(), "line " + std::to_string(line_number),
+                         "vType '" + id + "' is not in the scenario " + sumocfg_ +
+                             "; expected one of its vTypes or vTypeDistributions: " + list_of(scenario_types));
+      }
       std::vector<std::string> ids{id};
       if (const auto members = distributions_.find(id); members != distributions_.end()) {
         ids.insert(ids.end(), members->second.begin(), members->second.end());

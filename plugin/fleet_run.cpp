@@ -94,6 +94,7 @@ void FleetRun::advance(double dt_s, double step_start_s, const std::vector<doubl
     const Totals step{out.co2_gps * dt_s, out.fuel_gps * dt_s, inputs_[i].speed_mps * dt_s / 1000.0, dt_s,
                       sumo_co2_g != nullptr ? (*sumo_co2_g)[i] : 0.0};
     accounting_.add(edges_[i], step_start_s, step, out.coolant_c < kColdEngineCoolant_c, trips_[i]);
+    if (out.power_limited) power_limited_s_ += dt_s;
   }
   vehicle_steps_ += ids_.size();
 }

@@ -54,6 +54,8 @@ class FleetRun {
   void finish();
 
   std::size_t vehicle_steps() const { return vehicle_steps_; }
+  // Vehicle-seconds whose demand exceeded the engine's full-load power (run at full load instead).
+  double power_limited_s() const { return power_limited_s_; }
 
  private:
   struct Parked {  // a teleporting vehicle
@@ -79,6 +81,7 @@ class FleetRun {
   std::unordered_map<std::string, std::size_t> index_;
   std::map<std::string, Parked> teleporting_;  // ordered: outputs are reproducible
   std::size_t vehicle_steps_ = 0;
+  double power_limited_s_ = 0.0;
 };
 
 }  // namespace lab2road

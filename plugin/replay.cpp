@@ -233,6 +233,7 @@ RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop
   }
   running.finish();
   report.vehicle_steps = running.vehicle_steps();
+  report.power_limited_s = running.power_limited_s();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   nlohmann::json summary;

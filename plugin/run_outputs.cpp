@@ -70,6 +70,7 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
   summary["simulated_s"] = report.simulated_s;
   summary["wall_s"] = report.wall_s;
   summary["vehicle_steps"] = report.vehicle_steps;
+  summary["power_limited_s"] = report.power_limited_s;
   summary["counts"]["generic_model_vehicles"] = generic_model_vehicles;
   // SUMO's CO2 beside ours, when compared: two more columns or attributes.
   const std::string sumo_header = with_sumo_co2 ? ",sumo_co2_g,sumo_co2_gkm" : "";

@@ -19,6 +19,7 @@ struct RunReport {
   double simulated_s = 0.0;
   double wall_s = 0.0;
   std::size_t vehicle_steps = 0;
+  double power_limited_s = 0.0;  // vehicle-seconds at the engine's full load, the demand above it
 };
 
 // The run's environment for summary.json ("parameters").

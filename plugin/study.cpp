@@ -2,15 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "effects.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
+#include "io/json_text.hpp"
 #include "io/output_text.hpp"
 
 namespace lab2road {
@@ -43,6 +46,9 @@ double number(const json& obj, const std::string& where, const char* key, double
   return x;
 }
 
+// SUMO's --seed: a non-negative int.
+constexpr std::uint64_t kMaxSeed = 2147483647;
+
 RunChanges read_changes(const json& obj, const std::string& where, const std::filesystem::path& file) {
   const std::string source = file.string();
   if (!obj.is_object()) throw InputError(source, "key '" + where + "'", "expected an object of changes");
@@ -72,6 +78,12 @@ RunChanges read_changes(const json& obj, const std::string& where, const std::fi
       }
       if (!value.is_number() || !std::isfinite(value.get<double>())) {
         throw InputError(source, "key '" + prefix + "effects." + name + "'", "expected a number (the strength)");
+      }
+      try {
+        Effects checked;  // the strength's range, as a run checks it, said with the key
+        set_effect(checked, name, value.get<double>());
+      } catch (const std::invalid_argument& error) {
+        throw InputError(source, "key '" + prefix + "effects." + name + "'", error.what());
       }
       c.effects[name] = value.get<double>();
     }
@@ -142,8 +154,8 @@ std::string number_text(double x) {
 
 Study parse_study(const std::string& text, const std::filesystem::path& path) {
   const std::string source = path.string();
-  const json root = json::parse(text, nullptr, false);
-  if (root.is_discarded() || !root.is_object()) throw InputError(source, "", "not a JSON object (a study file)");
+  const json root = parse_json_text(text, source);
+  if (!root.is_object()) throw InputError(source, "", "not a JSON object (a study file)");
   static const std::set<std::string> kKeys = {"scenario", "seeds", "end_s", "baseline", "variants", "description"};
   for (const auto& [key, value] : root.items()) {
     if (!kKeys.count(key)) {
@@ -163,9 +175,16 @@ Study parse_study(const std::string& text, const std::filesystem::path& path) {
   if (root.contains("seeds")) {
     const json& seeds = root.at("seeds");
     if (!seeds.is_array() || seeds.empty()) throw InputError(source, "key 'seeds'", "expected a list of integers");
-    for (const json& s : seeds) {
-      if (!s.is_number_integer()) throw InputError(source, "key 'seeds'", "expected integers, got " + s.dump());
-      study.seeds.push_back(s.get<int>());
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      const json& s = seeds[k];
+      const std::string key = "key 'seeds[" + std::to_string(k) + "]'";
+      if (!s.is_number_integer()) throw InputError(source, key, "expected integers, got " + describe_json(s));
+      // SUMO's --seed is an int: a larger one would wrap to a negative seed.
+      const bool in_range = s.is_number_unsigned() ? s.get<std::uint64_t>() <= kMaxSeed : s.get<std::int64_t>() >= 0;
+      if (!in_range) {
+        throw InputError(source, key, "seed " + s.dump() + " is outside 0.." + std::to_string(kMaxSeed));
+      }
+      study.seeds.push_back(static_cast<int>(s.get<std::int64_t>()));
     }
     if (std::set<int>(study.seeds.begin(), study.seeds.end()).size() != study.seeds.size()) {
       throw InputError(source, "key 'seeds'", "a seed appears twice");

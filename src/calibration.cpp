@@ -359,19 +359,24 @@ class Calibrator {
  public:
   Calibrator(const VehicleParams& generic, std::span<const MeasuredTrip> trips, const CalibrationOptions& options)
       : generic_(generic), params_(generic), options_(options) {
+    stage("signals and time shifts");
     for (const MeasuredTrip& m : trips) prepared_.push_back(prepare(m));
   }
 
   CalibrationResult run() {
+    stage("idle speed and gears");
     fit_idle_speed();
     fit_gears();
     fit_converter_stall();
+    stage("electrics and start-stop");
     fit_electrics();
     fit_start_stop();
     // Coolant and fuel depend on each other: the warm-up follows the fuel burnt, the cold-start fuel
     // the coolant. Fitted twice, in turn; the second round's records replace the first's.
     for (int round = 0; round < 2; ++round) {
       const std::size_t fitted = result_.fitted.size(), not_fitted = result_.not_fitted.size();
+      stage(round == 0 ? "thermal model and Willans line, round 1 of 2"
+                       : "thermal model and Willans line, round 2 of 2");
       fit_thermal();
       fit_willans();
       if (round == 0) {
@@ -379,6 +384,7 @@ class Calibrator {
         result_.not_fitted.resize(not_fitted);
       }
     }
+    stage("trace smoothing, converter drag and fuel cut-off delay");
     fit_trace_smoothing();
     fit_converter_drag();
     fit_fuel_cut_delay();
@@ -387,12 +393,17 @@ class Calibrator {
       for (const NotFitted& nf : result_.not_fitted) reasons += "\n  " + nf.component + ": " + nf.reason;
       throw CalibrationRefused("nothing could be fitted from the data:" + reasons);
     }
+    stage("fit quality");
     compute_quality();
     result_.params = params_;
     return std::move(result_);
   }
 
  private:
+  void stage(std::string_view name) const {
+    if (options_.on_stage) options_.on_stage(name);
+  }
+
   bool only_time_shifts() const {
     return std::all_of(result_.fitted.begin(), result_.fitted.end(),
                        [](const FitRecord& r) { return r.component == "time_shift"; });
@@ -434,6 +445,12 @@ class Calibrator {
     }
     const std::string co2_column = measured_co2_source(trip);
     std::vector<double> co2 = measured_co2_gps(trip, generic_.fuel_constants);
+    if (!co2.empty() && std::none_of(co2.begin(), co2.end(), [](double v) { return v > 0.0; })) {
+      // A car that moves burns fuel: a rate never above zero is a broken or unconnected signal, and a
+      // model fitted around it would say so nowhere.
+      throw CalibrationRefused(trip.source + ": column '" + co2_column +
+                               "' is never above 0; expected a measured fuel or CO2 rate (or leave the column out)");
+    }
     if (!co2.empty()) p.co2_usable = usable(trip, co2_column.c_str(), co2, "willans");
 
     // Time shifts against the generic model's simulation of the same speed trace.

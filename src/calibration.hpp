@@ -6,9 +6,11 @@
 // fitted, and the reason is given; nothing unfitted is reported as fitted.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "validation.hpp"
@@ -92,6 +94,9 @@ struct CalibrationOptions {
   // loads cannot tell the extended terms from one another, and they extrapolate badly
   // (docs/calibration.md, "The Willans line's shape").
   bool extended_willans_shape = false;
+  // Called as each stage begins ("gears", "thermal and Willans, round 1", …), for a progress line: a
+  // calibration on 100 000 samples takes minutes. Empty: nothing is called.
+  std::function<void(std::string_view stage)> on_stage;
 };
 
 struct CalibrationResult {

@@ -105,6 +105,7 @@ class Diagnoser {
 
   DiagnosisResult run() {
     DiagnosisResult result;
+    stage("the base model's residuals");
     std::vector<Simulated> before;
     for (const PreparedRoadTrip& p : trips_) before.push_back(simulate(base_, p));
     result.before_mae_pct = mean_abs_error_pct(before);
@@ -118,6 +119,8 @@ class Diagnoser {
       base_sse_held_out_[static_cast<std::size_t>(fold)] = sse(base_, Samples{fold, true});
     }
     for (const EffectInfo& info : effect_catalogue()) {
+      stage("effect " + std::string(info.name) + " (" + std::to_string(result.candidates.size() + 1) + " of " +
+            std::to_string(effect_catalogue().size()) + ")");
       CandidateEffect candidate;
       candidate.effect = std::string(info.name);
       candidate.unit = std::string(info.unit);
@@ -152,6 +155,7 @@ class Diagnoser {
       result.unit = best.unit;
       result.model = with_effect(*info, best.strength);
     }
+    stage("the model with the effect");
     std::vector<Simulated> after;
     for (const PreparedRoadTrip& p : trips_) after.push_back(simulate(result.model, p));
     result.after_mae_pct = mean_abs_error_pct(after);
@@ -171,6 +175,10 @@ class Diagnoser {
                   "out (or check its fuel or CO2 column)",
                   p.measured_g, p.distance_km);
     throw InputError(p.trip->source, "", what);
+  }
+
+  void stage(const std::string& name) const {
+    if (options_.on_stage) options_.on_stage(name);
   }
 
   Simulated simulate(const VehicleParams& params, const PreparedRoadTrip& p) const {

@@ -8,8 +8,10 @@
 // the best only when it explains a significant share of the residual, else `none`.
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "validation.hpp"
@@ -24,6 +26,9 @@ struct DiagnosisOptions {
   double min_explained_share = 0.5;  // of the cross-validated residual, for an effect to be named
   double min_gap_pct = 1.0;          // below this mean absolute trip error there is nothing to explain
   double window_s = 120.0;           // length of the windows the cumulative error is located in
+  // Called as each stage begins (the base model's residuals, each candidate effect), for a progress
+  // line: a diagnosis of 100 000 samples takes minutes. Empty: nothing is called.
+  std::function<void(std::string_view stage)> on_stage;
 };
 
 struct TripDiagnosis {

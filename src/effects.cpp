@@ -5,19 +5,21 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "io/range.hpp"
+
 namespace lab2road {
 
 const std::array<EffectInfo, 7>& effect_catalogue() {
   static const std::array<EffectInfo, 7> catalogue{{
-      {"payload_mass", "kg", "mass added to the vehicle", &Effects::payload_mass_kg},
-      {"rolling_resistance", "-", "factor on F0 (F0 *= 1 + strength)", &Effects::rolling_resistance_factor},
-      {"aero_drag", "-", "factor on F2 (F2 *= 1 + strength)", &Effects::aero_drag_factor},
+      {"payload_mass", "kg", "mass added to the vehicle", &Effects::payload_mass_kg, -1000, 5000},
+      {"rolling_resistance", "-", "factor on F0 (F0 *= 1 + strength)", &Effects::rolling_resistance_factor, -1, 10},
+      {"aero_drag", "-", "factor on F2 (F2 *= 1 + strength)", &Effects::aero_drag_factor, -1, 10},
       {"auxiliary_load_ambient", "kW/K", "engine load per K of ambient temperature above 20 °C (A/C)",
-       &Effects::auxiliary_load_ambient_kw_per_k},
-      {"auxiliary_load_constant", "kW", "constant electric consumers", &Effects::auxiliary_load_constant_kw},
+       &Effects::auxiliary_load_ambient_kw_per_k, -1, 2},
+      {"auxiliary_load_constant", "kW", "constant electric consumers", &Effects::auxiliary_load_constant_kw, -5, 50},
       {"altitude_engine", "1/km", "fractional fuel penalty per km of altitude under load",
-       &Effects::altitude_engine_per_km},
-      {"cold_start", "-", "factor on the cold-engine penalty", &Effects::cold_start_factor},
+       &Effects::altitude_engine_per_km, -1, 2},
+      {"cold_start", "-", "factor on the cold-engine penalty", &Effects::cold_start_factor, -1, 20},
   }};
   return catalogue;
 }
@@ -45,6 +47,10 @@ void set_effect(Effects& effects, std::string_view name, double strength) {
   }
   if (!std::isfinite(strength)) {
     throw std::invalid_argument("effect '" + std::string(name) + "': strength must be a finite number");
+  }
+  const Range range{info->min_strength, info->max_strength, info->unit.data() /* a literal: terminated */};
+  if (!range.contains(strength)) {
+    throw std::invalid_argument("effect '" + std::string(name) + "': " + outside_range("strength", strength, range));
   }
   effects.*(info->strength) = strength;
 }

@@ -23,6 +23,9 @@ struct EffectInfo {
   std::string_view unit;
   std::string_view meaning;
   double Effects::*strength;
+  // The strengths a run may ask for: a factor's 1 + strength stays >= 0; the rest beyond any plausible
+  // cause (the diagnosis searches within narrower ranges, strength_range in diagnosis.cpp).
+  double min_strength, max_strength;
 };
 
 inline constexpr double kAuxiliaryAmbientThreshold_c = 20.0;
@@ -32,7 +35,8 @@ const std::array<EffectInfo, 7>& effect_catalogue();
 // nullptr when the name is not in the catalogue.
 const EffectInfo* find_effect(std::string_view name);
 
-// Sets an effect by its catalogue name; throws std::invalid_argument naming the valid ids.
+// Sets an effect by its catalogue name; throws std::invalid_argument naming the valid ids, or the
+// strength's range when it is outside (or not finite).
 void set_effect(Effects& effects, std::string_view name, double strength);
 
 // Parses "name=value"; throws std::invalid_argument with what was expected.

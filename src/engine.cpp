@@ -41,6 +41,11 @@ double normalised_speed(const EngineParams& engine, double speed_rpm) {
 }
 }  // namespace
 
+double engine_speed_limit_rpm(const EngineParams& engine) {
+  return engine.idle_speed_rpm +
+         (kFullLoadPoints - 1) * kFullLoadSpeedStep * (engine.rated_speed_rpm - engine.idle_speed_rpm);
+}
+
 double full_load_power_kw(const EngineParams& engine, double speed_rpm) {
   const double curve_kw =
       engine.rated_power_kw * curve_fraction(engine.full_load_power_fraction, normalised_speed(engine, speed_rpm));

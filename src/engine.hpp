@@ -37,6 +37,10 @@ FullLoadCurve default_full_load_curve(bool diesel);
 FullLoadCurve with_torque_plateau(const FullLoadCurve& curve, double idle_speed_rpm, double rated_speed_rpm,
                                   double rated_power_kw, double max_torque_nm, double plateau_from_rpm);
 
+// The highest speed the engine model knows: the end of the full-load curve (1.2 of the way from idle
+// to rated speed beyond idle). A trace faster than the top gear allows is driven no faster than this.
+double engine_speed_limit_rpm(const EngineParams& engine);
+
 // Available power at an engine speed: the full-load curve, capped by the maximum torque.
 double full_load_power_kw(const EngineParams& engine, double speed_rpm);
 

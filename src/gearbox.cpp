@@ -47,8 +47,9 @@ int choose_manual(const GearboxParams& gearbox, const EngineParams& engine, doub
   if (best == 0) {
     // Below 1st gear's idle speed: the clutch slips to drive off, and is open when slowing to a stop.
     if (accel_mps2 < 0.0 && speed_mps * rpm_per_mps * gearbox.ratios[0] < engine.idle_speed_rpm) return 0;
-    best = 1;
-    // Above every gear's power at high speed: the lowest gear that does not over-rev.
+    // Above every gear's power at high speed: the lowest gear that does not over-rev; when every gear
+    // does (a trace beyond the car's top speed), the top gear, the least.
+    best = gearbox.gear_count;
     for (int gear = 1; gear <= gearbox.gear_count; ++gear) {
       if (speed_mps * rpm_per_mps * gearbox.ratios[gear - 1] <= engine.max_gear_speed_rpm) {
         best = gear;

@@ -130,6 +130,7 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
       result.wheel_energy_kwh += out.wheel_power_kw * h_s / 3600.0;
       result.positive_wheel_energy_kwh += std::max(0.0, out.wheel_power_kw) * h_s / 3600.0;
       result.power_limited_steps += out.power_limited ? 1 : 0;
+      result.power_limited_s += out.power_limited ? h_s : 0.0;
       ++result.steps;
       while (phase_index < result.phases.size() && time_s >= result.phases[phase_index].end_s) ++phase_index;
       if (phase_index < result.phases.size() && time_s >= result.phases[phase_index].start_s) {

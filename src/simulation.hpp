@@ -42,6 +42,7 @@ struct TripResult {
   double wheel_energy_kwh = 0.0;        // ∫ P_wheel dt (negative parts included)
   double positive_wheel_energy_kwh = 0.0;
   std::size_t steps = 0, power_limited_steps = 0;
+  double power_limited_s = 0.0;  // time the demand exceeded the full-load power (the engine at full load)
   double start_coolant_c = 0.0, end_coolant_c = 0.0;
   std::vector<PhaseResult> phases;
   std::vector<StepRecord> history;

@@ -60,6 +60,7 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
   // Torque back from the wheels to the crankshaft.
   double engine_speed_rpm = engine.idle_speed_rpm;
   double drive_kw = 0.0;
+  bool over_revved = false;
   if (choice.gear > 0) {
     const double wheel_torque_nm = force_n * params.dynamic_radius_m;
     const double overall_ratio = choice.gearbox_speed_rpm / (speed_mps * rpm_per_mps_per_ratio) *
@@ -73,6 +74,12 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
                                                  speed_mps, engine.idle_speed_rpm, engine.max_torque_nm, choice.gear);
     engine_speed_rpm = coupling.engine_speed_rpm;
     drive_kw = coupling.engine_torque_nm * rpm_to_radps(engine_speed_rpm) / 1000.0;
+    // Faster than the engine can turn in this gear (a trace beyond the car's top speed): the engine runs
+    // at its highest speed and, the demand beyond its power there, at full load: it never costs nothing.
+    if (engine_speed_rpm > engine_speed_limit_rpm(engine)) {
+      engine_speed_rpm = engine_speed_limit_rpm(engine);
+      over_revved = true;
+    }
     const bool locked = coupling.engine_speed_rpm == choice.gearbox_speed_rpm;
     if (locked && speed_mps > kInertiaMinSpeed_mps) {
       // Same gear, engine speed ∝ vehicle speed: dω/dt = ω·a/v. Shifts add no spike.
@@ -103,8 +110,8 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
       engine_kw = mechanical_kw + alternator_w / params.electrics.alternator_efficiency / 1000.0;
     } else {
       const double full_load_kw = full_load_power_kw(engine, engine_speed_rpm);
-      if (engine_kw > full_load_kw) {
-        engine_kw = full_load_kw;
+      if (engine_kw > full_load_kw || over_revved) {
+        engine_kw = std::min(engine_kw, full_load_kw);
         out.power_limited = true;
       }
       const double bmep = bmep_bar(std::max(0.0, engine_kw), engine_speed_rpm, engine.capacity_cc);

@@ -21,6 +21,8 @@ add_executable(model_tests
   src/io/atomic_file_test.cpp
   src/io/output_text_test.cpp
   src/io/input_file_test.cpp
+  src/io/json_text_test.cpp
+  src/io/range_test.cpp
   src/vehicle_model_test.cpp
   src/simulation_test.cpp
   src/signal_quality_test.cpp
@@ -38,7 +40,8 @@ gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 
 # Tests of the command-line tool run the built executable, as a user does.
 add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/cli_calibrate_test.cpp plugin/run_test.cpp plugin/cli_diagnose_test.cpp
-  plugin/cli_study_test.cpp plugin/failure_injection_test.cpp plugin/cli_hostile_names_test.cpp)
+  plugin/cli_study_test.cpp plugin/failure_injection_test.cpp plugin/cli_hostile_names_test.cpp
+  plugin/cli_hostile_input_test.cpp)
 target_link_libraries(cli_tests PRIVATE lab2road_coupling GTest::gtest_main)
 add_dependencies(cli_tests lab2road)
 target_compile_definitions(cli_tests PRIVATE

@@ -10,9 +10,12 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
+#include "io/json_text.hpp"
 #include "io/model_json.hpp"
 #include "io/vehicle_json.hpp"
 #include "measured_data.hpp"
+#include "option_ranges.hpp"
+#include "progress.hpp"
 
 #ifndef LAB2ROAD_VERSION
 #define LAB2ROAD_VERSION "0.0.0"
@@ -32,15 +35,15 @@ struct SpecInput {
 // A spec file, or a model file's spec (a recalibration starts from the spec again).
 SpecInput read_spec_input(const std::string& path) {
   const std::string text = read_input_file(path, "vehicle file");
-  nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
-  if (!document.is_discarded() && is_model_document(document)) {
+  nlohmann::json document = parse_json_text(text, path);  // names the line of a JSON syntax error
+  if (is_model_document(document)) {
     if (!document.contains("spec") || !document.at("spec").is_object()) {
       throw InputError(path, "key 'spec'", "missing; a model file holds the vehicle spec it was calibrated from");
     }
     nlohmann::json spec = document.at("spec");
     return {spec, parse_vehicle_spec(spec.dump(), path + " (spec)")};
   }
-  VehicleSpecFile spec = parse_vehicle_spec(text, path);  // names the line of a JSON syntax error
+  VehicleSpecFile spec = parse_vehicle_spec(text, path);
   return {document, std::move(spec)};
 }
 
@@ -98,14 +101,20 @@ int calibrate_command(int argc, const char* const* argv) {
     return kExitOk;
   }
   po::notify(vm);
-  if (calibration.max_time_shift_s < 0.0 || calibration.max_time_shift_s > 60.0) {
+  if (!kTimeShiftOption.contains(calibration.max_time_shift_s)) {
     throw std::invalid_argument("--max-time-shift-s: expected 0 to 60 s");
+  }
+  if (!kModelStepOption.contains(calibration.simulation.step_s)) {
+    throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
   }
   if (willans_shape != "classic" && willans_shape != "extended") {
     throw std::invalid_argument("--willans-shape: expected classic or extended, got '" + willans_shape + "'");
   }
   calibration.extended_willans_shape = willans_shape == "extended";
 
+  const StageProgress progress("calibrate");
+  calibration.on_stage = progress;
+  progress("reading the spec and the trips");
   const SpecInput input = read_spec_input(vehicle_path);
   for (const std::string& w : input.spec.warnings) std::cerr << "lab2road calibrate: warning: " << w << "\n";
   const GenericCalibration generic = generic_calibration(input.spec.spec);
@@ -130,6 +139,7 @@ int calibrate_command(int argc, const char* const* argv) {
   }
   const std::string model = calibrated_model_json(input.document, vehicle_path, result, data, LAB2ROAD_VERSION);
   write_file_atomically(out_path, model);
+  progress("model written");
 
   if (!report_dir.empty()) {
     ValidationReport report;

@@ -8,12 +8,13 @@
 
 #include "commands.hpp"
 #include "install_paths.hpp"
-#include "vehicle_options.hpp"
 #include "io/atomic_file.hpp"
 #include "io/cycles.hpp"
 #include "io/vehicle_json.hpp"
+#include "option_ranges.hpp"
 #include "simulation.hpp"
 #include "units.hpp"
+#include "vehicle_options.hpp"
 
 namespace lab2road::cli {
 
@@ -45,6 +46,12 @@ std::size_t power_limited_steps(const ProcedureResult& result) {
   return steps;
 }
 
+double power_limited_s(const ProcedureResult& result) {
+  double seconds = 0.0;
+  for (const TripResult& segment : result.segments) seconds += segment.power_limited_s;
+  return seconds;
+}
+
 nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& result, const LoadedVehicle& vehicle,
                            const std::vector<std::string>& warnings, double step_s) {
   const double density = params.fuel_constants.density_g_per_l;
@@ -72,6 +79,7 @@ nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& r
           {"start_coolant_c", result.start_coolant_c},
           {"step_s", step_s},
           {"power_limited_steps", power_limited_steps(result)},
+          {"power_limited_s", power_limited_s(result)},
           {"phases", phases},
           {"derived", vehicle.derived},
           {"warnings", warnings}};
@@ -91,6 +99,9 @@ void print_text(const ProcedureResult& result, const VehicleParams& params, doub
   }
   std::printf("%-12s %12.3f %10.1f %10.1f %18.2f%s\n", "total", result.distance_km, result.co2_g, result.co2_gkm,
               result.fuel_l_per_100km, result.weighting == Weighting::epa_ftp75 ? "   (EPA FTP-75 weighted)" : "");
+  if (const double limited_s = power_limited_s(result); limited_s > 0.0) {
+    std::printf("power-limited %.1f s (the engine at full load, short of the demand)\n", limited_s);
+  }
 }
 
 }  // namespace
@@ -122,7 +133,8 @@ int cycle_command(int argc, const char* const* argv) {
     return kExitOk;
   }
   po::notify(vm);
-  if (step_s < 0.0 || step_s > 10.0) throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
+  if (!kModelStepOption.contains(step_s))
+    throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
 
   const RoadLoadOverride road_load = road_load_override(vm, road_load_arguments);
   LoadedVehicle vehicle = load_vehicle(vehicle_path);
@@ -134,16 +146,18 @@ int cycle_command(int argc, const char* const* argv) {
 
   SimulationOptions sim;
   sim.step_s = step_s;
-  if (vm.count("ambient-c")) sim.ambient_c = vm["ambient-c"].as<double>();
-  if (vm.count("start-coolant-c")) sim.start_coolant_c = vm["start-coolant-c"].as<double>();
+  sim.ambient_c = checked_option(vm, "ambient-c", kAmbientOption);
+  sim.start_coolant_c = checked_option(vm, "start-coolant-c", kStartCoolantOption);
   sim.record_history = !timeseries_path.empty();
   const ProcedureResult result = simulate_procedure(vehicle.params, procedure, sim);
 
   std::vector<std::string> warnings = vehicle.warnings;
   for (const auto& segment : procedure.segments) warnings.insert(warnings.end(), segment.trip.warnings.begin(), segment.trip.warnings.end());
   if (const std::size_t limited = power_limited_steps(result); limited > 0) {
-    warnings.push_back(std::to_string(limited) +
-                       " steps asked for more than the engine's full-load power; the power was capped");
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.1f", power_limited_s(result));
+    warnings.push_back(std::to_string(limited) + " steps (" + seconds +
+                       " s) asked for more than the engine's full-load power; the engine ran at full load");
   }
   for (const std::string& warning : warnings) std::cerr << "lab2road cycle: warning: " << warning << "\n";
 

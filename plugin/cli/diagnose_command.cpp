@@ -18,10 +18,13 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
+#include "io/json_text.hpp"
 #include "io/model_json.hpp"
 #include "io/output_text.hpp"
 #include "io/vehicle_json.hpp"
 #include "measured_data.hpp"
+#include "option_ranges.hpp"
+#include "progress.hpp"
 #include "vehicle_options.hpp"
 
 #ifndef LAB2ROAD_VERSION
@@ -244,15 +247,21 @@ int diagnose_command(int argc, const char* const* argv) {
   if (!(diagnosis.min_explained_share > 0.0 && diagnosis.min_explained_share < 1.0)) {
     throw std::invalid_argument("--min-explained-share: expected a share between 0 and 1");
   }
+  if (!kModelStepOption.contains(diagnosis.simulation.step_s)) {
+    throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
+  }
   const RoadLoadOverride road_load = road_load_override(vm, road_load_arguments);
 
+  const StageProgress progress("diagnose");
+  diagnosis.on_stage = progress;
+  progress(model_path.empty() ? "calibrating the base model on " + calibration_trip : "reading the base model");
   // 1. The base model: calibrated here, or given.
   json document;
   VehicleParams base;
   std::string base_name;
   if (!model_path.empty()) {
-    document = json::parse(read_input_file(model_path, "file"), nullptr, false);
-    if (document.is_discarded() || !is_model_document(document)) {
+    document = parse_json_text(read_input_file(model_path, "file"), model_path);
+    if (!is_model_document(document)) {
       throw InputError(model_path, "", "not a calibrated model file (lab2road.model); use --vehicle for a spec");
     }
     base = load_vehicle(model_path).params;
@@ -266,6 +275,7 @@ int diagnose_command(int argc, const char* const* argv) {
     const std::vector<MeasuredTrip> lab = load_measured_trips({calibration_trip}, bags_files);
     CalibrationOptions calibration;
     calibration.simulation = diagnosis.simulation;
+    calibration.on_stage = [&progress](std::string_view stage) { progress("calibration: " + std::string(stage)); };
     calibration.trust_spec_ratios = !spec.spec.transmission.ratios.empty();
     calibration.spec_gear_count = spec.spec.transmission.gears.value_or(0);
     CalibrationResult calibrated;
@@ -277,13 +287,15 @@ int diagnose_command(int argc, const char* const* argv) {
     }
     std::vector<DataFileRecord> data{describe_data_file("trip", calibration_trip, lab[0].trip.size())};
     if (!bags.empty()) data.push_back(describe_data_file("bags", bags, lab[0].bags.size()));
-    document = json::parse(calibrated_model_json(json::parse(text), vehicle_path, calibrated, data, LAB2ROAD_VERSION));
+    document = json::parse(
+        calibrated_model_json(parse_json_text(text, vehicle_path), vehicle_path, calibrated, data, LAB2ROAD_VERSION));
     base = calibrated.params;
     base_name = vehicle_path + " calibrated on " + calibration_trip;
   }
   apply_road_load_override(base.road_load, road_load);
 
   // 2–6. The gap, where it is, which effect, the model with it, the gap after.
+  progress("reading the road trips");
   const std::vector<MeasuredTrip> road = load_measured_trips(trip_files, trip_bags);
   for (const MeasuredTrip& m : road) {
     for (const std::string& w : m.trip.warnings) std::cerr << "lab2road diagnose: warning: " << w << "\n";

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "option_ranges.hpp"
 #include "run_environment.hpp"
 #include "vehicle_options.hpp"
 
@@ -37,8 +38,10 @@ inline void apply_environment_options(const boost::program_options::variables_ma
     throw std::invalid_argument("--on-missing: expected error or generic, got '" + arguments.on_missing + "'");
   }
   environment.on_missing = arguments.on_missing == "generic" ? OnMissingModel::generic : OnMissingModel::error;
-  if (environment.interval_s <= 0.0) throw std::invalid_argument("--interval: expected a positive number of seconds");
-  if (vm.count("start-coolant-c")) environment.start_coolant_c = vm["start-coolant-c"].as<double>();
+  checked_option("interval", environment.interval_s, kIntervalOption);
+  checked_option("ambient-c", environment.ambient_c, kAmbientOption);
+  checked_option("altitude-offset-m", environment.altitude_offset_m, kAltitudeOffsetOption);
+  environment.start_coolant_c = checked_option(vm, "start-coolant-c", kStartCoolantOption);
   environment.fleet_file = arguments.fleet_file;
   for (const std::string& effect : arguments.effects) set_effect_from_assignment(environment.effects, effect);
   environment.effect_assignments = arguments.effects;

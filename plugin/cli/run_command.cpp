@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <dlfcn.h>
@@ -86,9 +87,9 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
   run.sumocfg = sumocfg;
   run.out_dir = out_dir;
   if (!std::filesystem::exists(run.sumocfg)) throw std::invalid_argument(sumocfg + ": no such SUMO configuration");
-  if (vm.count("step-length")) run.step_length_s = vm["step-length"].as<double>();
-  if (vm.count("end")) run.end_s = vm["end"].as<double>();
-  if (vm.count("seed")) run.seed = vm["seed"].as<int>();
+  run.step_length_s = checked_option(vm, "step-length", kStepLengthOption);
+  run.end_s = checked_option(vm, "end", kEndOption);
+  if (vm.count("seed")) run.seed = static_cast<int>(checked_option("seed", vm["seed"].as<int>(), kSeedOption));
   if (vm.count("demand-scale")) {
     run.demand_scale = vm["demand-scale"].as<double>();
     if (!(*run.demand_scale > 0.0 && *run.demand_scale <= 100.0)) throw std::invalid_argument("--demand-scale: expected a factor above 0 (1: the scenario's demand)");
@@ -103,7 +104,11 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
   std::cerr << (gui ? "lab2road gui: " : "lab2road run: ")
             << (report.partial ? "stopped early (" + report.partial_reason + "); partial " : std::string())
             << "outputs in " << out_dir << " (" << report.vehicle_steps << " vehicle-steps, " << report.simulated_s
-            << " s simulated, " << report.wall_s << " s wall)\n";
+            << " s simulated, " << report.wall_s << " s wall"
+            << (report.power_limited_s > 0.0
+                    ? ", " + std::to_string(std::lround(report.power_limited_s)) + " vehicle-s at full load"
+                    : "")
+            << ")\n";
   return report.partial ? kExitFailure : kExitOk;
 }
 

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "io/vehicle_json.hpp"
 #include "measured_data.hpp"
+#include "option_ranges.hpp"
 #include "vehicle_options.hpp"
 
 namespace lab2road::cli {
@@ -84,7 +85,7 @@ int validate_command(int argc, const char* const* argv) {
     return kExitOk;
   }
   po::notify(vm);
-  if (step_s < 0.0 || step_s > 10.0)
+  if (!kModelStepOption.contains(step_s))
     throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
 
   const RoadLoadOverride road_load = road_load_override(vm, road_load_arguments);
@@ -94,9 +95,9 @@ int validate_command(int argc, const char* const* argv) {
 
   ValidationOptions validation;
   validation.simulation.step_s = step_s;
-  if (vm.count("ambient-c")) validation.simulation.ambient_c = vm["ambient-c"].as<double>();
-  if (vm.count("start-coolant-c")) validation.simulation.start_coolant_c = vm["start-coolant-c"].as<double>();
-  validation.max_time_shift_s = vm["max-time-shift-s"].as<double>();
+  validation.simulation.ambient_c = checked_option(vm, "ambient-c", kAmbientOption);
+  validation.simulation.start_coolant_c = checked_option(vm, "start-coolant-c", kStartCoolantOption);
+  validation.max_time_shift_s = *checked_option(vm, "max-time-shift-s", kTimeShiftOption);
 
   ValidationReport report;
   report.vehicle_id = vehicle.params.id;

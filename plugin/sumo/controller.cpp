@@ -346,6 +346,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
 
   running.finish();
   report.vehicle_steps = running.vehicle_steps();
+  report.power_limited_s = running.power_limited_s();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   nlohmann::json summary;

@@ -9,6 +9,7 @@
 #include "io/csv_line.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
+#include "io/range.hpp"
 #include "units.hpp"
 
 namespace lab2road {
@@ -24,6 +25,9 @@ constexpr double kImplausibleCo2_gkm = 1000.0;
 
 // Below it a bag has no distance to divide by: dyno creep at standstill is a few metres per phase.
 constexpr double kMinBagDistance_m = 10.0;
+
+// A phase's times: seconds of the trip, as its time_s (up to a Unix time).
+constexpr Range kBagTime{0, 1e10, "s"};
 
 std::string format_number(double value) {
   std::ostringstream out;
@@ -103,6 +107,9 @@ std::vector<Bag> parse_bags_csv(const std::string& text, const std::string& sour
     bag.end_s = parse_number(cells[end_column], source, where + ", column 'end_s'");
     bag.co2_gkm = parse_number(cells[co2_column], source, where + ", column 'co2_gkm'");
 
+    if (bag.end_s > kBagTime.max) {
+      throw InputError(source, where + ", column 'end_s'", outside_range("end_s", bag.end_s, kBagTime));
+    }
     if (bag.start_s < 0.0) {
       throw InputError(source, where + ", column 'start_s'",
                        "negative start " + format_number(bag.start_s) + " s; expected seconds since the trip's start");

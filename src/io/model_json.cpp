@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 
 #include "io/input_error.hpp"
+#include "io/json_text.hpp"
 #include "units.hpp"
 
 namespace lab2road {
@@ -100,7 +102,7 @@ class FittedReader {
     const double x = value.get<double>();
     if (!std::isfinite(x) || x < min || x > max) {
       std::ostringstream what;
-      what << "expected a number between " << min << " and " << max << ", got " << value.dump();
+      what << "expected a number between " << min << " and " << max << ", got " << describe_json(value);
       fail(full, what.str());
     }
     return x;
@@ -123,7 +125,7 @@ class FittedReader {
       else if (v.is_number() && v.get<double>() >= 0.0 && v.get<double>() < 500.0)
         out.push_back(kmh_to_mps(v.get<double>()));
       else
-        fail(full, "expected speeds in km/h between 0 and 500, or null, got " + v.dump());
+        fail(full, "expected speeds in km/h between 0 and 500, or null, got " + describe_json(v));
     }
     return out;
   }
@@ -192,7 +194,11 @@ Effects parse_effects(const json& effects, const std::string& source) {
     if (!value.is_number() || !std::isfinite(value.get<double>())) {
       throw InputError(source, "key 'effects." + name + "'", "expected a number (the effect's strength)");
     }
-    set_effect(out, name, value.get<double>());
+    try {
+      set_effect(out, name, value.get<double>());
+    } catch (const std::invalid_argument& error) {  // the strength's range, said with the key
+      throw InputError(source, "key 'effects." + name + "'", error.what());
+    }
   }
   return out;
 }
@@ -253,7 +259,7 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
     }
     for (const json& r : g.at("ratios")) {
       if (!r.is_number() || r.get<double>() <= 0.1 || r.get<double>() > 25.0) {
-        reader.fail("gears.ratios", "expected ratios between 0.1 and 25, got " + r.dump());
+        reader.fail("gears.ratios", "expected ratios between 0.1 and 25, got " + describe_json(r));
       }
       gears.ratios.push_back(r.get<double>());
     }

@@ -10,6 +10,7 @@
 #include "io/csv_line.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
+#include "io/range.hpp"
 #include "units.hpp"
 
 namespace lab2road {
@@ -25,6 +26,7 @@ struct Column {
   const char* name;
   std::vector<double> Trip::*values;
   bool required;
+  Range range;  // in the trip format's unit, after the conversion of a CO2MPAS column
   // The name in CO2MPAS's time series (JRCSTU/CO2MPAS-TA input files, e.g. the demo's
   // conventional_wltp_h.csv), read as this column; nullptr: none. Its obd_velocities_kmh is not an alias:
   // the dyno's velocities_kmh is the speed (an unknown column, ignored).
@@ -43,21 +45,32 @@ struct Column {
 // battery current turns positive (mean +0.8 A against -2.3 A): brake-energy recuperation charges the
 // battery. CO2MPAS's own code agrees: identify_max_battery_charging_current takes the maximum of
 // service_battery_currents, and the state of charge grows with it.
+// The ranges: what a passenger car on a road or a dyno can show, with margin. Time: seconds, from 0
+// up to a Unix time (a logger's clock); its steps and span are checked apart (kTimeStep, kMaxSpan_s).
+// Speed to 500 km/h (the fastest road cars reach 490); altitude from the Dead Sea's shore (-430 m) to
+// above the highest road (5800 m); ambient as on Earth's roads; coolant from a cold start at -60 °C to
+// a boiling pressurised system; fuel and CO2 to the full load of a 1500 kW engine (about 100 g/s of
+// fuel); currents: the CO2MPAS plug-in demo's battery reaches -1049 A.
 const Column kColumns[] = {
-    {"time_s", &Trip::time_s, true, "times_s"},
-    {"speed_kmh", &Trip::speed_kmh, true, "velocities_kmh"},
-    {"altitude_m", &Trip::altitude_m, false},
-    {"grade_pct", &Trip::grade_pct, false, "angle_slopes_rad", Conversion::angle_rad_to_grade_pct},
-    {"ambient_temp_c", &Trip::ambient_temp_c, false},
-    {"engine_speed_rpm", &Trip::engine_speed_rpm, false, "engine_speeds_out_rpm"},
-    {"coolant_temp_c", &Trip::coolant_temp_c, false, "engine_coolant_temperatures_degC"},
-    {"gear", &Trip::gear, false},
-    {"co2_gps", &Trip::co2_gps, false},
-    {"fuel_gps", &Trip::fuel_gps, false},
-    {"fuel_ccps", &Trip::fuel_ccps, false},
-    {"alternator_current_a", &Trip::alternator_current_a, false, "alternator_currents_A"},
-    {"battery_current_a", &Trip::battery_current_a, false, "service_battery_currents_A", Conversion::negate},
+    {"time_s", &Trip::time_s, true, {0, 1e10, "s"}, "times_s"},
+    {"speed_kmh", &Trip::speed_kmh, true, {0, 500, "km/h"}, "velocities_kmh"},
+    {"altitude_m", &Trip::altitude_m, false, {-500, 9000, "m"}},
+    {"grade_pct", &Trip::grade_pct, false, {-50, 50, "%"}, "angle_slopes_rad", Conversion::angle_rad_to_grade_pct},
+    {"ambient_temp_c", &Trip::ambient_temp_c, false, {-60, 60, "°C"}},
+    {"engine_speed_rpm", &Trip::engine_speed_rpm, false, {0, 12000, "rpm"}, "engine_speeds_out_rpm"},
+    {"coolant_temp_c", &Trip::coolant_temp_c, false, {-60, 150, "°C"}, "engine_coolant_temperatures_degC"},
+    {"gear", &Trip::gear, false, {0, 10, "-"}},
+    {"co2_gps", &Trip::co2_gps, false, {0, 350, "g/s"}},
+    {"fuel_gps", &Trip::fuel_gps, false, {0, 110, "g/s"}},
+    {"fuel_ccps", &Trip::fuel_ccps, false, {0, 150, "cm³/s"}},
+    {"alternator_current_a", &Trip::alternator_current_a, false, {-500, 500, "A"}, "alternator_currents_A"},
+    {"battery_current_a", &Trip::battery_current_a, false, {-2000, 2000, "A"}, "service_battery_currents_A",
+     Conversion::negate},
 };
+
+// A sample's step and the trip's span: from a 100 Hz logger to a minute's gap, and at most a week.
+constexpr Range kTimeStep{0.01, 60, "s"};
+constexpr double kMaxSpan_s = 7 * 86400.0;
 
 // A road slope steeper than this is not one: atan(0.5), a 50 % grade, beyond the steepest public streets
 // (about 35 %). A slope in degrees (2 for a 3.5 % grade) is caught by it.
@@ -70,13 +83,39 @@ struct UsedColumn {
   Conversion conversion;
 };
 
-std::size_t find_header(const std::vector<std::string_view>& header, const char* name) {
+// The column's index, header.size() when absent. A name twice is an error: which one is meant?
+std::size_t find_header(const std::vector<std::string_view>& header, const char* name, const std::string& source,
+                        const std::string& where) {
   std::size_t found = header.size();
   if (name == nullptr) return found;
   for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == name) found = i;
+    if (header[i] != name) continue;
+    if (found != header.size()) {
+      throw InputError(source, where,
+                       std::string("column '") + name + "' appears twice (columns " + std::to_string(found + 1) +
+                           " and " + std::to_string(i + 1) + "); expected each column once");
+    }
+    found = i;
   }
   return found;
+}
+
+// The step to the previous sample within kTimeStep, the span from the first within kMaxSpan_s.
+void check_time_step(const Trip& trip, std::size_t row, const std::string& time_name, const std::string& source,
+                     const std::string& where) {
+  const double step_s = trip.time_s[row] - trip.time_s[row - 1];
+  if (!kTimeStep.contains(step_s)) {
+    throw InputError(source, where,
+                     outside_range(time_name + " step", step_s, kTimeStep) + " (from " +
+                         number_text(trip.time_s[row - 1]) + " to " + number_text(trip.time_s[row]) + " s)");
+  }
+  const double span_s = trip.time_s[row] - trip.time_s[0];
+  if (span_s > kMaxSpan_s) {
+    throw InputError(source, where,
+                     time_name + " " + number_text(trip.time_s[row]) + " is " + number_text(span_s) +
+                         " s after the first sample; expected a trip of at most 7 days (" + number_text(kMaxSpan_s) +
+                         " s)");
+  }
 }
 
 }  // namespace
@@ -98,8 +137,8 @@ Trip parse_trip_csv(const std::string& text, const std::string& source) {
   std::map<std::size_t, UsedColumn> used;
   const std::string header_where = "line " + std::to_string(line_number);
   for (const Column& column : kColumns) {
-    const std::size_t canonical = find_header(header, column.name);
-    const std::size_t alias = find_header(header, column.co2mpas_alias);
+    const std::size_t canonical = find_header(header, column.name, source, header_where);
+    const std::size_t alias = find_header(header, column.co2mpas_alias, source, header_where);
     if (canonical != header.size() && alias != header.size()) {
       throw InputError(source, header_where,
                        std::string("both '") + column.name + "' and its CO2MPAS name '" + column.co2mpas_alias +
@@ -162,6 +201,13 @@ Trip parse_trip_csv(const std::string& text, const std::string& source) {
           value = 0.0 - value;  // not -value: a 0 A stays +0, not -0 in outputs
         }
       }
+      // A negative speed keeps its own message (below, beside the other row checks).
+      const bool negative_speed = column.values == &Trip::speed_kmh && value < 0.0;
+      if (!std::isnan(value) && !negative_speed && !column.range.contains(value)) {
+        throw InputError(source, cell_where,
+                         outside_range(column.name, value, column.range) +
+                             (use.conversion == Conversion::none ? "" : " (converted from " + use.name_in_file + ")"));
+      }
       (trip.*(column.values)).push_back(value);
     }
     const std::size_t row = trip.time_s.size() - 1;
@@ -176,6 +222,7 @@ Trip parse_trip_csv(const std::string& text, const std::string& source) {
            << "); expected strictly increasing times";
       throw InputError(source, where, what.str());
     }
+    if (row > 0) check_time_step(trip, row, time_name, source, where);
     if (row > 0) {
       const double accel_mps2 = kmh_to_mps(trip.speed_kmh[row] - trip.speed_kmh[row - 1]) /
                                 (trip.time_s[row] - trip.time_s[row - 1]);

@@ -8,7 +8,9 @@
 
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
+#include "io/json_text.hpp"
 #include "io/model_json.hpp"
+#include "io/range.hpp"
 #include "wheels.hpp"
 
 namespace lab2road {
@@ -17,32 +19,37 @@ namespace {
 
 using nlohmann::json;
 
-struct Range {
-  double min, max;
-  const char* unit;
-  const char* hint;  // a likely unit mistake, said when the value is out of range
+// A key's physical range, and a likely unit mistake said when the value is outside it.
+struct KeyRange {
+  Range range;
+  const char* hint;
 };
 
 // Plausible ranges: a value outside is most often a unit mistake (litres for cm³, m/s for km/h).
-const Range kCapacity{50, 10000, "cm³", "a value below 50 looks like litres: give cm³, e.g. 1598"};
-const Range kPower{5, 1500, "kW", "give kW (1 hp = 0.7457 kW)"};
-const Range kEngineSpeed{1000, 12000, "rpm", ""};
-const Range kIdleSpeed{300, 1500, "rpm", ""};
-const Range kTorque{10, 2500, "N·m", ""};
-const Range kStroke{30, 200, "mm", "give mm"};
-const Range kMass{300, 6000, "kg", "give kg"};
-const Range kRatio{0.2, 25, "-", ""};
-const Range kRadius{150, 600, "mm", "give the dynamic radius in mm"};
-const Range kMaxSpeed{40, 450, "km/h", "give km/h"};
-const Range kF0{0, 2000, "N", ""};
-const Range kF1{-10, 10, "N/(km/h)", ""};
-const Range kF2{0, 0.3, "N/(km/h)²", "a value above 0.3 looks like N/(m/s)²: divide by 12.96"};
-const Range kCd{0.1, 1.5, "-", ""};
-const Range kArea{0.5, 10, "m²", ""};
-const Range kNv{3, 300, "rpm/(km/h)", "an EPA n/v is in rpm/mph: divide by 1.609"};
-const Range kAlternator{0.1, 10, "kW", ""};
-const Range kBatteryAh{5, 500, "Ah", ""};
-const Range kBatteryV{6, 60, "V", ""};
+const KeyRange kCapacity{{50, 10000, "cm³"}, "a value below 50 looks like litres: give cm³, e.g. 1598"};
+const KeyRange kPower{{5, 1500, "kW"}, "give kW (1 hp = 0.7457 kW)"};
+const KeyRange kEngineSpeed{{1000, 12000, "rpm"}, ""};
+const KeyRange kIdleSpeed{{300, 1500, "rpm"}, ""};
+const KeyRange kTorque{{10, 2500, "N·m"}, ""};
+const KeyRange kStroke{{30, 200, "mm"}, "give mm"};
+const KeyRange kMass{{300, 6000, "kg"}, "give kg"};
+// A gearbox's ratios: a car's 1st gear is 2.5 to 6 (the Camry's 8-speed 5.52), its top 0.5 to 1; a final
+// drive 2 to 6 (EPA 2022 test cars: axle ratios 1.56 to 6.48). Beyond, the numbers are not a car's gearbox.
+const KeyRange kRatio{{0.3, 7, "-"}, ""};
+const KeyRange kFinalDrive{{1, 8, "-"}, ""};
+// Top over 1st gear: a 10-speed automatic spreads about 10.
+constexpr double kMaxRatioSpread = 12.0;
+const KeyRange kRadius{{150, 600, "mm"}, "give the dynamic radius in mm"};
+const KeyRange kMaxSpeed{{40, 450, "km/h"}, "give km/h"};
+const KeyRange kF0{{0, 2000, "N"}, ""};
+const KeyRange kF1{{-10, 10, "N/(km/h)"}, ""};
+const KeyRange kF2{{0, 0.3, "N/(km/h)²"}, "a value above 0.3 looks like N/(m/s)²: divide by 12.96"};
+const KeyRange kCd{{0.1, 1.5, "-"}, ""};
+const KeyRange kArea{{0.5, 10, "m²"}, ""};
+const KeyRange kNv{{3, 300, "rpm/(km/h)"}, "an EPA n/v is in rpm/mph: divide by 1.609"};
+const KeyRange kAlternator{{0.1, 10, "kW"}, ""};
+const KeyRange kBatteryAh{{5, 500, "Ah"}, ""};
+const KeyRange kBatteryV{{6, 60, "V"}, ""};
 
 class SpecReader {
  public:
@@ -61,8 +68,9 @@ class SpecReader {
     return value;
   }
 
-  std::optional<double> number(const json& obj, const std::string& prefix, const char* key, const Range& range,
+  std::optional<double> number(const json& obj, const std::string& prefix, const char* key, const KeyRange& key_range,
                                bool required = false) {
+    const Range& range = key_range.range;
     const std::string full = prefix + key;
     if (!obj.contains(key) || obj.at(key).is_null()) {
       if (required) fail(full, std::string("missing; expected a number in ") + range.unit);
@@ -75,7 +83,7 @@ class SpecReader {
     if (number < range.min || number > range.max) {
       std::ostringstream what;
       what << "expected " << range.unit << " between " << range.min << " and " << range.max << ", got " << number;
-      if (*range.hint) what << " (" << range.hint << ")";
+      if (*key_range.hint) what << " (" << key_range.hint << ")";
       fail(full, what.str());
     }
     return number;
@@ -130,11 +138,7 @@ class SpecReader {
     }
   }
 
-  static std::string describe(const json& value) {
-    std::string text = value.dump();
-    if (text.size() > 40) text = text.substr(0, 37) + "...";
-    return std::string(value.type_name()) + " " + text;
-  }
+  static std::string describe(const json& value) { return describe_json(value); }
 
   std::vector<std::string> warnings;
 
@@ -142,31 +146,26 @@ class SpecReader {
   std::string source_;
 };
 
-// "line L, column C" for a byte offset, for JSON syntax errors.
-std::string line_and_column(const std::string& text, std::size_t byte) {
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < std::min(byte, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+// A negative f1 is real (a fifth of the EPA 2022 test cars), but the road load it gives must stay a
+// resistance: F0 + F1·v + F2·v² > 0 from standstill to kRoadLoadCheckSpeed_kmh.
+constexpr double kRoadLoadCheckSpeed_kmh = 300.0;
+
+void check_road_load_positive(const SpecReader& reader, double f0, double f1, double f2) {
+  // The minimum of the parabola within [0, the check speed].
+  const double at_kmh = f2 > 0.0 ? std::clamp(-f1 / (2.0 * f2), 0.0, kRoadLoadCheckSpeed_kmh)
+                                 : (f1 < 0.0 ? kRoadLoadCheckSpeed_kmh : 0.0);
+  const double force_n = f0 + f1 * at_kmh + f2 * at_kmh * at_kmh;
+  if (force_n > 0.0) return;
+  std::ostringstream what;
+  what << "the road load F0 + F1·v + F2·v² is " << force_n << " N at " << at_kmh
+       << " km/h; expected a resistance above 0 N from 0 to " << kRoadLoadCheckSpeed_kmh << " km/h";
+  reader.fail("vehicle.f1_n_per_kmh", what.str());
 }
 
 }  // namespace
 
 VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& source) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& error) {
-    // The byte of a parse error is one past the offending character.
-    throw InputError(source, line_and_column(text, error.byte == 0 ? 0 : error.byte - 1),
-                     "not valid JSON (" + std::string(error.what()).substr(std::string(error.what()).find(':') + 2) + ")");
-  }
+  const json root = parse_json_text(text, source);
   SpecReader reader(source);
   if (!root.is_object()) throw InputError(source, "", "expected a JSON object at the top level");
   VehicleSpecFile file;
@@ -210,14 +209,20 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
     if (!ratios.is_array() || ratios.empty()) reader.fail(t + "ratios", "expected a list of gear ratios, 1st to top");
     for (std::size_t i = 0; i < ratios.size(); ++i) {
       const json& ratio = ratios[i];
-      if (!ratio.is_number() || ratio.get<double>() < kRatio.min || ratio.get<double>() > kRatio.max) {
-        reader.fail(t + "ratios[" + std::to_string(i) + "]", "expected a gear ratio between 0.2 and 25, got " +
-                                                                 SpecReader::describe(ratio));
+      if (!ratio.is_number() || !kRatio.range.contains(ratio.get<double>())) {
+        reader.fail(t + "ratios[" + std::to_string(i) + "]",
+                    "expected a gear ratio between " + number_text(kRatio.range.min) + " and " +
+                        number_text(kRatio.range.max) + ", got " + SpecReader::describe(ratio));
       }
       if (i > 0 && ratio.get<double>() >= ratios[i - 1].get<double>()) {
         reader.fail(t + "ratios[" + std::to_string(i) + "]", "expected ratios decreasing from 1st to top gear");
       }
       spec.transmission.ratios.push_back(ratio.get<double>());
+    }
+    if (spec.transmission.ratios.front() / spec.transmission.ratios.back() > kMaxRatioSpread) {
+      reader.fail(t + "ratios", "1st gear " + number_text(spec.transmission.ratios.front()) + " over top gear " +
+                                    number_text(spec.transmission.ratios.back()) + " spreads more than " +
+                                    number_text(kMaxRatioSpread) + " times; expected a car's gearbox");
     }
     if (spec.transmission.ratios.size() > static_cast<std::size_t>(kMaxGears)) {
       reader.fail(t + "ratios", "expected at most " + std::to_string(kMaxGears) + " gears");
@@ -227,7 +232,7 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
                                     std::to_string(*spec.transmission.gears));
     }
   }
-  spec.transmission.final_drive = reader.number(transmission, t, "final_drive", kRatio);
+  spec.transmission.final_drive = reader.number(transmission, t, "final_drive", kFinalDrive);
   spec.transmission.torque_converter = reader.boolean(transmission, t, "torque_converter");
   reader.note_unknown_keys(transmission, t, {"type", "gears", "ratios", "final_drive", "torque_converter"});
 
@@ -256,6 +261,7 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
   const auto f1 = reader.number(vehicle, v, "f1_n_per_kmh", kF1);
   const auto f2 = reader.number(vehicle, v, "f2_n_per_kmh2", kF2);
   if (f0 && f1 && f2) {
+    check_road_load_positive(reader, *f0, *f1, *f2);
     body.road_load = RoadLoadSpec{*f0, *f1, *f2};
   } else if (f0 || f1 || f2) {
     reader.fail(!f0 ? "vehicle.f0_n" : !f1 ? "vehicle.f1_n_per_kmh" : "vehicle.f2_n_per_kmh2",
@@ -285,9 +291,9 @@ VehicleSpecFile read_vehicle_spec(const std::filesystem::path& path) {
 LoadedVehicle load_vehicle(const std::filesystem::path& path) {
   const std::string text = read_input_file(path, "vehicle file");
   // A calibrated model (*.model.json): its spec's generic model with the fitted values applied.
-  const json document = json::parse(text, nullptr, false);
-  if (!document.is_discarded() && is_model_document(document)) {
-    const std::string source = path.string();
+  const std::string source = path.string();
+  const json document = parse_json_text(text, source);
+  if (is_model_document(document)) {
     if (!document.contains("spec") || !document.at("spec").is_object()) {
       throw InputError(source, "key 'spec'", "missing; a model file holds the vehicle spec it was calibrated from");
     }

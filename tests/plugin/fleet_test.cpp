@@ -96,3 +96,29 @@ TEST(Fleet, SharesSplitAVTypesVehiclesBetweenModelsTheSameEveryRun) {
 
 }  // namespace
 }  // namespace lab2road
+
+namespace lab2road {
+namespace {
+
+TEST(Fleet, AMappingOfAVTypeTheScenarioDoesNotHaveIsAnError) {
+  const auto mapping =
+      std::filesystem::temp_directory_path() / ("lab2road_fleet_unknown_" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(mapping) << "vtype,model\nunmapped," << LAB2ROAD_SOURCE_DIR
+                         << "/calibrations/paper_vehicle_4.vehicle.json\nunmaped," << LAB2ROAD_SOURCE_DIR
+                         << "/calibrations/paper_vehicle_4.vehicle.json\n";
+  try {
+    Fleet fleet(kUnmapped, mapping, OnMissingModel::error, {});
+    FAIL() << "a typo in a vType was ignored";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind(mapping.string() + ": line 3: vType 'unmaped' is not in the scenario", 0), 0u) << message;
+    EXPECT_NE(message.find("unmapped"), std::string::npos) << message;  // what it has
+    EXPECT_NE(message.find("DEFAULT_VEHTYPE"), std::string::npos) << message;
+  }
+  // SUMO's default type is one of the scenario's.
+  std::ofstream(mapping) << "DEFAULT_VEHTYPE," << LAB2ROAD_SOURCE_DIR << "/calibrations/paper_vehicle_4.vehicle.json\n";
+  EXPECT_NO_THROW(Fleet(kUnmapped, mapping, OnMissingModel::error, {}));
+}
+
+}  // namespace
+}  // namespace lab2road

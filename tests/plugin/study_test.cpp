@@ -136,3 +136,38 @@ TEST(Study, MeanIntervalIsStudentsT) {
 
 }  // namespace
 }  // namespace lab2road
+
+namespace lab2road {
+namespace {
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(StudyRanges, ASeedOutsideSumosIntIsAnErrorNotAWrappedSeed) {
+  const auto with_seeds = [](const std::string& seeds) {
+    return R"({"scenario": "hill.sumocfg", "seeds": )" + seeds + R"(, "variants": [{"name": "hot", "ambient_c": 35}]})";
+  };
+  const std::string message = error_of(with_seeds("[1, 3000000000]"));
+  EXPECT_TRUE(contains(message, "key 'seeds[1]'")) << message;
+  EXPECT_TRUE(contains(message, "seed 3000000000 is outside 0..2147483647")) << message;
+  EXPECT_TRUE(contains(error_of(with_seeds("[-1]")), "outside 0..2147483647")) << error_of(with_seeds("[-1]"));
+  EXPECT_TRUE(contains(error_of(with_seeds("[18446744073709551615]")), "outside"))
+      << error_of(with_seeds("[18446744073709551615]"));
+  EXPECT_EQ(error_of(with_seeds("[0, 2147483647]")), "");
+}
+
+TEST(StudyRanges, AnEffectStrengthOutsideItsRangeNamesTheKey) {
+  const std::string message =
+      error_of(R"({"scenario": "hill.sumocfg", "variants": [{"name": "x", "effects": {"cold_start": -1e300}}]})");
+  EXPECT_TRUE(contains(message, "key 'variants[0].effects.cold_start'")) << message;
+  EXPECT_TRUE(contains(message, "is outside -1..20")) << message;
+}
+
+TEST(StudyRanges, JsonErrorsAndDeepNestingNameTheFile) {
+  const std::string deep =
+      R"({"scenario": "hill.sumocfg", "seeds": )" + std::string(100000, '[') + std::string(100000, ']') + "}";
+  EXPECT_TRUE(contains(error_of(deep), "nested deeper than 64 levels")) << error_of(deep).substr(0, 200);
+  EXPECT_TRUE(contains(error_of("{\"end_s\": 1e400}"), "line 1")) << error_of("{\"end_s\": 1e400}");
+}
+
+}  // namespace
+}  // namespace lab2road

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -54,8 +56,8 @@ TEST(Effects, EachIdSetsItsOwnField) {
   };
   for (const auto& [name, field] : expected) {
     Effects effects;
-    set_effect(effects, name, 2.5);
-    EXPECT_EQ(effects.*field, 2.5) << name;
+    set_effect(effects, name, 0.5);  // within every effect's range
+    EXPECT_EQ(effects.*field, 0.5) << name;
     int changed = 0;
     for (const EffectInfo& info : effect_catalogue()) changed += effects.*(info.strength) != 0.0 ? 1 : 0;
     EXPECT_EQ(changed, 1) << name;
@@ -117,6 +119,31 @@ TEST(Effects, RejectsANonNumericStrengthSayingANumberIsExpected) {
 TEST(Effects, RejectsNonFiniteStrengths) {
   EXPECT_NE(assignment_error("payload_mass=nan").find("finite"), std::string::npos);
   EXPECT_NE(assignment_error("payload_mass=inf").find("finite"), std::string::npos);
+}
+
+TEST(Effects, EveryStrengthHasARangeHoldingZeroAndItsBounds) {
+  for (const EffectInfo& info : effect_catalogue()) {
+    EXPECT_LT(info.min_strength, 0.0) << info.name;  // zero, no effect, inside; both signs possible
+    EXPECT_GT(info.max_strength, 0.0) << info.name;
+    Effects effects;
+    EXPECT_NO_THROW(set_effect(effects, info.name, info.min_strength)) << info.name;
+    EXPECT_NO_THROW(set_effect(effects, info.name, info.max_strength)) << info.name;
+    for (const double outside : {info.min_strength - 1e-6 * (1.0 + std::abs(info.min_strength)),
+                                 info.max_strength * (1.0 + 1e-6), -1e300, 1e300}) {
+      try {
+        set_effect(effects, info.name, outside);
+        ADD_FAILURE() << info.name << " took " << outside;
+      } catch (const std::invalid_argument& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find(std::string(info.name)), std::string::npos) << message;
+        EXPECT_NE(message.find(" is outside "), std::string::npos) << message;
+      }
+    }
+  }
+  // A factor's 1 + strength stays >= 0.
+  EXPECT_EQ(find_effect("rolling_resistance")->min_strength, -1.0);
+  EXPECT_NE(assignment_error("cold_start=-1e300").find("-1e+300 is outside -1..20"), std::string::npos)
+      << assignment_error("cold_start=-1e300");
 }
 
 TEST(Effects, FailedAssignmentLeavesEffectsUnchanged) {

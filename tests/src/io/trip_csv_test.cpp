@@ -363,3 +363,87 @@ TEST(TripCsv, MissingFileIsAnInputErrorNamingThePath) {
 
 }  // namespace
 }  // namespace lab2road
+
+namespace lab2road {
+namespace {
+
+std::string range_error_of(const std::string& text) {
+  try {
+    parse_trip_csv(text, "trip.csv");
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(TripCsvRanges, ACellOutsideItsColumnsRangeNamesLineColumnValueAndRange) {
+  EXPECT_EQ(range_error_of("time_s,speed_kmh\n0,0\n1,1e300\n"),
+            "trip.csv: line 3, column 'speed_kmh': speed_kmh 1e+300 is outside 0..500 km/h");
+  const struct {
+    const char* column;
+    const char* value;
+    const char* range;
+  } cases[] = {
+      {"altitude_m", "12000", "-500..9000 m"},
+      {"grade_pct", "-80", "-50..50 %"},
+      {"ambient_temp_c", "75", "-60..60 °C"},
+      {"engine_speed_rpm", "-5", "0..12000 rpm"},
+      {"coolant_temp_c", "-300", "-60..150 °C"},
+      {"gear", "11", "0..10"},
+      {"co2_gps", "-0.1", "0..350 g/s"},
+      {"fuel_gps", "1e300", "0..110 g/s"},
+      {"fuel_ccps", "200", "0..150 cm³/s"},
+      {"alternator_current_a", "900", "-500..500 A"},
+      {"battery_current_a", "-5000", "-2000..2000 A"},
+  };
+  for (const auto& c : cases) {
+    const std::string message =
+        range_error_of(std::string("time_s,speed_kmh,") + c.column + "\n0,0,\n1,5," + c.value + "\n");
+    EXPECT_TRUE(contains(message, std::string("line 3, column '") + c.column + "'")) << message;
+    EXPECT_TRUE(contains(message, std::string(" is outside ") + c.range)) << message;
+  }
+  // At the bounds: read.
+  EXPECT_EQ(range_error_of("time_s,speed_kmh,grade_pct,gear\n0,0,-50,0\n1,500,50,10\n"), "");
+}
+
+TEST(TripCsvRanges, ACO2mpasColumnIsCheckedInTheTripsUnit) {
+  // The battery current is negated: a CO2MPAS 2500 A is a trip-format -2500 A.
+  const std::string message = range_error_of("times_s,velocities_kmh,service_battery_currents_A\n0,0,1\n1,5,2500\n");
+  EXPECT_TRUE(contains(message, "column 'service_battery_currents_A'")) << message;
+  EXPECT_TRUE(contains(message, "-2500 is outside -2000..2000 A (converted from service_battery_currents_A)"))
+      << message;
+}
+
+TEST(TripCsvRanges, AColumnNamedTwiceIsAnError) {
+  // The last one was used: a trip of 0 km with the real speeds beside it.
+  const std::string message = range_error_of("time_s,speed_kmh,speed_kmh\n0,50,0\n1,50,0\n");
+  EXPECT_EQ(message, "trip.csv: line 1: column 'speed_kmh' appears twice (columns 2 and 3); expected each column once");
+  EXPECT_TRUE(contains(range_error_of("times_s,time_s,times_s,speed_kmh\n0,0,0,0\n"), "'times_s' appears twice"));
+}
+
+TEST(TripCsvRanges, TimeStepsAndTheSpanArePlausible) {
+  EXPECT_EQ(range_error_of("time_s,speed_kmh\n0,0\n0.01,0\n60.01,0\n"), "");  // 100 Hz, then a minute's gap
+  const std::string tiny = range_error_of("time_s,speed_kmh\n0,0\n0.001,0\n");
+  EXPECT_TRUE(contains(tiny, "line 3: time_s step 0.001 is outside 0.01..60 s")) << tiny;
+  const std::string gap = range_error_of("time_s,speed_kmh\n0,0\n1e12,0\n");
+  EXPECT_TRUE(contains(gap, "line 3")) << gap;
+  EXPECT_TRUE(contains(gap, "outside")) << gap;
+  std::string week = "time_s,speed_kmh\n";
+  for (int i = 0; i <= 10081; ++i) week += std::to_string(60 * i) + ",0\n";  // 604 860 s
+  const std::string message = range_error_of(week);
+  EXPECT_TRUE(contains(message, "line 10083: time_s 604860 is 604860 s after the first sample")) << message;
+  EXPECT_TRUE(contains(message, "at most 7 days")) << message;
+  EXPECT_TRUE(contains(range_error_of("time_s,speed_kmh\n-1,0\n0,0\n"), "time_s -1 is outside 0..1e+10 s"));
+}
+
+TEST(TripCsvRanges, TheSharedDataTripsAreInRange) {
+  for (const char* file : {"real/anl_d3_2018_toyota_camry/61811012_udds_warm.trip.csv",
+                           "real/kit_obd_seat_leon_diesel/2017-08-03_Seat_Leon_S_RT_Normal.trip.csv",
+                           "co2mpas_demo/conventional_wltp_h.csv", "co2mpas_demo/plugin_wltp_h.csv",
+                           "co2mpas_demo/simplan_road_trip_with_slope.csv"}) {
+    EXPECT_NO_THROW(read_trip_csv(shared(file))) << file;
+  }
+}
+
+}  // namespace
+}  // namespace lab2road

@@ -332,3 +332,54 @@ TEST(VehicleJson, LoadVehicleCompletesTheModel) {
 
 }  // namespace
 }  // namespace lab2road
+
+namespace lab2road {
+namespace {
+
+TEST(VehicleJsonRanges, GearRatiosAndFinalDriveMustBeACars) {
+  json ratios = minimal_json();
+  ratios["transmission"]["ratios"] = {24.0, 23.0, 22.0};  // inside the old 0.2..25
+  const std::string message = error_of(ratios);
+  EXPECT_TRUE(contains(message, "key 'transmission.ratios[0]'")) << message;
+  EXPECT_TRUE(contains(message, "between 0.3 and 7, got number 24")) << message;
+  json spread = minimal_json();
+  spread["transmission"]["ratios"] = {6.5, 3.0, 1.0, 0.5};  // 13 times
+  EXPECT_TRUE(contains(error_of(spread), "spreads more than 12 times")) << error_of(spread);
+  json drive = minimal_json();
+  drive["transmission"]["final_drive"] = 0.5;
+  EXPECT_TRUE(contains(error_of(drive), "key 'transmission.final_drive'")) << error_of(drive);
+  json camry = minimal_json();  // a real 8-speed: 8.4 times
+  camry["transmission"]["ratios"] = {5.519, 3.184, 2.050, 1.492, 1.235, 1.000, 0.801, 0.659};
+  camry["transmission"]["final_drive"] = 2.80;
+  EXPECT_EQ(error_of(camry), "");
+}
+
+TEST(VehicleJsonRanges, ARoadLoadMustStayAResistance) {
+  json spec = minimal_json();
+  spec["vehicle"]["f0_n"] = 100.0;
+  spec["vehicle"]["f1_n_per_kmh"] = -9.0;
+  spec["vehicle"]["f2_n_per_kmh2"] = 0.03;  // minimum at 150 km/h: 100 - 9·150 + 0.03·150² = -575 N
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "key 'vehicle.f1_n_per_kmh'")) << message;
+  EXPECT_TRUE(contains(message, "is -575 N at 150 km/h")) << message;
+  // A real negative f1 (EPA 2022's lowest, -2.04 N/(km/h), with its car's f0 and a small f2) is fine.
+  spec["vehicle"]["f1_n_per_kmh"] = -2.04;
+  spec["vehicle"]["f2_n_per_kmh2"] = 0.0196;
+  EXPECT_EQ(error_of(spec), "");
+}
+
+TEST(VehicleJsonRanges, JsonErrorsNameTheFile) {
+  EXPECT_TRUE(contains(error_of_text("{\"id\": 1e400}"), "car.vehicle.json: line 1"))
+      << error_of_text("{\"id\": 1e400}");
+  const std::string deep = std::string(100000, '{');
+  EXPECT_TRUE(contains(error_of_text(deep), "car.vehicle.json: line 1, column 65: JSON nested deeper than 64 levels"));
+  json listed = minimal_json();
+  listed["engine"]["capacity_cc"] = json::array();
+  for (int i = 0; i < 50000; ++i) listed["engine"]["capacity_cc"].push_back(i);
+  const std::string message = error_of(listed);
+  EXPECT_TRUE(contains(message, "got array of 50000 values")) << message.substr(0, 200);
+  EXPECT_LT(message.size(), 200u);
+}
+
+}  // namespace
+}  // namespace lab2road

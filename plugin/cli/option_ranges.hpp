@@ -1,0 +1,38 @@
+// The physical range of every numeric command-line option, in one table, checked where the options
+// are read (docs/formats.md lists them). NaN and inf are never in range.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "io/range.hpp"
+
+namespace lab2road::cli {
+
+inline constexpr Range kAmbientOption{-60, 60, "°C"};           // as on Earth's roads
+inline constexpr Range kStartCoolantOption{-60, 150, "°C"};     // a cold start to a boiling system
+inline constexpr Range kAltitudeOffsetOption{-500, 9000, "m"};  // the Dead Sea to above the highest road
+inline constexpr Range kIntervalOption{0.1, 7 * 86400.0, "s"};  // a few SUMO steps to a week
+inline constexpr Range kEndOption{1, 1e7, "s"};                 // as a study's end_s
+inline constexpr Range kStepLengthOption{0.001, 10, "s"};       // SUMO's step length
+inline constexpr Range kSeedOption{0, 2147483647, "-"};         // SUMO's --seed, an int
+inline constexpr Range kModelStepOption{0, 10, "s"};            // --step-s: 0 is "as sampled"
+inline constexpr Range kTimeShiftOption{0, 60, "s"};            // --max-time-shift-s
+
+// Throws std::invalid_argument "--NAME: VALUE is outside MIN..MAX UNIT".
+inline double checked_option(const char* name, double value, const Range& range) {
+  if (!range.contains(value))
+    throw std::invalid_argument(std::string("--") + name + ": " + outside_range("", value, range));
+  return value;
+}
+
+// The option's value when given, checked.
+inline std::optional<double> checked_option(const boost::program_options::variables_map& vm, const char* name,
+                                            const Range& range) {
+  if (!vm.count(name)) return std::nullopt;
+  return checked_option(name, vm[name].as<double>(), range);
+}
+
+}  // namespace lab2road::cli
