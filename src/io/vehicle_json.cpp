@@ -94,10 +94,12 @@ class SpecReader {
     if (!obj.contains(key) || obj.at(key).is_null()) return std::nullopt;
     const json& value = obj.at(key);
     if (!value.is_number_integer() && !value.is_number_unsigned()) fail(full, "expected an integer, got " + describe(value));
-    const long long number = value.get<long long>();
+    // An unsigned beyond long long's range would wrap to a negative number: said as written.
+    const bool huge = value.is_number_unsigned() && value.get<unsigned long long>() > static_cast<unsigned>(max);
+    const long long number = huge ? max + 1LL : value.get<long long>();
     if (number < min || number > max) {
       fail(full, "expected an integer between " + std::to_string(min) + " and " + std::to_string(max) + ", got " +
-                     std::to_string(number));
+                     value.dump());
     }
     return static_cast<int>(number);
   }

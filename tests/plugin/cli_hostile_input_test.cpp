@@ -115,6 +115,21 @@ TEST(CliHostileInput, NumericOptionsHaveRangesAndNanIsOutsideEvery) {
   EXPECT_FALSE(std::filesystem::exists(temp_path("never_run")));
 }
 
+TEST(CliHostileInput, CalibrateSaysEachStageWithTheElapsedTime) {
+  const auto out = temp_path("stages.model.json");
+  const CliRun r = run("calibrate --vehicle " + source_path("calibrations/camry_2018_xle.vehicle.json") + " --trip " +
+                       std::string(LAB2ROAD_DATA_DIR) +
+                       "/real/anl_d3_2018_toyota_camry/61811012_udds_warm.trip.csv --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* stage :
+       {"signals and time shifts", "idle speed and gears", "thermal model and Willans line, round 2 of 2", "fit quality",
+        "model written"}) {
+    const auto at = r.out.find(std::string(" s: ") + stage);
+    ASSERT_NE(at, std::string::npos) << stage << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind("lab2road calibrate: ", at), r.out.rfind('\n', at) + 1) << stage;
+  }
+}
+
 TEST(CliHostileInput, CalibrateRefusesAFuelSignalThatIsNeverAboveZero) {
   const auto zero = temp_file("zero_fuel.trip.csv", [] {
     std::string text = "time_s,speed_kmh,fuel_gps\n";

@@ -73,6 +73,16 @@ TEST(Run, EdgesVehiclesAndNetworkAddUpToTheSameTotals) {
   expect_conserved(run_scenario("town", kTown + " --end 400 --interval 120"));
 }
 
+TEST(Run, TheSummaryCountsTheVehicleSecondsAtFullLoad) {
+  // 5 t of payload up the hill's 5 % climb: beyond the small car's power somewhere; none without it.
+  const auto base = summary(run_scenario("full_load_base", kHill));
+  const auto loaded = summary(run_scenario("full_load", kHill + " --effect payload_mass=5000"));
+  const double dt_s = loaded["parameters"]["step_length_s"].get<double>();
+  EXPECT_GE(base["power_limited_s"].get<double>(), 0.0);
+  EXPECT_GT(loaded["power_limited_s"].get<double>(), base["power_limited_s"].get<double>());
+  EXPECT_LE(loaded["power_limited_s"].get<double>(), loaded["vehicle_steps"].get<double>() * dt_s + 1e-9);
+}
+
 TEST(Run, UphillEmitsMoreThanTheSameRoadDownhill) {
   const auto out = run_scenario("hill", kHill);
   // AB climbs 50 m over 1 km, BA is the same road the other way; likewise CB and BC.
@@ -321,6 +331,10 @@ TEST(Run, BadInputFailsClearly) {
            temp_file("missing_model.csv", "unmapped,/nonexistent/car.vehicle.json\n").string(),
        "/nonexistent/car.vehicle.json"},
       {"run " + kHill + " --out " + out + " --effect warp_drive=1", "warp_drive"},
+      {"run " + kUnmapped + " --out " + out + " --fleet " +
+           temp_file("typo_fleet.csv", "unmaped," + source_path("calibrations/paper_vehicle_4.vehicle.json") + "\n")
+               .string(),
+       "typo_fleet.csv: line 1: vType 'unmaped' is not in the scenario"},
       {"run " + kHill + " --out " + out + " --on-missing maybe", "--on-missing"},
   };
   for (const auto& c : cases) {

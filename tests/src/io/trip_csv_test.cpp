@@ -436,7 +436,7 @@ TEST(TripCsvRanges, TimeStepsAndTheSpanArePlausible) {
   EXPECT_TRUE(contains(range_error_of("time_s,speed_kmh\n-1,0\n0,0\n"), "time_s -1 is outside 0..1e+10 s"));
 }
 
-TEST(TripCsvRanges, TheSharedDataTripsAreInRange) {
+TEST(TripCsvRanges, TheDataTripsAreInRange) {
   for (const char* file : {"real/anl_d3_2018_toyota_camry/61811012_udds_warm.trip.csv",
                            "real/kit_obd_seat_leon_diesel/2017-08-03_Seat_Leon_S_RT_Normal.trip.csv",
                            "co2mpas_demo/conventional_wltp_h.csv", "co2mpas_demo/plugin_wltp_h.csv",

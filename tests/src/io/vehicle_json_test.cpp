@@ -383,3 +383,17 @@ TEST(VehicleJsonRanges, JsonErrorsNameTheFile) {
 
 }  // namespace
 }  // namespace lab2road
+
+namespace lab2road {
+namespace {
+
+TEST(VehicleJsonRanges, AHugeIntegerIsSaidAsWrittenNotWrapped) {
+  json spec = minimal_json();
+  spec["engine"]["cylinders"] = 18446744073709551615ULL;
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "key 'engine.cylinders'")) << message;
+  EXPECT_TRUE(contains(message, "between 1 and 16, got 18446744073709551615")) << message;
+}
+
+}  // namespace
+}  // namespace lab2road
