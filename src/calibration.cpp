@@ -252,7 +252,8 @@ GearIdentification identify_gears(const Trip& trip, double k_rpm_per_mps, double
     }
     std::sort(peaks.rbegin(), peaks.rend());
     const auto bin_of = [&](double lr) { return static_cast<std::size_t>((lr - kLow) / kBin); };
-    for (const auto& [height, centre] : peaks) {
+    for (const auto& peak : peaks) {
+      const double height = peak.first, centre = peak.second;  // not a structured binding: clang 14 cannot capture one
       const bool separate = std::all_of(centres.begin(), centres.end(),
                                         [&](double c) { return std::abs(c - centre) > kGearMinSeparation; });
       if (!separate) continue;

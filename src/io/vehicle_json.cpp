@@ -123,7 +123,8 @@ class SpecReader {
   }
 
   void note_unknown_keys(const json& obj, const std::string& prefix, std::initializer_list<const char*> known) {
-    for (const auto& [key, value] : obj.items()) {
+    for (const auto& item : obj.items()) {
+      const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture one
       if (std::none_of(known.begin(), known.end(), [&key](const char* k) { return key == k; })) {
         warnings.push_back(source_ + ": key '" + prefix + key + "' is not part of the vehicle format; ignored");
       }
