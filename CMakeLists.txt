@@ -18,6 +18,23 @@ if(LAB2ROAD_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# ASan + UBSan for the whole tree (scripts/test-sanitizers): every finding stops the program.
+option(LAB2ROAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(LAB2ROAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets (tests/fuzz, scripts/fuzz): clang only.
+option(LAB2ROAD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(LAB2ROAD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LAB2ROAD_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # The libraries get coverage and sanitizers; each target links libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The shared data (cycles, measured trips) lives beside the source tree: ../shared/data.
 get_filename_component(LAB2ROAD_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 set(LAB2ROAD_SHARED_DATA_DIR "${LAB2ROAD_SHARED_DATA_DIR}" CACHE PATH "Directory of the shared data (cycles, trips)")
@@ -110,6 +127,9 @@ target_compile_definitions(lab2road PRIVATE LAB2ROAD_VERSION="${PROJECT_VERSION}
 if(LAB2ROAD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(LAB2ROAD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(LAB2ROAD_BUILD_BENCHMARKS)
