@@ -174,9 +174,9 @@ Study parse_study(const std::string& text, const std::filesystem::path& path) {
       throw InputError(source, "key '" + where + ".name'", "missing; every variant has a name");
     }
     const std::string name = v.at("name").get<std::string>();
-    if (name.find_first_of("/\\ ") != std::string::npos) {
+    if (name.find_first_of("/\\ ") != std::string::npos || name == "." || name == "..") {
       throw InputError(source, "key '" + where + ".name'",
-                       "'" + name + "': expected no spaces or slashes (a directory name)");
+                       "'" + name + "': expected a directory name (no spaces or slashes, not . or ..)");
     }
     if (!names.insert(name).second)
       throw InputError(source, "key '" + where + ".name'", "'" + name + "' appears twice");
@@ -185,6 +185,14 @@ Study parse_study(const std::string& text, const std::filesystem::path& path) {
       throw InputError(source, "key '" + where + "'", "variant '" + name + "' changes nothing against the baseline");
     }
     study.variants.push_back({name, changes});
+  }
+  // Each run is a full simulation (minutes): more than this is a mistake in the seeds (a range typed
+  // out too far), and its run list and outputs would fill the disk before anything is compared.
+  if (const std::size_t runs = study.variants.size() * study.seeds.size(); runs > kMaxStudyRuns) {
+    throw InputError(source, "key 'seeds'",
+                     std::to_string(study.variants.size()) + " variants x " + std::to_string(study.seeds.size()) +
+                         " seeds = " + std::to_string(runs) + " runs; expected at most " +
+                         std::to_string(kMaxStudyRuns));
   }
   return study;
 }

@@ -38,6 +38,8 @@ struct Study {
 
 // Throws InputError naming the file and the key: unknown keys, an unknown effect, a variant that
 // changes nothing, a missing scenario or fleet file, duplicate names, no seeds.
+// More runs (variants, the baseline included, x seeds) are refused: docs/reliability.md, "Resource limits".
+inline constexpr std::size_t kMaxStudyRuns = 10000;
 Study read_study(const std::filesystem::path& path);
 Study parse_study(const std::string& text, const std::filesystem::path& path);
 

@@ -61,6 +61,32 @@ TEST(Study, BadInputIsNamedBeforeAnythingRuns) {
             std::string::npos);
 }
 
+TEST(Study, AVariantNamedDotDotCannotWriteOutsideTheStudyDirectory) {
+  // Its runs would go to OUT/../seed_N: seen while writing the fuzz target of parse_study.
+  const std::string scenario = R"("scenario": "hill.sumocfg", )";
+  for (const std::string name : {"..", "."}) {
+    const std::string error =
+        error_of("{" + scenario + R"("variants": [{"name": ")" + name + R"(", "ambient_c": 1}]})");
+    EXPECT_NE(error.find("variants[0].name"), std::string::npos) << error;
+    EXPECT_NE(error.find("not . or .."), std::string::npos) << error;
+  }
+}
+
+TEST(Study, MoreRunsThanTheLimitAreRefusedNamingTheCount) {
+  const std::string scenario = R"("scenario": "hill.sumocfg", )";
+  std::string seeds;
+  for (std::size_t s = 1; s <= kMaxStudyRuns / 2; ++s) {
+    if (s > 1) seeds += ',';
+    seeds += std::to_string(s);
+  }
+  const std::string variant = R"("variants": [{"name": "x", "ambient_c": 1}]})";
+  EXPECT_EQ(error_of("{" + scenario + R"("seeds": [)" + seeds + "], " + variant), "");  // 2 x 5000: at the limit
+  const std::string error =
+      error_of("{" + scenario + R"("seeds": [)" + seeds + "," + std::to_string(kMaxStudyRuns) + "], " + variant);
+  EXPECT_NE(error.find("key 'seeds': 2 variants x 5001 seeds = 10002 runs; expected at most 10000"), std::string::npos)
+      << error;
+}
+
 TEST(Study, MeanIntervalIsStudentsT) {
   const MeanInterval m = mean_interval({1.0, 2.0, 3.0});
   EXPECT_DOUBLE_EQ(m.mean, 2.0);
