@@ -1,0 +1,52 @@
+# The tests scripts/test-sanitizers leaves out (ctest -LE heavy_calibration): each runs full
+# calibrations (Ceres over simulated WLTCs) and took 40-120 s each under ASan + UBSan at -O1 on 2
+# busy cores (docs/reliability.md, "Sanitizers"). The same code runs
+# in the sanitizer build through the short calibration tests that stay in (refusals, gear
+# identification, `lab2road calibrate` on bad data), and in the normal suite.
+# Included by ctest after the discovered tests (tests/CMakeLists.txt); a name that no longer exists
+# is ignored. Parameterised tests are named as ctest lists them (with their `# GetParam()`).
+set_tests_properties(
+  [=[Calibration.RecoversTheWillansLineFromNoisyPerSecondCo2]=]
+  [=[Calibration.TellsTheColdPenaltysShapeFromTheWarmUp]=]
+  [=[Calibration.ExtendedShapeFitsCo2mpasTermsWhenAsked]=]
+  [=[Calibration.RecoversIdleGearsThermostatAndWarmUp]=]
+  [=[Calibration.RecoversACo2DelayByCrossCorrelation]=]
+  [=[Calibration.TellsAFuelCutDelayFromAnAnalysersLag]=]
+  [=[Calibration.TellsATraceSmoothingFromAnAnalysersLag]=]
+  [=[Calibration.FitsAConvertersStallSpeedFromTheEngineSpeedAtLaunch]=]
+  [=[Calibration.FitsAConvertersDragAtRestFromTheStandstillsFuel]=]
+  [=[Calibration.WithoutTheEngineSpeedTheConvertersDragStaysGeneric]=]
+  [=[Calibration.AManualHasNoConverterToFit]=]
+  [=[Calibration.FromBagsFitsOnlyWhatFourValuesSupport]=]
+  [=[Calibration.AFrozenEngineSpeedSensorIsNotFittedAndSaysWhy]=]
+  [=[Calibration.AGappySignalIsRefusedNotFilledWithDefaults]=]
+  [=[Calibration.IsDeterministic]=]
+  [=[Calibration.StartStopFromEngineOffPeriods]=]
+  [=[Calibration.AMeasuredGearGivesTheRatiosAndTheShifts]=]
+  [=[Diagnosis.LocatesTheGapWhereTheEffectActs]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/gasoline_manual_aero_drag  # GetParam() = gasoline_manual/aero_drag]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/gasoline_manual_altitude_engine  # GetParam() = gasoline_manual/altitude_engine]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/gasoline_manual_auxiliary_load_ambient  # GetParam() = gasoline_manual/auxiliary_load_ambient]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/gasoline_manual_auxiliary_load_constant  # GetParam() = gasoline_manual/auxiliary_load_constant]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/gasoline_manual_cold_start  # GetParam() = gasoline_manual/cold_start]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/gasoline_manual_payload_mass  # GetParam() = gasoline_manual/payload_mass]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/gasoline_manual_rolling_resistance  # GetParam() = gasoline_manual/rolling_resistance]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/diesel_automatic_aero_drag  # GetParam() = diesel_automatic/aero_drag]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/diesel_automatic_altitude_engine  # GetParam() = diesel_automatic/altitude_engine]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/diesel_automatic_auxiliary_load_ambient  # GetParam() = diesel_automatic/auxiliary_load_ambient]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/diesel_automatic_auxiliary_load_constant  # GetParam() = diesel_automatic/auxiliary_load_constant]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/diesel_automatic_cold_start  # GetParam() = diesel_automatic/cold_start]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/diesel_automatic_payload_mass  # GetParam() = diesel_automatic/payload_mass]=]
+  [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/diesel_automatic_rolling_resistance  # GetParam() = diesel_automatic/rolling_resistance]=]
+  [=[SpecProperty.CalibrationOnARandomCarsSyntheticTripNeverCrashes]=]
+  [=[CalibrateGoals.DemoCalibratedOnWltpHPredictsWltpL]=]
+  [=[CalibrateGoals.DemoCalibratedOnWltpLPredictsWltpH]=]
+  [=[CalibrateGoals.CamryCalibratedOnUddsPredictsHwfet]=]
+  [=[CalibrateGoals.SeatLeonCalibratedOnUrbanTripPredictsMotorwayEngineSpeedAndCoolant]=]
+  [=[Diagnose.TheLighterWltpLCarIsFoundAsLessMassAndTheGapCloses]=]
+  [=[Diagnose.AtTheTestsOwnConditionsThereIsNothingToName]=]
+  [=[Diagnose.CalibratesOnTheLabTripWhenGivenASpec]=]
+  [=[Diagnosis/NoHiddenEffectTest.AnswersNone/"gasoline_manual"]=]
+  [=[Diagnosis/NoHiddenEffectTest.AnswersNone/"diesel_automatic"]=]
+  [=[Diagnosis/NoHiddenEffectTest.AnswersNone/"gasoline_automatic"]=]
+  PROPERTIES LABELS heavy_calibration)
