@@ -28,6 +28,7 @@ add_executable(model_tests
   src/io/model_json_test.cpp
   src/diagnosis_generator_test.cpp
   src/diagnosis_test.cpp
+  src/spec_property_test.cpp
 )
 target_link_libraries(model_tests PRIVATE lab2road_model GTest::gtest_main)
 target_compile_definitions(model_tests PRIVATE
@@ -36,7 +37,8 @@ target_compile_definitions(model_tests PRIVATE
 gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 
 # Tests of the command-line tool run the built executable, as a user does.
-add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/cli_calibrate_test.cpp plugin/run_test.cpp plugin/cli_diagnose_test.cpp plugin/cli_study_test.cpp)
+add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/cli_calibrate_test.cpp plugin/run_test.cpp plugin/cli_diagnose_test.cpp plugin/cli_study_test.cpp
+  plugin/property_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(cli_tests lab2road)
 target_compile_definitions(cli_tests PRIVATE
@@ -54,3 +56,6 @@ gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60)
 # The plotting script of `validate --report`, on a synthetic report directory.
 add_test(NAME PlotValidation.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_validation_test.py)
 add_test(NAME PlotDiagnosis.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_diagnosis_test.py)
+
+# Labels for scripts/test-sanitizers: after the gtest_discover_tests above, so the tests exist.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/heavy_calibration.cmake)
