@@ -58,4 +58,4 @@ add_test(NAME PlotValidation.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOU
 add_test(NAME PlotDiagnosis.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_diagnosis_test.py)
 
 # Labels for scripts/test-sanitizers: after the gtest_discover_tests above, so the tests exist.
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/heavy_calibration.cmake)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/labels.cmake)

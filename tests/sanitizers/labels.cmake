@@ -1,9 +1,9 @@
 # The tests scripts/test-sanitizers leaves out (ctest -LE heavy_calibration): each runs full
 # calibrations (Ceres over simulated WLTCs) and took 40-120 s each under ASan + UBSan at -O1 on 2
-# busy cores (docs/reliability.md, "Sanitizers"). The same code runs
-# in the sanitizer build through the short calibration tests that stay in (refusals, gear
+# busy cores, the CLI ones 66-207 s (docs/reliability.md, "Sanitizers"). The same code runs in the
+# sanitizer build through the short calibration tests that stay in (refusals, gear
 # identification, `lab2road calibrate` on bad data), and in the normal suite.
-# Included by ctest after the discovered tests (tests/CMakeLists.txt); a name that no longer exists
+# Included by ctest (tests/CMakeLists.txt) after the discovered tests; a name that no longer exists
 # is ignored. Parameterised tests are named as ctest lists them (with their `# GetParam()`).
 set_tests_properties(
   [=[Calibration.RecoversTheWillansLineFromNoisyPerSecondCo2]=]
@@ -49,4 +49,14 @@ set_tests_properties(
   [=[Diagnosis/NoHiddenEffectTest.AnswersNone/"gasoline_manual"]=]
   [=[Diagnosis/NoHiddenEffectTest.AnswersNone/"diesel_automatic"]=]
   [=[Diagnosis/NoHiddenEffectTest.AnswersNone/"gasoline_automatic"]=]
+  [=[CalibrateModelFile.WillansShapeIsClassicUnlessExtendedIsAsked]=]
+  [=[CalibrateModelFile.CamryWithoutEngineSpeedHasNoGearsAndSaysWhy]=]
+  [=[CalibrateBadData.ADelayedFuelSignalIsFoundAsATimeShift]=]
+  [=[CalibrateModelFile.CalibratingTwiceGivesTheSameBytes]=]
   PROPERTIES LABELS heavy_calibration)
+
+# A test whose timing assumption does not hold under ASan (scripts/test-sanitizers -LE sanitizer_timing):
+# it interrupts `lab2road run` of hilly_town after a fixed 2.5 s, expecting SUMO to have loaded and
+# stepped by then; the instrumented build takes longer than that to load (0 steps when interrupted:
+# "total > 0" fails). Not a memory finding; the same code runs in the other Run tests under ASan.
+set_tests_properties([=[Run.InterruptLeavesCompletePartialOutputs]=] PROPERTIES LABELS sanitizer_timing)
