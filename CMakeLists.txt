@@ -18,6 +18,23 @@ if(LAB2ROAD_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# ASan + UBSan for the whole tree (scripts/test-sanitizers): every finding stops the program.
+option(LAB2ROAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(LAB2ROAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets (tests/fuzz, scripts/fuzz): clang only.
+option(LAB2ROAD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(LAB2ROAD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LAB2ROAD_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # The libraries get coverage and sanitizers; each target links libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The data (cycles, measured trips) the tests and benchmarks read: data/ of the sources. The program
 # itself never compiles a path in: plugin/cli/install_paths.cpp finds it at run time.
 set(LAB2ROAD_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
@@ -121,6 +138,9 @@ include(cmake/install.cmake)  # cmake --install, the CMake package, CPack
 if(LAB2ROAD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(LAB2ROAD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(LAB2ROAD_BUILD_BENCHMARKS)

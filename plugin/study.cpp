@@ -216,6 +216,14 @@ Study parse_study(const std::string& text, const std::filesystem::path& path) {
     }
     study.variants.push_back({name, changes});
   }
+  // Each run is a full simulation (minutes): more than this is a mistake in the seeds (a range typed
+  // out too far), and its run list and outputs would fill the disk before anything is compared.
+  if (const std::size_t runs = study.variants.size() * study.seeds.size(); runs > kMaxStudyRuns) {
+    throw InputError(source, "key 'seeds'",
+                     std::to_string(study.variants.size()) + " variants x " + std::to_string(study.seeds.size()) +
+                         " seeds = " + std::to_string(runs) + " runs; expected at most " +
+                         std::to_string(kMaxStudyRuns));
+  }
   return study;
 }
 

@@ -31,6 +31,7 @@ add_executable(model_tests
   src/io/model_json_test.cpp
   src/diagnosis_generator_test.cpp
   src/diagnosis_test.cpp
+  src/spec_property_test.cpp
 )
 target_link_libraries(model_tests PRIVATE lab2road_model GTest::gtest_main)
 target_compile_definitions(model_tests PRIVATE
@@ -41,7 +42,7 @@ gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 # Tests of the command-line tool run the built executable, as a user does.
 add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/cli_calibrate_test.cpp plugin/run_test.cpp plugin/cli_diagnose_test.cpp
   plugin/cli_study_test.cpp plugin/failure_injection_test.cpp plugin/cli_hostile_names_test.cpp
-  plugin/cli_hostile_input_test.cpp)
+  plugin/cli_hostile_input_test.cpp plugin/property_test.cpp)
 target_link_libraries(cli_tests PRIVATE lab2road_coupling GTest::gtest_main)
 add_dependencies(cli_tests lab2road)
 target_compile_definitions(cli_tests PRIVATE
@@ -75,3 +76,6 @@ set_tests_properties(Install.PrefixExampleAndInstalledCli PROPERTIES LABELS inst
 set_tests_properties(Standalone.CloneWithoutShared PROPERTIES LABELS standalone)
 set_tests_properties(Install.PrefixExampleAndInstalledCli Standalone.CloneWithoutShared PROPERTIES
   RUN_SERIAL TRUE TIMEOUT 900 ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+
+# Labels for scripts/test-sanitizers: after the gtest_discover_tests above, so the tests exist.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/labels.cmake)
