@@ -9,7 +9,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = lab2road::fuzz::text_of(data, size);
-  if (lab2road::fuzz::nests_deeper_than(text, lab2road::fuzz::kMaxJsonNesting)) return -1;  // known, see support
   const auto path = lab2road::fuzz::write_scratch("fuzz.model.json", text);
   try {
     (void)lab2road::load_vehicle(path);

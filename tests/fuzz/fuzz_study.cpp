@@ -11,7 +11,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace fuzz = lab2road::fuzz;
   const std::string text = fuzz::text_of(data, size);
-  if (fuzz::nests_deeper_than(text, fuzz::kMaxJsonNesting)) return -1;  // known, see fuzz_support.hpp
   static const bool scenario_written = [] {
     fuzz::write_scratch("scenario.sumocfg", "<configuration/>\n");
     fuzz::write_scratch("fleet.csv", "vtype,model\n");

@@ -8,7 +8,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = lab2road::fuzz::text_of(data, size);
-  if (lab2road::fuzz::nests_deeper_than(text, lab2road::fuzz::kMaxJsonNesting)) return -1;  // known, see support
   try {
     (void)lab2road::parse_vehicle_spec(text, "fuzz.vehicle.json");
   } catch (const lab2road::InputError&) {

@@ -71,13 +71,15 @@ TEST(Study, VariantNamesAreSafeDirectoryAndFieldNames) {
   const auto error_for_name = [&](const std::string& name_json) {
     return error_of("{" + scenario + R"("variants": [{"name": )" + name_json + R"(, "ambient_c": 1}]})");
   };
-  for (const std::string& bad : std::vector<std::string>{R"("..")", R"(".")", R"("a,b\"<x>&")", R"("a/b")", R"("with space")", R"("é")",
-                                "\"" + std::string(65, 'x') + "\""}) {
+  for (const std::string& bad :
+       std::vector<std::string>{R"("..")", R"(".")", R"("a,b\"<x>&")", R"("a/b")", R"("with space")", R"("é")",
+                                std::string("\"").append(65, 'x').append("\"")}) {
     const std::string error = error_for_name(bad);
     EXPECT_NE(error.find(kStudy.string()), std::string::npos) << bad << ": " << error;
     EXPECT_NE(error.find("variants[0].name"), std::string::npos) << bad << ": " << error;
   }
-  for (const std::string& good : std::vector<std::string>{R"("hot_day-2.5")", R"("...")", "\"" + std::string(64, 'x') + "\""}) {
+  for (const std::string& good :
+       std::vector<std::string>{R"("hot_day-2.5")", R"("...")", std::string("\"").append(64, 'x').append("\"")}) {
     EXPECT_EQ(error_for_name(good), "") << good;
   }
   EXPECT_NE(error_of("{" + scenario + R"("variants": [{"name": "a", "ambient_c": 1}, {"name": "a", "ambient_c": 2}]})")

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -58,8 +60,8 @@ TEST(VehicleJson, CalibrationFilesParse) {
 }
 
 TEST(VehicleJson, SharedDataVehicleFileParses) {
-  const VehicleSpecFile file = read_vehicle_spec(std::string(LAB2ROAD_DATA_DIR) +
-                                                 "/real/anl_d3_2018_toyota_camry/camry_2018_xle.vehicle.json");
+  const VehicleSpecFile file =
+      read_vehicle_spec(std::string(LAB2ROAD_DATA_DIR) + "/real/anl_d3_2018_toyota_camry/camry_2018_xle.vehicle.json");
   EXPECT_EQ(file.spec.fuel, FuelType::gasoline);
   EXPECT_EQ(file.spec.transmission.type, TransmissionType::automatic);
 }
@@ -294,9 +296,7 @@ TEST(VehicleJson, JsonSyntaxErrorNamesTheLine) {
   EXPECT_TRUE(contains(message, "JSON")) << message;
 }
 
-TEST(VehicleJson, TopLevelMustBeAnObject) {
-  EXPECT_TRUE(contains(error_of_text("[1, 2]"), "object"));
-}
+TEST(VehicleJson, TopLevelMustBeAnObject) { EXPECT_TRUE(contains(error_of_text("[1, 2]"), "object")); }
 
 TEST(VehicleJson, UnknownKeysAreWarningsNotErrors) {
   json spec = minimal_json();
@@ -366,6 +366,23 @@ TEST(VehicleJsonRanges, ARoadLoadMustStayAResistance) {
   spec["vehicle"]["f1_n_per_kmh"] = -2.04;
   spec["vehicle"]["f2_n_per_kmh2"] = 0.0196;
   EXPECT_EQ(error_of(spec), "");
+}
+
+TEST(VehicleJsonRanges, TheFuzzersNumberOverflowIsAnInputError) {
+  // libFuzzer's finding (fuzz_vehicle_json): a ratio of 1e492 made nlohmann throw out_of_range out of
+  // parse_vehicle_spec; now kept in the target's corpus.
+  const std::string path =
+      std::string(LAB2ROAD_SOURCE_DIR) + "/tests/fuzz/corpus/fuzz_vehicle_json/number_overflow_1e492.json";
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty()) << path;
+  try {
+    parse_vehicle_spec(text.str(), "found.vehicle.json");
+    FAIL() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_TRUE(contains(error.what(), "found.vehicle.json: line ")) << error.what();
+  }
 }
 
 TEST(VehicleJsonRanges, JsonErrorsNameTheFile) {
