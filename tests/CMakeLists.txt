@@ -79,3 +79,6 @@ set_tests_properties(Install.PrefixExampleAndInstalledCli Standalone.CloneWithou
 
 # Labels for scripts/test-sanitizers: after the gtest_discover_tests above, so the tests exist.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/labels.cmake)
+
+# Conventions that a grep can hold (docs/CONTRIBUTING.md): no shell between us and a file name.
+add_test(NAME Conventions.NoShellInTheSources COMMAND ${CMAKE_SOURCE_DIR}/tests/conventions/no_shell.sh)
