@@ -34,7 +34,8 @@ TEST(CsvField, EveryFieldReadsBackAsWritten) {
 
 TEST(CsvField, ThePlainReaderSeesTheSameCellsForPlainNames) {
   // The repository's own CSV readers split on commas: names without specials must not change.
-  const auto cells = split_csv_line(csv_field("edge_7") + "," + csv_field("1.5"));
+  const std::string line = csv_field("edge_7") + "," + csv_field("1.5");  // the cells view into it
+  const auto cells = split_csv_line(line);
   ASSERT_EQ(cells.size(), 2u);
   EXPECT_EQ(cells[0], "edge_7");
 }
