@@ -47,6 +47,9 @@ ProcessResult wait_for_program(pid_t pid);
 // to read or copy, never executed by us.
 std::string command_text(const std::vector<std::string>& argv);
 
+// The last non-empty line of a program's log file (empty when it has none): its error, as a rule.
+std::string last_log_line(const std::filesystem::path& log);
+
 // The Python that runs our plot scripts: Debian's /usr/bin/python3 has matplotlib
 // (python3-matplotlib); another python3 on PATH may not.
 std::string plot_python();

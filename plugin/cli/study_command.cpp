@@ -43,15 +43,6 @@ pid_t start_run(const StudyRun& run) {
   return start_program(command, run.out_dir / "run.log");
 }
 
-std::string last_line(const std::filesystem::path& log) {
-  std::ifstream in(log);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
-  }
-  return last;
-}
-
 // Waits for a run to end. A stop asked of the study alone (SIGTERM from a batch scheduler, which
 // does not signal the process group as a terminal's Ctrl-C does) is passed on to the running runs,
 // once, so that they write their partial outputs now instead of running to their end.
@@ -203,7 +194,7 @@ int study_command(int argc, const char* const* argv) {
       // A run killed outright (kill -9, the OOM killer) wrote no summary: said, and rerun next time.
       const std::string how = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) + "; " : "";
       failed.push_back(run.variant + " seed " + std::to_string(run.seed) + ": " + how +
-                       last_line(run.out_dir / "run.log"));
+                       last_log_line(run.out_dir / "run.log"));
     }
   }
   if (world.rank == 0) std::fprintf(stderr, "\n");

@@ -24,7 +24,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <thread>
@@ -100,15 +99,6 @@ int free_loopback_port() {
   if (fd >= 0) close(fd);
   if (!ok) throw std::runtime_error(std::string("no free TCP port for sumo-gui: ") + std::strerror(errno));
   return ntohs(address.sin_port);
-}
-
-std::string last_log_line(const std::filesystem::path& log) {
-  std::ifstream in(log);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
-  }
-  return last;
 }
 
 // libtraci's Simulation::start joins the command into one string for popen(), a shell: a scenario

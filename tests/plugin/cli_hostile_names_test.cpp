@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "io/output_text.hpp"
 
 namespace lab2road::test {
 namespace {
@@ -43,37 +44,14 @@ void expect_png(const fs::path& path) {
   EXPECT_EQ(bytes.substr(1, 3), "PNG") << path;
 }
 
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // The hill road with its network and configuration under hostile names (no newline: an XML attribute
 // turns it into a space); the routes stay where they are, their model paths relative to them.
 fs::path hostile_hill_scenario(const Sandbox& box, const std::string& routes = kHillDir + "hill.rou.xml") {
   const std::string net = box.hostile("net", false) + ".net.xml";
   fs::copy_file(kHillDir + "hill.net.xml", box.dir / net);
   const fs::path sumocfg = box.dir / (box.hostile("scenario", false) + ".sumocfg");
-  std::ofstream(sumocfg) << "<configuration>\n  <input>\n    <net-file value=\"" << xml_escaped(net)
-                         << "\"/>\n    <route-files value=\"" << xml_escaped(routes)
+  std::ofstream(sumocfg) << "<configuration>\n  <input>\n    <net-file value=\"" << xml_attribute(net)
+                         << "\"/>\n    <route-files value=\"" << xml_attribute(routes)
                          << "\"/>\n  </input>\n  <time>\n    <step-length value=\"1\"/>\n  </time>\n</configuration>\n";
   return sumocfg;
 }
