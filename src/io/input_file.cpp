@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <system_error>
+#include <utility>
 
 #include "io/input_error.hpp"
 
@@ -11,18 +12,54 @@ namespace {
 
 std::string mib_text(std::uintmax_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
-[[noreturn]] void fail_too_large(const std::filesystem::path& path, std::string_view kind, std::uintmax_t limit) {
-  throw InputError(
-      path.string(), "",
-      "larger than " + mib_text(limit) + ", the limit of a " + std::string(kind) + " (is it the right file?)");
-}
-
 }  // namespace
 
 std::uintmax_t max_input_file_bytes(std::string_view kind) {
   if (kind == "trip file") return kMaxTripFileBytes;
   if (kind == "bags file") return kMaxBagsFileBytes;
   return kMaxJsonFileBytes;
+}
+
+void fail_input_too_large(const std::string& source, std::string_view kind) {
+  throw InputError(source, "",
+                   "larger than " + mib_text(max_input_file_bytes(kind)) + ", the limit of a " + std::string(kind) +
+                       " (is it the right file?)");
+}
+
+std::ifstream open_input_file(const std::filesystem::path& path, std::string_view kind) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", "cannot open the " + std::string(kind));
+  std::error_code error;
+  if (std::filesystem::is_regular_file(path, error) &&
+      std::filesystem::file_size(path, error) > max_input_file_bytes(kind) && !error) {
+    fail_input_too_large(path.string(), kind);
+  }
+  return in;
+}
+
+LineReader::LineReader(std::istream& in, std::string source, std::string_view kind)
+    : buffer_(in.rdbuf()), source_(std::move(source)), kind_(kind), max_bytes_(max_input_file_bytes(kind)) {}
+
+bool LineReader::next(std::string& line) {
+  line.clear();
+  if (buffer_ == nullptr) return false;
+  using traits = std::streambuf::traits_type;
+  for (int c = buffer_->sbumpc(); c != traits::eof(); c = buffer_->sbumpc()) {
+    if (++bytes_read_ > max_bytes_) fail_input_too_large(source_, kind_);
+    if (c == '\n') {
+      ++line_number_;
+      return true;
+    }
+    line.push_back(traits::to_char_type(c));
+    if (line.size() > kMaxLineBytes) {
+      throw InputError(source_, "line " + std::to_string(line_number_ + 1),
+                       "longer than " + mib_text(kMaxLineBytes) + " without a line break; expected a text file");
+    }
+  }
+  buffer_ = nullptr;  // the end: a last line without '\n' still counts
+  if (line.empty()) return false;
+  ++line_number_;
+  return true;
 }
 
 std::string read_input_file(const std::filesystem::path& path, std::string_view kind) {
@@ -34,7 +71,7 @@ std::string read_input_file(const std::filesystem::path& path, std::string_view 
   std::error_code error;
   const bool regular = std::filesystem::is_regular_file(path, error);
   const std::uintmax_t size = regular ? std::filesystem::file_size(path, error) : 0;
-  if (regular && !error && size > limit) fail_too_large(path, kind, limit);
+  if (regular && !error && size > limit) fail_input_too_large(path.string(), kind);
   std::string text;
   if (regular && !error) {
     text.resize(static_cast<std::size_t>(size));
@@ -45,7 +82,7 @@ std::string read_input_file(const std::filesystem::path& path, std::string_view 
   for (std::string chunk(kChunk, '\0'); in;) {
     in.read(chunk.data(), static_cast<std::streamsize>(kChunk));
     text.append(chunk, 0, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > limit) fail_too_large(path, kind, limit);
+    if (text.size() > limit) fail_input_too_large(path.string(), kind);
   }
   return text;
 }

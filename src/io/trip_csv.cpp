@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -64,7 +65,11 @@ const Column kColumns[] = {
     {"fuel_gps", &Trip::fuel_gps, false, {0, 110, "g/s"}},
     {"fuel_ccps", &Trip::fuel_ccps, false, {0, 150, "cm³/s"}},
     {"alternator_current_a", &Trip::alternator_current_a, false, {-500, 500, "A"}, "alternator_currents_A"},
-    {"battery_current_a", &Trip::battery_current_a, false, {-2000, 2000, "A"}, "service_battery_currents_A",
+    {"battery_current_a",
+     &Trip::battery_current_a,
+     false,
+     {-2000, 2000, "A"},
+     "service_battery_currents_A",
      Conversion::negate},
 };
 
@@ -118,24 +123,12 @@ void check_time_step(const Trip& trip, std::size_t row, const std::string& time_
   }
 }
 
-}  // namespace
+// The file's columns that fill the trip: column index -> what it fills.
+using UsedColumns = std::map<std::size_t, UsedColumn>;
 
-Trip parse_trip_csv(const std::string& text, const std::string& source) {
-  Trip trip;
-  trip.source = source;
-  std::istringstream in(text);
-  std::string line;
-  std::size_t line_number = 0;
-  while (line.empty() || line == "\r") {
-    if (!std::getline(in, line)) throw InputError(source, "", "empty file; expected a header row with time_s,speed_kmh");
-    ++line_number;
-  }
-  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte-order mark
-  const auto header = split_csv_line(line);
-
-  // Column index in the file → the trip's vector it fills.
-  std::map<std::size_t, UsedColumn> used;
-  const std::string header_where = "line " + std::to_string(line_number);
+UsedColumns used_columns(const std::vector<std::string_view>& header, const std::string& source,
+                         const std::string& header_where) {
+  UsedColumns used;
   for (const Column& column : kColumns) {
     const std::size_t canonical = find_header(header, column.name, source, header_where);
     const std::size_t alias = find_header(header, column.co2mpas_alias, source, header_where);
@@ -158,98 +151,137 @@ Trip parse_trip_csv(const std::string& text, const std::string& source) {
       used[alias] = UsedColumn{&column, column.co2mpas_alias, column.alias_conversion};
     }
   }
-  const auto name_in_file = [&used](std::vector<double> Trip::*values) {
-    for (const auto& [index, use] : used) {
-      if (use.column->values == values) return use.name_in_file;
-    }
-    return std::string();
-  };
-  const std::string speed_name = name_in_file(&Trip::speed_kmh);
-  const std::string time_name = name_in_file(&Trip::time_s);
+  return used;
+}
 
-  std::vector<std::size_t> coolant_rows;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line.empty() || line == "\r") continue;
-    const auto cells = split_csv_line(line);
-    const std::string where = "line " + std::to_string(line_number);
-    if (cells.size() < header.size()) {
-      throw InputError(source, where, "expected " + std::to_string(header.size()) + " cells as in the header, got " +
-                                          std::to_string(cells.size()));
-    }
-    for (const auto& [index, use] : used) {
-      const Column& column = *use.column;
-      const std::string_view cell = cells[index];
-      const std::string cell_where = where + ", column '" + use.name_in_file + "'";
-      double value = kNotMeasured;
-      if (cell.empty()) {
-        if (column.required) throw InputError(source, cell_where, "empty; a value is required in every row");
-      } else {
-        const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
-        if (error != std::errc{} || end != cell.data() + cell.size() || !std::isfinite(value)) {
-          throw InputError(source, cell_where, "'" + std::string(cell) + "' is not a finite number ('.' as decimal point)");
-        }
-        if (use.conversion == Conversion::angle_rad_to_grade_pct) {
-          if (std::abs(value) > kMaxSlopeAngle_rad) {
-            std::ostringstream what;
-            what << "slope angle " << value << " rad is not a road's (steeper than " << kMaxSlopeAngle_rad
-                 << " rad, a 50 % grade); expected radians, not degrees";
-            throw InputError(source, cell_where, what.str());
-          }
-          value = 100.0 * std::tan(value);
-        } else if (use.conversion == Conversion::negate) {
-          value = 0.0 - value;  // not -value: a 0 A stays +0, not -0 in outputs
-        }
-      }
-      // A negative speed keeps its own message (below, beside the other row checks).
-      const bool negative_speed = column.values == &Trip::speed_kmh && value < 0.0;
-      if (!std::isnan(value) && !negative_speed && !column.range.contains(value)) {
-        throw InputError(source, cell_where,
-                         outside_range(column.name, value, column.range) +
-                             (use.conversion == Conversion::none ? "" : " (converted from " + use.name_in_file + ")"));
-      }
-      (trip.*(column.values)).push_back(value);
-    }
-    const std::size_t row = trip.time_s.size() - 1;
-    if (trip.speed_kmh[row] < 0.0) {
-      std::ostringstream what;
-      what << "negative speed " << trip.speed_kmh[row] << "; expected km/h >= 0";
-      throw InputError(source, where + ", column '" + speed_name + "'", what.str());
-    }
-    if (row > 0 && !(trip.time_s[row] > trip.time_s[row - 1])) {
-      std::ostringstream what;
-      what << time_name << " " << trip.time_s[row] << " does not increase (previous row " << trip.time_s[row - 1]
-           << "); expected strictly increasing times";
-      throw InputError(source, where, what.str());
-    }
-    if (row > 0) check_time_step(trip, row, time_name, source, where);
-    if (row > 0) {
-      const double accel_mps2 = kmh_to_mps(trip.speed_kmh[row] - trip.speed_kmh[row - 1]) /
-                                (trip.time_s[row] - trip.time_s[row - 1]);
-      if (std::abs(accel_mps2) > kImplausibleAccel_mps2) {
-        std::ostringstream warning;
-        warning.precision(3);
-        warning << source << ": " << where << ": acceleration " << accel_mps2 << " m/s² is implausible (above "
-                << kImplausibleAccel_mps2 << " m/s²); used as given";
-        trip.warnings.push_back(warning.str());
-      }
-    }
-    if (!trip.coolant_temp_c.empty() && !std::isnan(trip.coolant_temp_c[row])) coolant_rows.push_back(row);
+std::string name_in_file(const UsedColumns& used, std::vector<double> Trip::*values) {
+  for (const auto& [index, use] : used) {
+    if (use.column->values == values) return use.name_in_file;
   }
-  if (trip.size() < 2) throw InputError(source, "", "expected at least two samples");
+  return std::string();
+}
 
-  // Coolant only in the first row: the start temperature, not a trace.
+// One cell as the trip format's value (converted from a CO2MPAS column), checked against its range.
+double cell_value(std::string_view cell, const UsedColumn& use, const std::string& source,
+                  const std::string& cell_where) {
+  const Column& column = *use.column;
+  double value = kNotMeasured;
+  if (cell.empty()) {
+    if (column.required) throw InputError(source, cell_where, "empty; a value is required in every row");
+    return value;
+  }
+  const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+  if (error != std::errc{} || end != cell.data() + cell.size() || !std::isfinite(value)) {
+    throw InputError(source, cell_where, "'" + std::string(cell) + "' is not a finite number ('.' as decimal point)");
+  }
+  if (use.conversion == Conversion::angle_rad_to_grade_pct) {
+    if (std::abs(value) > kMaxSlopeAngle_rad) {
+      std::ostringstream what;
+      what << "slope angle " << value << " rad is not a road's (steeper than " << kMaxSlopeAngle_rad
+           << " rad, a 50 % grade); expected radians, not degrees";
+      throw InputError(source, cell_where, what.str());
+    }
+    value = 100.0 * std::tan(value);
+  } else if (use.conversion == Conversion::negate) {
+    value = 0.0 - value;  // not -value: a 0 A stays +0, not -0 in outputs
+  }
+  // A negative speed keeps its own message (check_row, beside the other row checks).
+  const bool negative_speed = column.values == &Trip::speed_kmh && value < 0.0;
+  if (!negative_speed && !column.range.contains(value)) {
+    throw InputError(source, cell_where,
+                     outside_range(column.name, value, column.range) +
+                         (use.conversion == Conversion::none ? "" : " (converted from " + use.name_in_file + ")"));
+  }
+  return value;
+}
+
+// The checks between a row and the one before it: speed >= 0, times increasing in steps within
+// kTimeStep; an implausible acceleration is a warning.
+void check_row(Trip& trip, const std::string& speed_name, const std::string& time_name, const std::string& where) {
+  const std::size_t row = trip.time_s.size() - 1;
+  const std::string& source = trip.source;
+  if (trip.speed_kmh[row] < 0.0) {
+    std::ostringstream what;
+    what << "negative speed " << trip.speed_kmh[row] << "; expected km/h >= 0";
+    throw InputError(source, where + ", column '" + speed_name + "'", what.str());
+  }
+  if (row == 0) return;
+  if (!(trip.time_s[row] > trip.time_s[row - 1])) {
+    std::ostringstream what;
+    what << time_name << " " << trip.time_s[row] << " does not increase (previous row " << trip.time_s[row - 1]
+         << "); expected strictly increasing times";
+    throw InputError(source, where, what.str());
+  }
+  check_time_step(trip, row, time_name, source, where);
+  const double accel_mps2 =
+      kmh_to_mps(trip.speed_kmh[row] - trip.speed_kmh[row - 1]) / (trip.time_s[row] - trip.time_s[row - 1]);
+  if (std::abs(accel_mps2) > kImplausibleAccel_mps2) {
+    std::ostringstream warning;
+    warning.precision(3);
+    warning << source << ": " << where << ": acceleration " << accel_mps2 << " m/s² is implausible (above "
+            << kImplausibleAccel_mps2 << " m/s²); used as given";
+    trip.warnings.push_back(warning.str());
+  }
+}
+
+// Coolant only in the first row: the start temperature, not a trace.
+void settle_coolant(Trip& trip, const std::vector<std::size_t>& coolant_rows) {
   if (coolant_rows.size() == 1 && coolant_rows[0] == 0) {
     trip.start_coolant_c = trip.coolant_temp_c[0];
     trip.coolant_temp_c.clear();
   } else if (!coolant_rows.empty()) {
     trip.start_coolant_c = trip.coolant_temp_c[coolant_rows[0]];
   }
+}
+
+}  // namespace
+
+Trip parse_trip_csv(std::istream& in, const std::string& source) {
+  Trip trip;
+  trip.source = source;
+  LineReader lines(in, source, "trip file");
+  std::string line;
+  while (line.empty() || line == "\r") {
+    if (!lines.next(line)) throw InputError(source, "", "empty file; expected a header row with time_s,speed_kmh");
+  }
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte-order mark
+  const auto header = split_csv_line(line);                  // views into line: not used once the rows are read
+  const std::size_t header_size = header.size();
+  const UsedColumns used = used_columns(header, source, "line " + std::to_string(lines.line_number()));
+  const std::string speed_name = name_in_file(used, &Trip::speed_kmh);
+  const std::string time_name = name_in_file(used, &Trip::time_s);
+
+  std::vector<std::size_t> coolant_rows;
+  while (lines.next(line)) {
+    if (line.empty() || line == "\r") continue;
+    const auto cells = split_csv_line(line);  // views into line: used before the next line is read
+    const std::string where = "line " + std::to_string(lines.line_number());
+    if (cells.size() < header_size) {
+      throw InputError(
+          source, where,
+          "expected " + std::to_string(header_size) + " cells as in the header, got " + std::to_string(cells.size()));
+    }
+    for (const auto& [index, use] : used) {
+      const double value = cell_value(cells[index], use, source, where + ", column '" + use.name_in_file + "'");
+      (trip.*(use.column->values)).push_back(value);
+    }
+    check_row(trip, speed_name, time_name, where);
+    const std::size_t row = trip.time_s.size() - 1;
+    if (!trip.coolant_temp_c.empty() && !std::isnan(trip.coolant_temp_c[row])) coolant_rows.push_back(row);
+  }
+  if (trip.size() < 2) throw InputError(source, "", "expected at least two samples");
+  settle_coolant(trip, coolant_rows);
   return trip;
 }
 
+Trip parse_trip_csv(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  return parse_trip_csv(in, source);
+}
+
 Trip read_trip_csv(const std::filesystem::path& path) {
-  return parse_trip_csv(read_input_file(path, "trip file"), path.string());
+  std::ifstream in = open_input_file(path, "trip file");
+  return parse_trip_csv(in, path.string());
 }
 
 }  // namespace lab2road

@@ -2,13 +2,20 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 namespace lab2road {
 namespace {
@@ -27,6 +34,30 @@ std::string error_of(const std::string& text) {
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 std::string shared(const std::string& relative) { return std::string(LAB2ROAD_DATA_DIR) + "/" + relative; }
+
+TEST(TripCsv, ReadsAFileThroughAPipeLineByLine) {
+  // A pipe has no size: the reader streams it (a fifo written by another process, as `<(zcat ...)`).
+  const std::string fifo =
+      std::filesystem::temp_directory_path() / ("lab2road_trip_fifo_" + std::to_string(::getpid()));
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&fifo] {
+    std::ofstream out(fifo);
+    out << "time_s,speed_kmh\n";
+    for (int i = 0; i <= 100000; ++i) out << i << "," << (i % 120) << "\n";
+  });
+  const Trip trip = read_trip_csv(fifo);
+  writer.join();
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(trip.size(), 100001u);
+  EXPECT_EQ(trip.time_s.back(), 100000.0);
+  EXPECT_EQ(trip.speed_kmh.back(), 100000.0 - 833 * 120);
+  EXPECT_EQ(trip.source, fifo);
+}
+
+TEST(TripCsv, ALineOfAMegabyteIsNotATripsRow) {
+  const std::string message = error_of("time_s,speed_kmh\n0,0\n" + std::string(LineReader::kMaxLineBytes + 1, '7'));
+  EXPECT_EQ(message, "trip.csv: line 3: longer than 1 MiB without a line break; expected a text file");
+}
 
 TEST(TripCsv, ReadsTheRequiredColumns) {
   const Trip trip = parse_trip_csv("time_s,speed_kmh\n0,0\n1,3.6\n2,7.2\n", kSource);
@@ -107,11 +138,10 @@ TEST(TripCsv, ReadsTheWarmCamryUdds) {
 }
 
 TEST(TripCsv, ReadsTheSharedCyclesAndTrips) {
-  for (const char* relative :
-       {"cycles/wltc_class3b.csv", "cycles/nedc.csv", "cycles/udds.csv", "cycles/hwfet.csv", "cycles/us06.csv",
-        "real/anl_d3_2018_toyota_camry/61811013_hwfet_x2.trip.csv",
-        "real/kit_obd_seat_leon_diesel/2017-07-27_Seat_Leon_KA_KA_Normal.trip.csv",
-        "real/kit_obd_seat_leon_diesel/2017-08-03_Seat_Leon_S_RT_Normal.trip.csv"}) {
+  for (const char* relative : {"cycles/wltc_class3b.csv", "cycles/nedc.csv", "cycles/udds.csv", "cycles/hwfet.csv",
+                               "cycles/us06.csv", "real/anl_d3_2018_toyota_camry/61811013_hwfet_x2.trip.csv",
+                               "real/kit_obd_seat_leon_diesel/2017-07-27_Seat_Leon_KA_KA_Normal.trip.csv",
+                               "real/kit_obd_seat_leon_diesel/2017-08-03_Seat_Leon_S_RT_Normal.trip.csv"}) {
     SCOPED_TRACE(relative);
     Trip trip;
     ASSERT_NO_THROW(trip = read_trip_csv(shared(relative)));
@@ -248,14 +278,14 @@ TEST(TripCsv, Co2mpasSlopeInDegreesIsAnError) {
 }
 
 TEST(TripCsv, ACanonicalNameAndItsCo2mpasAliasTogetherAreAnError) {
-  for (const auto& [canonical, alias] : std::vector<std::pair<std::string, std::string>>{
-           {"time_s", "times_s"},
-           {"speed_kmh", "velocities_kmh"},
-           {"grade_pct", "angle_slopes_rad"},
-           {"engine_speed_rpm", "engine_speeds_out_rpm"},
-           {"coolant_temp_c", "engine_coolant_temperatures_degC"},
-           {"alternator_current_a", "alternator_currents_A"},
-           {"battery_current_a", "service_battery_currents_A"}}) {
+  for (const auto& [canonical, alias] :
+       std::vector<std::pair<std::string, std::string>>{{"time_s", "times_s"},
+                                                        {"speed_kmh", "velocities_kmh"},
+                                                        {"grade_pct", "angle_slopes_rad"},
+                                                        {"engine_speed_rpm", "engine_speeds_out_rpm"},
+                                                        {"coolant_temp_c", "engine_coolant_temperatures_degC"},
+                                                        {"alternator_current_a", "alternator_currents_A"},
+                                                        {"battery_current_a", "service_battery_currents_A"}}) {
     std::string header = "time_s,speed_kmh";
     if (canonical == "time_s" || canonical == "speed_kmh") {
       header += "," + alias;
@@ -321,8 +351,8 @@ TEST(TripCsv, ReadsTheCo2mpasDemoWltpTests) {
         saw_battery_feeding = true;
       }
       if (trip.alternator_current_a[i] < -20.0) {
-        EXPECT_LT(trip.battery_current_a[i], 0.0) << "alternator at " << trip.alternator_current_a[i] << " A at "
-                                                  << trip.time_s[i];
+        EXPECT_LT(trip.battery_current_a[i], 0.0)
+            << "alternator at " << trip.alternator_current_a[i] << " A at " << trip.time_s[i];
         saw_battery_charging = true;
       }
     }
