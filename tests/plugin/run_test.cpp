@@ -347,24 +347,43 @@ TEST(Run, BadInputFailsClearly) {
   EXPECT_NE(broken.out.find("Error"), std::string::npos) << broken.out;
 }
 
+// True once LOG shows a progress line past t = 0 s: SUMO has loaded and the run is stepping.
+bool run_is_stepping(const std::filesystem::path& log) {
+  const std::string text = read_file(log);
+  const std::string marker = "lab2road run: t ";
+  for (std::size_t at = text.find(marker); at != std::string::npos; at = text.find(marker, at + 1)) {
+    const char digit = at + marker.size() < text.size() ? text[at + marker.size()] : '0';
+    if (digit >= '1' && digit <= '9') return true;
+  }
+  return false;
+}
+
 TEST(Run, InterruptLeavesCompletePartialOutputs) {
   const auto out = temp_path("run_interrupted");
+  const auto log = temp_path("run_interrupted.log");
   std::filesystem::remove_all(out);
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     const std::string out_arg = out.string();
-    execl(LAB2ROAD_BINARY, LAB2ROAD_BINARY, "run", kTown.c_str(), "--out", out_arg.c_str(), "--quiet", nullptr);
+    FILE* const file = std::fopen(log.c_str(), "w");
+    if (file == nullptr || dup2(fileno(file), STDERR_FILENO) < 0) _exit(126);
+    execl(LAB2ROAD_BINARY, LAB2ROAD_BINARY, "run", kTown.c_str(), "--out", out_arg.c_str(), nullptr);
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  // Interrupted once it steps (its progress line, every second), not after a fixed time: a slow
+  // build (the sanitizers') takes longer to load the scenario.
+  for (int tries = 0; tries < 6000 && !run_is_stepping(log); ++tries) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   kill(child, SIGINT);
   int status = 0;
   waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 1) << "a stopped run is not a success";
+  ASSERT_TRUE(WIFEXITED(status)) << read_file(log);
+  EXPECT_EQ(WEXITSTATUS(status), 1) << "a stopped run is not a success\n" << read_file(log);
   const auto s = summary(out);
   EXPECT_TRUE(s["partial"].get<bool>());
+  EXPECT_GT(s["simulated_s"].get<double>(), 0.0);
   EXPECT_LT(s["simulated_s"].get<double>(), 4000.0);
   expect_conserved(out);
 }

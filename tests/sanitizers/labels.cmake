@@ -54,9 +54,3 @@ set_tests_properties(
   [=[CalibrateBadData.ADelayedFuelSignalIsFoundAsATimeShift]=]
   [=[CalibrateModelFile.CalibratingTwiceGivesTheSameBytes]=]
   PROPERTIES LABELS heavy_calibration)
-
-# A test whose timing assumption does not hold under ASan (scripts/test-sanitizers -LE sanitizer_timing):
-# it interrupts `lab2road run` of hilly_town after a fixed 2.5 s, expecting SUMO to have loaded and
-# stepped by then; the instrumented build takes longer than that to load (0 steps when interrupted:
-# "total > 0" fails). Not a memory finding; the same code runs in the other Run tests under ASan.
-set_tests_properties([=[Run.InterruptLeavesCompletePartialOutputs]=] PROPERTIES LABELS sanitizer_timing)
