@@ -43,6 +43,7 @@ include(cmake/install_layout.cmake)  # the install destinations, before the targ
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(pugixml REQUIRED)
+find_package(ZLIB REQUIRED)  # gzipped SUMO inputs (*.net.xml.gz), as SUMO reads them
 find_package(Ceres REQUIRED)  # calibration: bounded, robust least squares
 find_package(SUMO REQUIRED)  # no version argument: Debian's package has no SUMOConfigVersion.cmake
 
@@ -94,9 +95,11 @@ add_library(lab2road_coupling
   plugin/run_outputs.cpp
   plugin/study.cpp
   plugin/speed_limits.cpp
+  plugin/sumo_config.cpp
+  plugin/xml_input.cpp
 )
 target_include_directories(lab2road_coupling PUBLIC plugin)
-target_link_libraries(lab2road_coupling PUBLIC lab2road_model pugixml::pugixml)
+target_link_libraries(lab2road_coupling PUBLIC lab2road_model pugixml::pugixml PRIVATE ZLIB::ZLIB)
 
 # libsumocpp pulls in SUMO's GUI stack (~220 shared libraries, ~0.1 s to load): the controller is a
 # module that `lab2road run` loads on demand, so `lab2road cycle` starts in milliseconds.

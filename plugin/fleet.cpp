@@ -1,5 +1,6 @@
 #include "fleet.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include "generic_calibration.hpp"
 #include "io/input_error.hpp"
 #include "io/vehicle_json.hpp"
+#include "xml_input.hpp"
 
 namespace lab2road {
 
@@ -65,37 +67,45 @@ bool is_passenger_class(const std::string& vclass) {
 
 }  // namespace
 
-std::vector<std::filesystem::path> sumocfg_inputs(const std::filesystem::path& sumocfg, const char* key) {
-  std::vector<std::filesystem::path> files;
+// The route and additional files of a sumocfg, as our reader finds them (sumo_config.hpp).
+static std::vector<std::filesystem::path> type_files_of(const std::filesystem::path& sumocfg) {
+  return fleet_type_files(read_scenario_files(sumocfg));
+}
+
+static bool readable_xml(const std::filesystem::path& file) {
   pugi::xml_document doc;
-  if (!doc.load_file(sumocfg.c_str())) return files;  // SUMO reports a malformed configuration itself
-  const pugi::xml_node input = doc.child("configuration").child("input");
-  const std::string value = input.child(key).attribute("value").value();
-  // As SUMO reads a file list: comma-separated, each name trimmed; a space inside a name is kept.
-  std::istringstream list(value);
-  for (std::string item; std::getline(list, item, ',');) {
-    const std::size_t begin = item.find_first_not_of(" \t\r\n");
-    if (begin == std::string::npos) continue;
-    const std::size_t end = item.find_last_not_of(" \t\r\n");
-    files.push_back(resolve(sumocfg, item.substr(begin, end + 1 - begin)));
-  }
-  return files;
+  return static_cast<bool>(load_xml_file(doc, file));
 }
 
 Fleet::Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& fleet_file, OnMissingModel on_missing,
              const Effects& effects, const RoadLoadOverride& road_load)
-    : sumocfg_(sumocfg.string()), on_missing_(on_missing), effects_(effects), road_load_(road_load) {
-  std::vector<std::filesystem::path> files = sumocfg_inputs(sumocfg, "additional-files");
-  const auto routes = sumocfg_inputs(sumocfg, "route-files");
-  files.insert(files.end(), routes.begin(), routes.end());
+    : Fleet(sumocfg.string(), type_files_of(sumocfg), readable_xml(sumocfg),
+            fleet_file, on_missing, effects, road_load) {}
+
+Fleet::Fleet(const std::string& scenario, const std::vector<std::filesystem::path>& files, bool types_known,
+             const std::filesystem::path& fleet_file, OnMissingModel on_missing, const Effects& effects,
+             const RoadLoadOverride& road_load)
+    : sumocfg_(scenario), on_missing_(on_missing), effects_(effects), road_load_(road_load) {
   // The scenario's types: a mapping may only name these (known only when the sumocfg could be read).
   std::set<std::string> scenario_types(std::begin(kSumoDefaultTypes), std::end(kSumoDefaultTypes));
-  const bool types_known = pugi::xml_document().load_file(sumocfg.c_str());
+  std::set<std::string> distribution_ids;
   for (const auto& file : files) {
     pugi::xml_document doc;
-    if (!doc.load_file(file.c_str())) continue;  // SUMO itself reports unreadable inputs
+    if (!load_xml_file(doc, file)) continue;  // SUMO itself reports unreadable inputs
     for (const pugi::xpath_node found : doc.select_nodes("//vType|//vTypeDistribution")) {
       scenario_types.insert(found.node().attribute("id").value());
+    }
+    for (const pugi::xpath_node found : doc.select_nodes("//vTypeDistribution")) {
+      distribution_ids.insert(found.node().attribute("id").value());
+    }
+    // A distribution of vTypes defined elsewhere: <vTypeDistribution id="d" vTypes="a b c"/>.
+    for (const pugi::xpath_node found : doc.select_nodes("//vTypeDistribution[@vTypes]")) {
+      std::string list = found.node().attribute("vTypes").value();
+      std::replace(list.begin(), list.end(), ',', ' ');  // SUMO splits the list at spaces and commas
+      std::istringstream members(list);
+      for (std::string member; members >> member;) {
+        distributions_[found.node().attribute("id").value()].push_back(member);
+      }
     }
     for (const pugi::xpath_node found : doc.select_nodes("//vType")) {
       const pugi::xml_node vtype = found.node();
@@ -107,7 +117,7 @@ Fleet::Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& 
       }
     }
     for (const char* tag : {"vehicle", "trip", "flow"}) {
-      for (const pugi::xml_node vehicle : doc.child("routes").children(tag)) {
+      for (const pugi::xml_node vehicle : doc.document_element().children(tag)) {
         const std::string value = param_value(vehicle);
         if (!value.empty()) vehicle_files_[vehicle.attribute("id").value()] = resolve(file, value).string();
       }
@@ -152,6 +162,10 @@ Fleet::Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& 
       std::vector<std::string> ids{id};
       if (const auto members = distributions_.find(id); members != distributions_.end()) {
         ids.insert(ids.end(), members->second.begin(), members->second.end());
+      } else if (distribution_ids.count(id)) {
+        // Its vehicles carry a member's type id: a mapping that reaches none of them has no effect.
+        throw InputError(fleet_file.string(), "line " + std::to_string(line_number),
+                         "vTypeDistribution '" + id + "' has no member vTypes lab2road can read; map its vTypes");
       }
       for (const std::string& target : ids) {
         if (has_share) {

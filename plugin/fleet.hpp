@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "effects.hpp"
+#include "sumo_config.hpp"
 #include "vehicle_model.hpp"
 
 namespace lab2road {
@@ -30,6 +31,12 @@ class Fleet {
   // `road_load` replaces every model's mass and road load where set.
   Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& fleet_file, OnMissingModel on_missing,
         const Effects& effects, const RoadLoadOverride& road_load = {});
+  // The same from the route and additional files SUMO loaded (as SUMO reports them: every form of
+  // configuration and command line), `scenario` naming the scenario in errors; `types_known`: a
+  // mapping may name only the types these files define.
+  Fleet(const std::string& scenario, const std::vector<std::filesystem::path>& type_files, bool types_known,
+        const std::filesystem::path& fleet_file, OnMissingModel on_missing, const Effects& effects,
+        const RoadLoadOverride& road_load = {});
 
   // The model of a vehicle; throws InputError naming the scenario and the vType when it has none.
   FleetModel model_for(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass);
@@ -54,9 +61,5 @@ class Fleet {
   RoadLoadOverride road_load_;
   std::size_t generic_vehicles_ = 0;
 };
-
-// The files a sumocfg names under <input> (net-file, route-files, additional-files), absolute; none
-// when the file cannot be read (SUMO then says why).
-std::vector<std::filesystem::path> sumocfg_inputs(const std::filesystem::path& sumocfg, const char* key);
 
 }  // namespace lab2road

@@ -24,6 +24,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <thread>
@@ -36,6 +38,7 @@
 #include "run_outputs.hpp"
 #include "simulation.hpp"
 #include "speed_limits.hpp"
+#include "sumo_config.hpp"
 #include "vehicle_model.hpp"
 
 namespace lab2road {
@@ -172,19 +175,63 @@ void close_sumo(pid_t sumo_gui) {
   if (sumo_gui > 0) reap_sumo_gui(sumo_gui);
 }
 
+
+// A file-list option as SUMO holds it after loading (the configuration's and the command line's,
+// names made relative to the working directory by SUMO): SUMO's own reading of the scenario.
+std::vector<std::filesystem::path> sumo_files(const char* option) {
+  return split_file_list(S::Simulation::getOption(option), std::filesystem::current_path());
+}
+
+// The network's edges as SUMO loaded them (junction-internal ones left out), with the types read
+// from its network file (SUMO 1.15 has no Edge::getType) only where a --speed-limit names a type.
+std::map<std::string, std::string> sumo_edge_types(const std::vector<std::string>& specs) {
+  std::map<std::string, std::string> edge_types;
+  for (const std::string& edge : S::Edge::getIDList()) {
+    if (!edge.empty() && edge[0] != ':') edge_types[edge];
+  }
+  const bool by_type = std::any_of(specs.begin(), specs.end(), [](const std::string& spec) {
+    return spec.rfind("type:", 0) == 0;
+  });
+  if (!by_type) return edge_types;
+  for (const auto& net : sumo_files("net-file")) {
+    for (const auto& [edge, type] : network_edge_types(net)) {
+      if (const auto it = edge_types.find(edge); it != edge_types.end()) it->second = type;
+    }
+  }
+  return edge_types;
+}
+
+// The network's heights and grades: embedded, from SUMO's lane shapes (3D) once at the start; over
+// TraCI (whose shapes are 2D), from the network file SUMO loaded.
+NetworkGeometry sumo_network_geometry() {
+  NetworkGeometry geometry;
+  if (kOverTraci) {
+    for (const auto& net : sumo_files("net-file")) geometry = NetworkGeometry(net);
+    return geometry;
+  }
+  for (const std::string& lane : S::Lane::getIDList()) {
+    if (lane.empty() || lane[0] == ':') continue;
+    const std::string edge = S::Lane::getEdgeID(lane);
+    if (lane != edge + "_0") continue;  // an edge's first lane, as the network file's reader takes it
+    std::vector<ShapePoint> shape;
+    for (const libsumo::TraCIPosition& p : S::Lane::getShape(lane).value) shape.push_back({p.x, p.y, p.z});
+    geometry.add(edge, edge_geometry(shape, S::Lane::getLength(lane)));
+  }
+  return geometry;
+}
 }  // namespace
 
 RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   const RunEnvironment& environment = options.environment;
-  Fleet fleet(options.sumocfg, environment.fleet_file, environment.on_missing, environment.effects,
-              environment.road_load_override);
-  fleet.load_all_named();                // a bad model file fails before SUMO starts
+  // Read before SUMO starts, so that a bad model file fails at once; read again below from the
+  // files SUMO itself loaded when those differ (a form of configuration or option our reader missed).
+  const std::vector<std::filesystem::path> read_files = fleet_type_files(read_scenario_files(options.sumocfg));
+  auto fleet = std::make_unique<Fleet>(options.sumocfg.string(), read_files,
+                                       std::filesystem::exists(options.sumocfg), environment.fleet_file,
+                                       environment.on_missing, environment.effects, environment.road_load_override);
+  fleet->load_all_named();               // a bad model file fails before SUMO starts
   prepare_run_outputs(options.out_dir);  // so does an output folder that cannot be written
-  const auto net_files = sumocfg_inputs(options.sumocfg, "net-file");
-  const NetworkGeometry geometry = net_files.empty() ? NetworkGeometry() : NetworkGeometry(net_files.front());
-  const std::vector<EdgeSpeedLimit> speed_limits =
-      net_files.empty() ? std::vector<EdgeSpeedLimit>{} : resolve_speed_limits(net_files.front(), options.speed_limits);
 
   pid_t sumo_gui = 0;
   try {
@@ -193,16 +240,36 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
     // SUMO has printed its own message on stderr already; this says which file and that we stop.
     throw InputError(options.sumocfg.string(), "", std::string("SUMO could not load the scenario: ") + error.what());
   }
-  for (const EdgeSpeedLimit& limit : speed_limits) S::Edge::setMaxSpeed(limit.edge, limit.speed_mps);
+  NetworkGeometry geometry;
+  std::vector<AppliedSpeedLimit> applied_limits;
+  try {
+    // What SUMO loaded is what is accounted: its files, its edges, its lane shapes.
+    const std::vector<std::filesystem::path> loaded_files =
+        fleet_type_files({{}, sumo_files("route-files"), sumo_files("additional-files")});
+    if (loaded_files != read_files) {
+      fleet = std::make_unique<Fleet>(options.sumocfg.string(), loaded_files, true, environment.fleet_file,
+                                      environment.on_missing, environment.effects, environment.road_load_override);
+      fleet->load_all_named();
+    }
+    geometry = sumo_network_geometry();
+    const std::vector<EdgeSpeedLimit> speed_limits = resolve_speed_limits(
+        sumo_edge_types(options.speed_limits), "the network of " + options.sumocfg.string(), options.speed_limits,
+        &applied_limits);
+    for (const EdgeSpeedLimit& limit : speed_limits) S::Edge::setMaxSpeed(limit.edge, limit.speed_mps);
+  } catch (...) {
+    close_sumo(sumo_gui);
+    throw;
+  }
   const double dt_s = S::Simulation::getDeltaT();
   const bool ballistic = S::Simulation::getOption("step-method.ballistic") == "true";
   // The run's end is kept here, not passed to SUMO: SUMO closes its network at its own end time.
+  // No end (SUMO's -1): the run ends when SUMO says no vehicle is left (getMinExpectedNumber).
   const double end_s = options.end_s.value_or(S::Simulation::getEndTime());
   const std::string sumo_version = S::Simulation::getVersion().second;
 
   Accounting accounting(environment.interval_s);
   const bool comparing = !options.compare_sumo_class.empty();
-  FleetRun running(fleet, accounting, environment.departure_coolant_c());
+  FleetRun running(*fleet, accounting, environment.departure_coolant_c());
   std::vector<double> sumo_co2_g;
   RunReport report;
   auto last_progress = wall_start;
@@ -213,9 +280,14 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
     last_progress = now;
     const double wall = std::chrono::duration<double>(now - wall_start).count();
     const double t = report.simulated_s;
-    const double eta = end_s > 0 && t > 0 ? wall * (end_s - t) / t : 0.0;
-    std::fprintf(stderr, "\rlab2road run: t %.0f of %.0f s, %zu running, wall %.0f s, ETA %.0f s   %s", t, end_s,
-                 running.size(), wall, std::max(0.0, eta), final ? "\n" : "");
+    if (end_s > 0) {
+      const double eta = t > 0 ? wall * (end_s - t) / t : 0.0;
+      std::fprintf(stderr, "\rlab2road run: t %.0f of %.0f s, %zu running, wall %.0f s, ETA %.0f s   %s", t, end_s,
+                   running.size(), wall, std::max(0.0, eta), final ? "\n" : "");
+    } else {  // no end time: it ends with its last vehicle, and no one knows when that is
+      std::fprintf(stderr, "\rlab2road run: t %.0f s, %zu running, wall %.0f s   %s", t, running.size(), wall,
+                   final ? "\n" : "");
+    }
     std::fflush(stderr);
   };
 
@@ -265,6 +337,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
         // Euler (SUMO's default) moves a vehicle by its new speed; ballistic by the mean.
         input.speed_mps = ballistic ? 0.5 * (speed_mps + track.previous_speed_mps) : speed_mps;
         track.previous_speed_mps = speed_mps;
+        double from_position_m = track.edge_position_m;
         const int route_index =
             have ? static_cast<const libsumo::TraCIInt*>(values->second.at(libsumo::VAR_ROUTE_INDEX).get())->value
                  : S::Vehicle::getRouteIndex(id);
@@ -278,14 +351,17 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
             track.geometry = &geometry.edge(road);
             track.edge_position_m = get(libsumo::VAR_LANEPOSITION, S::Vehicle::getLanePosition);
           }
+          from_position_m = track.edge_position_m;
         } else {
           track.edge_position_m += input.speed_mps * dt_s;
         }
         static const EdgeGeometry kUnknownEdge;
         const EdgeGeometry& edge = track.geometry != nullptr ? *track.geometry : kUnknownEdge;
-        input.grade_pct = std::clamp(edge.grade_pct, -kMaxGrade_pct, kMaxGrade_pct);
-        input.altitude_m = edge.start_z_m + edge.grade_pct / 100.0 * std::min(track.edge_position_m, edge.length_m) +
-                           environment.altitude_offset_m;
+        // The grade over the step's stretch of the lane: over an edge, the climb adds up to its height
+        // difference (crests and dips included), as with the end-to-end mean.
+        input.grade_pct =
+            std::clamp(edge.mean_grade_pct(from_position_m, track.edge_position_m), -kMaxGrade_pct, kMaxGrade_pct);
+        input.altitude_m = edge.height_m(track.edge_position_m) + environment.altitude_offset_m;
         input.ambient_c = environment.ambient_c;
       }
       if (comparing) {
@@ -344,13 +420,21 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   summary["sumo_version"] = sumo_version;
   summary["parameters"] = environment_json(environment);
   summary["parameters"]["step_length_s"] = dt_s;
-  summary["parameters"]["end_s"] = end_s;
+  // end_s: the simulation time the run reached (the configured end, or when the last vehicle left,
+  // or where it stopped); configured_end_s: what was asked for (null: none, SUMO's -1).
+  summary["parameters"]["end_s"] = report.simulated_s;
+  summary["parameters"]["configured_end_s"] = end_s > 0 ? nlohmann::json(end_s) : nlohmann::json(nullptr);
   summary["parameters"]["seed"] = options.seed ? nlohmann::json(*options.seed) : nlohmann::json(nullptr);
-  summary["parameters"]["speed_limits"] = options.speed_limits;
+  // Only what took effect: each spec with the edges it set (an unknown edge or type stopped the run).
+  summary["parameters"]["speed_limits"] = nlohmann::json::array();
+  for (const AppliedSpeedLimit& limit : applied_limits) {
+    summary["parameters"]["speed_limits"].push_back(
+        {{"spec", limit.spec}, {"speed_kmh", limit.speed_kmh}, {"edges", limit.edges}});
+  }
   summary["parameters"]["demand_scale"] =
       options.demand_scale ? nlohmann::json(*options.demand_scale) : nlohmann::json(1.0);
   summary["parameters"]["compare_sumo"] = options.compare_sumo_class;
-  write_run_outputs(options.out_dir, accounting, summary, report, fleet.generic_vehicle_count(), comparing);
+  write_run_outputs(options.out_dir, accounting, summary, report, fleet->generic_vehicle_count(), comparing);
   return report;
 }
 
