@@ -108,10 +108,9 @@ const EdgeGeometry& NetworkGeometry::edge(const std::string& edge_id) const {
   return it == edges_.end() ? kFlat : it->second;
 }
 
-bool NetworkGeometry::has_heights() const {
-  return std::any_of(edges_.begin(), edges_.end(), [](const auto& entry) {
-    return !entry.second.profile_s_m.empty() || entry.second.start_z_m != 0;
-  });
+std::size_t NetworkGeometry::edges_with_heights() const {
+  return static_cast<std::size_t>(
+      std::count_if(edges_.begin(), edges_.end(), [](const auto& entry) { return !entry.second.profile_s_m.empty(); }));
 }
 
 }  // namespace lab2road

@@ -50,7 +50,8 @@ class NetworkGeometry {
   // Flat and at 0 m for an edge the network does not have (junction-internal edges, say).
   const EdgeGeometry& edge(const std::string& edge_id) const;
   std::size_t size() const { return edges_.size(); }
-  bool has_heights() const;
+  // Edges whose shape is not flat (a grade somewhere along it).
+  std::size_t edges_with_heights() const;
 
  private:
   std::unordered_map<std::string, EdgeGeometry> edges_;

@@ -42,8 +42,8 @@ gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 # Tests of the command-line tool run the built executable, as a user does.
 add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/cli_calibrate_test.cpp plugin/run_test.cpp plugin/cli_diagnose_test.cpp
   plugin/cli_study_test.cpp plugin/failure_injection_test.cpp plugin/cli_hostile_names_test.cpp
-  plugin/cli_hostile_input_test.cpp plugin/property_test.cpp)
-target_link_libraries(cli_tests PRIVATE lab2road_coupling GTest::gtest_main)
+  plugin/cli_hostile_input_test.cpp plugin/property_test.cpp plugin/run_scenario_forms_test.cpp)
+target_link_libraries(cli_tests PRIVATE lab2road_coupling ZLIB::ZLIB GTest::gtest_main)
 add_dependencies(cli_tests lab2road)
 target_compile_definitions(cli_tests PRIVATE
   LAB2ROAD_BINARY="$<TARGET_FILE:lab2road>"
@@ -52,8 +52,9 @@ target_compile_definitions(cli_tests PRIVATE
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
 
 # The SUMO-free parts of the coupling.
-add_executable(coupling_tests plugin/accounting_test.cpp plugin/fleet_test.cpp plugin/study_test.cpp plugin/process_test.cpp)
-target_link_libraries(coupling_tests PRIVATE lab2road_coupling GTest::gtest_main)
+add_executable(coupling_tests plugin/accounting_test.cpp plugin/fleet_test.cpp plugin/study_test.cpp plugin/process_test.cpp
+  plugin/network_geometry_test.cpp plugin/sumo_config_test.cpp plugin/speed_limits_test.cpp)
+target_link_libraries(coupling_tests PRIVATE lab2road_coupling ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(coupling_tests PRIVATE LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60)
 

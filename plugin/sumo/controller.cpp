@@ -272,6 +272,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   FleetRun running(*fleet, accounting, environment.departure_coolant_c());
   std::vector<double> sumo_co2_g;
   RunReport report;
+  double climb_m = 0.0;  // Σ grade × distance over all vehicle-steps: the heights the fleet climbed, net
   auto last_progress = wall_start;
   const auto progress = [&](bool final) {
     if (options.quiet) return;
@@ -362,6 +363,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
         input.grade_pct =
             std::clamp(edge.mean_grade_pct(from_position_m, track.edge_position_m), -kMaxGrade_pct, kMaxGrade_pct);
         input.altitude_m = edge.height_m(track.edge_position_m) + environment.altitude_offset_m;
+        climb_m += input.grade_pct / 100.0 * input.speed_mps * dt_s;
         input.ambient_c = environment.ambient_c;
       }
       if (comparing) {
@@ -434,6 +436,11 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   summary["parameters"]["demand_scale"] =
       options.demand_scale ? nlohmann::json(*options.demand_scale) : nlohmann::json(1.0);
   summary["parameters"]["compare_sumo"] = options.compare_sumo_class;
+  // The heights as used: how many edges have a grade along them, and the net climb of all vehicles
+  // (m g times it is the potential energy the fleet gained).
+  summary["network"] = {{"edges", geometry.size()},
+                        {"edges_with_heights", geometry.edges_with_heights()},
+                        {"vehicle_climb_m", climb_m}};
   write_run_outputs(options.out_dir, accounting, summary, report, fleet->generic_vehicle_count(), comparing);
   return report;
 }
