@@ -1,5 +1,6 @@
 #include "run_outputs.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -22,15 +23,80 @@ std::string number(double value) {
 }
 
 double gkm(const Totals& totals) { return totals.distance_km > 0.0 ? totals.co2_g / totals.distance_km : 0.0; }
-double sumo_gkm(const Totals& totals) { return totals.distance_km > 0.0 ? totals.sumo_co2_g / totals.distance_km : 0.0; }
-
-std::string meandata_edge(const std::string& id, const Totals& e) {
-  return "        <edge id=\"" + xml_attribute(id) + "\" sampledSeconds=\"" + number(e.vehicle_s) + "\" CO2_abs=\"" +
-         number(e.co2_g * 1000.0) + "\" fuel_abs=\"" + number(e.fuel_g * 1000.0) + "\" co2_g=\"" + number(e.co2_g) +
-         "\" co2_gkm=\"" + number(gkm(e)) + "\" distance_km=\"" + number(e.distance_km) + "\"/>\n";
+double sumo_gkm(const Totals& totals) {
+  return totals.distance_km > 0.0 ? totals.sumo_co2_g / totals.distance_km : 0.0;
 }
 
-const char* status_text(const TripRecord& trip) { return trip.status == TripStatus::arrived ? "arrived" : "running_at_end"; }
+// One edge of SUMO's emission meandata (meandata_file.xsd), as SUMO's own emission edgeData computes
+// it: CO2_abs and fuel_abs in mg; with the edge's length, CO2_normed/fuel_normed in g/km/h (per km of
+// edge and hour of interval) and CO2_perVeh/fuel_perVeh in mg per vehicle over the whole edge.
+// `fuel_g` NaN: no fuel (SUMO's model when compared gives CO2 only).
+std::string meandata_edge(const std::string& id, const Totals& e, double co2_g, double fuel_g, double period_s,
+                          double length_m) {
+  const double distance_m = e.distance_km * 1000.0;
+  std::string xml = "        <edge id=\"" + xml_attribute(id) + "\" sampledSeconds=\"" + number(e.vehicle_s) + "\"";
+  if (e.vehicle_s > 0.0) xml += " speed=\"" + number(distance_m / e.vehicle_s) + "\"";
+  if (length_m > 0.0 && distance_m > 0.0) xml += " traveltime=\"" + number(length_m * e.vehicle_s / distance_m) + "\"";
+  const auto pollutant = [&](const char* name, double value_g) {
+    if (std::isnan(value_g)) return;
+    const double mg = value_g * 1000.0;
+    xml += std::string(" ") + name + "_abs=\"" + number(mg) + "\"";
+    if (length_m > 0.0 && period_s > 0.0)
+      xml += std::string(" ") + name + "_normed=\"" + number(mg * 3600.0 / (period_s * length_m)) + "\"";
+    if (length_m > 0.0 && distance_m > 0.0)
+      xml += std::string(" ") + name + "_perVeh=\"" + number(mg * length_m / distance_m) + "\"";
+  };
+  pollutant("CO2", co2_g);
+  pollutant("fuel", fuel_g);
+  return xml + "/>\n";
+}
+
+// A meandata file per interval, or (total) one interval over the whole run; ours, or SUMO's model's CO2.
+std::string meandata_document(const Accounting& accounting, const EdgeLengthFunction& edge_length_m, bool total,
+                              bool sumo) {
+  const double interval_s = accounting.interval_s();
+  const std::string id = std::string(sumo ? "sumo" : "lab2road") + (total ? "_total" : "");
+  std::string xml =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<!-- lab2road per-edge " +
+      std::string(sumo ? "CO2 of SUMO's own model (compare-sumo)" : "CO2 and fuel") +
+      " as SUMO's emission meandata (meandata_file.xsd):\n"
+      "     *_abs in mg, *_normed in g/km/h, *_perVeh in mg per vehicle over the edge, sampledSeconds in\n"
+      "     vehicle-seconds, speed in m/s, traveltime in s. Per edge co2_g, distance_km, co2_gkm: edges.csv. -->\n"
+      "<meandata>\n";
+  const auto length_of = [&](std::size_t edge) {
+    return edge_length_m ? edge_length_m(accounting.edge_ids()[edge]) : 0.0;
+  };
+  const auto edge_line = [&](std::size_t edge, const Totals& e, double period_s) {
+    return meandata_edge(accounting.edge_ids()[edge], e, sumo ? e.sumo_co2_g : e.co2_g, sumo ? std::nan("") : e.fuel_g,
+                         period_s, length_of(edge));
+  };
+  const std::size_t intervals = accounting.interval_count(), edges = accounting.edge_ids().size();
+  if (total) {
+    const double period_s = static_cast<double>(intervals) * interval_s;
+    xml += "    <interval begin=\"0\" end=\"" + number(period_s) + "\" id=\"" + id + "\">\n";
+    for (std::size_t edge = 0; edge < edges; ++edge) {
+      Totals sum;
+      for (std::size_t interval = 0; interval < intervals; ++interval) sum.add(accounting.edge(interval, edge));
+      if (sum.vehicle_s > 0.0) xml += edge_line(edge, sum, period_s);
+    }
+    return xml + "    </interval>\n</meandata>\n";
+  }
+  for (std::size_t interval = 0; interval < intervals; ++interval) {
+    xml += "    <interval begin=\"" + number(static_cast<double>(interval) * interval_s) + "\" end=\"" +
+           number(static_cast<double>(interval + 1) * interval_s) + "\" id=\"" + id + "\">\n";
+    for (std::size_t edge = 0; edge < edges; ++edge) {
+      const Totals& e = accounting.edge(interval, edge);
+      if (e.vehicle_s > 0.0) xml += edge_line(edge, e, interval_s);
+    }
+    xml += "    </interval>\n";
+  }
+  return xml + "</meandata>\n";
+}
+
+const char* status_text(const TripRecord& trip) {
+  return trip.status == TripStatus::arrived ? "arrived" : "running_at_end";
+}
 
 }  // namespace
 
@@ -66,7 +132,8 @@ nlohmann::json environment_json(const RunEnvironment& environment) {
 }
 
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
-                       const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2) {
+                       const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2,
+                       const EdgeLengthFunction& edge_length_m) {
   summary["simulated_s"] = report.simulated_s;
   summary["wall_s"] = report.wall_s;
   summary["vehicle_steps"] = report.vehicle_steps;
@@ -79,27 +146,11 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
     if (with_sumo_co2) cells.append(",").append(number(t.sumo_co2_g)).append(",").append(number(sumo_gkm(t)));
     return cells;
   };
-  const auto edge_xml = [with_sumo_co2](const std::string& id, const Totals& t) {
-    std::string xml = meandata_edge(id, t);
-    if (with_sumo_co2) {
-      xml.insert(xml.size() - 3, " sumo_CO2_abs=\"" + number(t.sumo_co2_g * 1000.0) + "\" sumo_co2_gkm=\"" +
-                                     number(sumo_gkm(t)) + "\"");
-    }
-    return xml;
-  };
   prepare_run_outputs(out_dir);
   const double interval_s = accounting.interval_s();
-  std::ostringstream edges, network, edgedata, edgedata_total;
-  std::vector<Totals> edge_totals(accounting.edge_ids().size());
+  std::ostringstream edges, network;
   edges << "interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm" << sumo_header << "\n";
   network << "interval_begin_s,interval_end_s,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm" << sumo_header << "\n";
-  const char* header =
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<!-- lab2road per-edge CO2: CO2_abs and fuel_abs in mg (as SUMO's emission meandata), co2_g in g,\n"
-      "     co2_gkm in g per vehicle-km, distance_km, sampledSeconds in vehicle-seconds. -->\n"
-      "<meandata>\n";
-  edgedata << header;
-  edgedata_total << header;
   Totals total;
   for (std::size_t interval = 0; interval < accounting.interval_count(); ++interval) {
     const std::string begin = number(static_cast<double>(interval) * interval_s);
@@ -109,25 +160,14 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
             << number(net.distance_km) << ',' << number(net.vehicle_s) << ',' << number(gkm(net)) << sumo_cells(net)
             << '\n';
     total.add(net);
-    edgedata << "    <interval begin=\"" << begin << "\" end=\"" << end << "\" id=\"lab2road\">\n";
     for (std::size_t edge = 0; edge < accounting.edge_ids().size(); ++edge) {
       const Totals& e = accounting.edge(interval, edge);
       if (e.vehicle_s <= 0.0) continue;
       const std::string& id = accounting.edge_ids()[edge];
       edges << begin << ',' << end << ',' << csv_field(id) << ',' << number(e.co2_g) << ',' << number(e.fuel_g) << ','
             << number(e.distance_km) << ',' << number(e.vehicle_s) << ',' << number(gkm(e)) << sumo_cells(e) << '\n';
-      edgedata << edge_xml(id, e);
-      edge_totals[edge].add(e);
     }
-    edgedata << "    </interval>\n";
   }
-  edgedata << "</meandata>\n";
-  edgedata_total << "    <interval begin=\"0\" end=\"" << number(static_cast<double>(accounting.interval_count()) * interval_s)
-                 << "\" id=\"lab2road_total\">\n";
-  for (std::size_t edge = 0; edge < edge_totals.size(); ++edge) {
-    if (edge_totals[edge].vehicle_s > 0.0) edgedata_total << edge_xml(accounting.edge_ids()[edge], edge_totals[edge]);
-  }
-  edgedata_total << "    </interval>\n</meandata>\n";
 
   std::ostringstream vehicles;
   vehicles << "vehicle,vtype,model,depart_s,arrival_s,distance_km,co2_g,co2_gkm,fuel_g,cold_co2_share,status,teleports"
@@ -161,11 +201,16 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
   summary["counts"]["teleports"] = teleports;
   summary["counts"]["edges"] = accounting.edge_ids().size();
 
-  const std::pair<const char*, std::string> files[] = {{"edges.csv", edges.str()},
-                                                       {"network.csv", network.str()},
-                                                       {"vehicles.csv", vehicles.str()},
-                                                       {"edgedata.xml", edgedata.str()},
-                                                       {"edgedata_total.xml", edgedata_total.str()}};
+  std::vector<std::pair<const char*, std::string>> files = {
+      {"edges.csv", edges.str()},
+      {"network.csv", network.str()},
+      {"vehicles.csv", vehicles.str()},
+      {"edgedata.xml", meandata_document(accounting, edge_length_m, false, false)},
+      {"edgedata_total.xml", meandata_document(accounting, edge_length_m, true, false)}};
+  if (with_sumo_co2) {  // SUMO's figures in files of their own: the schema has no room beside ours
+    files.push_back({"edgedata_sumo.xml", meandata_document(accounting, edge_length_m, false, true)});
+    files.push_back({"edgedata_sumo_total.xml", meandata_document(accounting, edge_length_m, true, true)});
+  }
   for (const auto& [name, content] : files) {
     write_file_atomically(out_dir / name, content);
     summary["files"][name] = content.size();

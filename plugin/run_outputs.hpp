@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -30,11 +31,16 @@ nlohmann::json environment_json(const RunEnvironment& environment);
 // complete, and the temporaries a killed writer left (write_file_atomically).
 void prepare_run_outputs(const std::filesystem::path& out_dir);
 
+// An edge's length in m as SUMO holds it (0: unknown; edgedata then has no *_normed, *_perVeh).
+using EdgeLengthFunction = std::function<double(const std::string&)>;
+
 // `summary` carries what only the caller knows (source, parameters); the report, the number of
-// generic models, the totals and the counts are added here. With `with_sumo_co2`, each file has
-// SUMO's own CO2 beside ours (sumo_co2_g, sumo_co2_gkm). summary.json comes last and lists the
+// generic models, the totals and the counts are added here. With `with_sumo_co2`, each CSV has
+// SUMO's own CO2 beside ours (sumo_co2_g, sumo_co2_gkm) and edgedata_sumo*.xml holds it per edge
+// (edgedata*.xml stays valid against SUMO's meandata_file.xsd). summary.json comes last and lists the
 // other files with their sizes ("files"), so that a reader can check they are the ones it describes.
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
-                       const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2);
+                       const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2,
+                       const EdgeLengthFunction& edge_length_m = {});
 
 }  // namespace lab2road

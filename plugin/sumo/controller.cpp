@@ -441,7 +441,8 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   summary["network"] = {{"edges", geometry.size()},
                         {"edges_with_heights", geometry.edges_with_heights()},
                         {"vehicle_climb_m", climb_m}};
-  write_run_outputs(options.out_dir, accounting, summary, report, fleet->generic_vehicle_count(), comparing);
+  write_run_outputs(options.out_dir, accounting, summary, report, fleet->generic_vehicle_count(), comparing,
+                    [&geometry](const std::string& edge) { return geometry.edge(edge).lane_length_m; });
   return report;
 }
 

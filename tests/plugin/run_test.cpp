@@ -178,18 +178,33 @@ TEST(Run, TwoRunsGiveIdenticalOutputs) {
 }
 
 TEST(Run, EdgedataIsSumoMeandataInMilligrams) {
-  const auto out = run_scenario("hill", kHill);
+  const auto out = run_scenario("hill_edgedata", kHill + " --compare-sumo HBEFA4/PC_petrol_Euro-4");
+  // Valid against SUMO's own schema, ours and SUMO's model's (in files of their own).
+  for (const char* file : {"edgedata.xml", "edgedata_total.xml", "edgedata_sumo.xml", "edgedata_sumo_total.xml"}) {
+    const ProcessResult lint = run_program({"xmllint", "--noout", "--schema",
+                                            "/usr/share/sumo/data/xsd/meandata_file.xsd", (out / file).string()});
+    EXPECT_TRUE(lint.started && lint.exit_code == 0) << file << ": " << lint.output;
+  }
   const std::string xml = read_file(out / "edgedata.xml");
-  EXPECT_NE(xml.find("<meandata>"), std::string::npos);
   EXPECT_NE(xml.find("<interval begin=\"0\" end=\"300\" id=\"lab2road\">"), std::string::npos);
-  // One edge: CO2_abs (mg) is 1000 × co2_g.
+  // One edge in the first interval: CO2_abs (mg) is 1000 × edges.csv's co2_g; *_perVeh is the CO2 of
+  // one vehicle over the edge (co2_gkm × length), *_normed per km of edge and hour.
   const auto at = xml.find("<edge id=\"AB\"");
   ASSERT_NE(at, std::string::npos);
   const auto attribute = [&](const std::string& name) {
-    const auto start = xml.find(name + "=\"", at) + name.size() + 2;
+    const auto start = xml.find(" " + name + "=\"", at) + name.size() + 3;
     return std::stod(xml.substr(start, xml.find('"', start) - start));
   };
-  EXPECT_NEAR(attribute("CO2_abs"), 1000.0 * attribute("co2_g"), 1e-6 * attribute("CO2_abs"));
+  const auto rows = read_csv(out / "edges.csv");
+  ASSERT_GT(rows.size(), 1u);
+  ASSERT_EQ(rows[1][0], "0");
+  ASSERT_EQ(rows[1][2], "AB");
+  const double co2_g = std::stod(rows[1][3]), distance_km = std::stod(rows[1][5]);
+  EXPECT_NEAR(attribute("CO2_abs"), 1000.0 * co2_g, 1e-9 * attribute("CO2_abs"));
+  const double length_m = attribute("CO2_perVeh") / (co2_g / distance_km);  // mg / (g/km) = m
+  EXPECT_GT(length_m, 10.0);
+  EXPECT_NEAR(attribute("CO2_normed"), co2_g * 1000.0 * 3600.0 / (300.0 * length_m), 1e-6 * attribute("CO2_normed"));
+  EXPECT_NEAR(attribute("speed"), distance_km * 1000.0 / attribute("sampledSeconds"), 1e-9);
 }
 
 TEST(Run, ComparesWithSumosOwnModel) {
