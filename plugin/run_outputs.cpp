@@ -1,7 +1,9 @@
 #include "run_outputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -92,6 +94,53 @@ std::string meandata_document(const Accounting& accounting, const EdgeLengthFunc
     xml += "    </interval>\n";
   }
   return xml + "</meandata>\n";
+}
+
+// A sumo-gui settings file (-g view.xml) that colours the edges by CO2_normed of edgedata_total.xml
+// (g of CO2 per km of road and hour) with a colour legend: green at 0, yellow at the median edge, red
+// at the 95th percentile (2 significant digits). Empty without edge lengths (no CO2_normed then).
+// laneEdgeMode 33 is "by edgeData (numerical, streetwise)" in SUMO 1.15's list of edge colourings.
+std::string gui_settings(const Accounting& accounting, const EdgeLengthFunction& edge_length_m) {
+  if (!edge_length_m) return "";
+  const double period_s = static_cast<double>(accounting.interval_count()) * accounting.interval_s();
+  std::vector<double> normed;
+  for (std::size_t edge = 0; edge < accounting.edge_ids().size(); ++edge) {
+    Totals sum;
+    for (std::size_t interval = 0; interval < accounting.interval_count(); ++interval)
+      sum.add(accounting.edge(interval, edge));
+    const double length_m = edge_length_m(accounting.edge_ids()[edge]);
+    if (sum.vehicle_s > 0.0 && length_m > 0.0 && period_s > 0.0)
+      normed.push_back(sum.co2_g * 1000.0 * 3600.0 / (period_s * length_m));
+  }
+  if (normed.empty()) return "";
+  std::sort(normed.begin(), normed.end());
+  const auto quantile = [&](double q) {
+    const double value = normed[static_cast<std::size_t>(q * static_cast<double>(normed.size() - 1))];
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2g", value);
+    return std::strtod(text, nullptr);
+  };
+  const double middle = quantile(0.5);
+  const double high = std::max(quantile(0.95), middle * 1.01 + 1e-9);
+  // No double hyphen inside an XML comment: the option names are spelled out without theirs.
+  return "<!-- lab2road: open with sumo-gui, options n NET, edgedata-files edgedata_total.xml, g view.xml;\n"
+         "     edges coloured by CO2_normed (g CO2 per km of road and hour over the run). -->\n"
+         "<viewsettings>\n"
+         "    <scheme name=\"lab2road CO2\">\n"
+         "        <edges laneEdgeMode=\"33\" edgeData=\"CO2_normed\" widthExaggeration=\"2.00\">\n"
+         "            <colorScheme name=\"by edgeData (numerical, streetwise)\" interpolated=\"1\">\n"
+         "                <entry color=\"0,170,0\" threshold=\"0\"/>\n"
+         "                <entry color=\"255,200,0\" threshold=\"" +
+         number(middle) +
+         "\"/>\n"
+         "                <entry color=\"200,0,0\" threshold=\"" +
+         number(high) +
+         "\"/>\n"
+         "            </colorScheme>\n"
+         "        </edges>\n"
+         "        <legend showSizeLegend=\"1\" showColorLegend=\"1\"/>\n"
+         "    </scheme>\n"
+         "</viewsettings>\n";
 }
 
 const char* status_text(const TripRecord& trip) {
@@ -207,6 +256,7 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
       {"vehicles.csv", vehicles.str()},
       {"edgedata.xml", meandata_document(accounting, edge_length_m, false, false)},
       {"edgedata_total.xml", meandata_document(accounting, edge_length_m, true, false)}};
+  if (std::string view = gui_settings(accounting, edge_length_m); !view.empty()) files.push_back({"view.xml", view});
   if (with_sumo_co2) {  // SUMO's figures in files of their own: the schema has no room beside ours
     files.push_back({"edgedata_sumo.xml", meandata_document(accounting, edge_length_m, false, true)});
     files.push_back({"edgedata_sumo_total.xml", meandata_document(accounting, edge_length_m, true, true)});

@@ -100,7 +100,10 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
 
   // SUMO looks for its data (XML schemas) under SUMO_HOME; Debian installs it here.
   setenv("SUMO_HOME", LAB2ROAD_SUMO_HOME, 0);
-  const RunReport report = load_controller(gui)(run, stop_on_interrupt());
+  // Ctrl-C and SIGTERM ask for a stop from here on: loading the SUMO module takes 0.2 s or more on a
+  // busy machine, and a signal in that time would otherwise end the process without outputs.
+  const std::atomic<bool>& stop = stop_on_interrupt();
+  const RunReport report = load_controller(gui)(run, stop);
   std::cerr << (gui ? "lab2road gui: " : "lab2road run: ")
             << (report.partial ? "stopped early (" + report.partial_reason + "); partial " : std::string())
             << "outputs in " << out_dir << " (" << report.vehicle_steps << " vehicle-steps, " << report.simulated_s

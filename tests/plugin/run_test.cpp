@@ -205,6 +205,20 @@ TEST(Run, EdgedataIsSumoMeandataInMilligrams) {
   EXPECT_GT(length_m, 10.0);
   EXPECT_NEAR(attribute("CO2_normed"), co2_g * 1000.0 * 3600.0 / (300.0 * length_m), 1e-6 * attribute("CO2_normed"));
   EXPECT_NEAR(attribute("speed"), distance_km * 1000.0 / attribute("sampledSeconds"), 1e-9);
+
+  // Beside it, sumo-gui's settings to colour the edges by CO2_normed, thresholds rising; well-formed
+  // (sumo-gui silently ignores a settings file that is not).
+  const ProcessResult well_formed = run_program({"xmllint", "--noout", (out / "view.xml").string()});
+  EXPECT_TRUE(well_formed.started && well_formed.exit_code == 0) << well_formed.output;
+  const std::string view = read_file(out / "view.xml");
+  EXPECT_NE(view.find("edgeData=\"CO2_normed\""), std::string::npos) << view;
+  EXPECT_NE(view.find("showColorLegend=\"1\""), std::string::npos) << view;
+  std::vector<double> thresholds;
+  for (auto t = view.find("threshold=\""); t != std::string::npos; t = view.find("threshold=\"", t + 1))
+    thresholds.push_back(std::stod(view.substr(t + 11)));
+  ASSERT_EQ(thresholds.size(), 3u);
+  EXPECT_LT(thresholds[0], thresholds[1]);
+  EXPECT_LT(thresholds[1], thresholds[2]);
 }
 
 TEST(Run, ComparesWithSumosOwnModel) {
