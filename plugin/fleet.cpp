@@ -79,8 +79,8 @@ static bool readable_xml(const std::filesystem::path& file) {
 
 Fleet::Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& fleet_file, OnMissingModel on_missing,
              const Effects& effects, const RoadLoadOverride& road_load)
-    : Fleet(sumocfg.string(), type_files_of(sumocfg), readable_xml(sumocfg),
-            fleet_file, on_missing, effects, road_load) {}
+    : Fleet(sumocfg.string(), type_files_of(sumocfg), readable_xml(sumocfg), fleet_file, on_missing, effects,
+            road_load) {}
 
 Fleet::Fleet(const std::string& scenario, const std::vector<std::filesystem::path>& files, bool types_known,
              const std::filesystem::path& fleet_file, OnMissingModel on_missing, const Effects& effects,

@@ -175,7 +175,6 @@ void close_sumo(pid_t sumo_gui) {
   if (sumo_gui > 0) reap_sumo_gui(sumo_gui);
 }
 
-
 // A file-list option as SUMO holds it after loading (the configuration's and the command line's,
 // names made relative to the working directory by SUMO): SUMO's own reading of the scenario.
 std::vector<std::filesystem::path> sumo_files(const char* option) {
@@ -189,9 +188,8 @@ std::map<std::string, std::string> sumo_edge_types(const std::vector<std::string
   for (const std::string& edge : S::Edge::getIDList()) {
     if (!edge.empty() && edge[0] != ':') edge_types[edge];
   }
-  const bool by_type = std::any_of(specs.begin(), specs.end(), [](const std::string& spec) {
-    return spec.rfind("type:", 0) == 0;
-  });
+  const bool by_type =
+      std::any_of(specs.begin(), specs.end(), [](const std::string& spec) { return spec.rfind("type:", 0) == 0; });
   if (!by_type) return edge_types;
   for (const auto& net : sumo_files("net-file")) {
     for (const auto& [edge, type] : network_edge_types(net)) {
@@ -227,9 +225,9 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   // Read before SUMO starts, so that a bad model file fails at once; read again below from the
   // files SUMO itself loaded when those differ (a form of configuration or option our reader missed).
   const std::vector<std::filesystem::path> read_files = fleet_type_files(read_scenario_files(options.sumocfg));
-  auto fleet = std::make_unique<Fleet>(options.sumocfg.string(), read_files,
-                                       std::filesystem::exists(options.sumocfg), environment.fleet_file,
-                                       environment.on_missing, environment.effects, environment.road_load_override);
+  auto fleet = std::make_unique<Fleet>(options.sumocfg.string(), read_files, std::filesystem::exists(options.sumocfg),
+                                       environment.fleet_file, environment.on_missing, environment.effects,
+                                       environment.road_load_override);
   fleet->load_all_named();               // a bad model file fails before SUMO starts
   prepare_run_outputs(options.out_dir);  // so does an output folder that cannot be written
 
@@ -252,9 +250,9 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
       fleet->load_all_named();
     }
     geometry = sumo_network_geometry();
-    const std::vector<EdgeSpeedLimit> speed_limits = resolve_speed_limits(
-        sumo_edge_types(options.speed_limits), "the network of " + options.sumocfg.string(), options.speed_limits,
-        &applied_limits);
+    const std::vector<EdgeSpeedLimit> speed_limits =
+        resolve_speed_limits(sumo_edge_types(options.speed_limits), "the network of " + options.sumocfg.string(),
+                             options.speed_limits, &applied_limits);
     for (const EdgeSpeedLimit& limit : speed_limits) S::Edge::setMaxSpeed(limit.edge, limit.speed_mps);
   } catch (...) {
     close_sumo(sumo_gui);
@@ -438,9 +436,8 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   summary["parameters"]["compare_sumo"] = options.compare_sumo_class;
   // The heights as used: how many edges have a grade along them, and the net climb of all vehicles
   // (m g times it is the potential energy the fleet gained).
-  summary["network"] = {{"edges", geometry.size()},
-                        {"edges_with_heights", geometry.edges_with_heights()},
-                        {"vehicle_climb_m", climb_m}};
+  summary["network"] = {
+      {"edges", geometry.size()}, {"edges_with_heights", geometry.edges_with_heights()}, {"vehicle_climb_m", climb_m}};
   write_run_outputs(options.out_dir, accounting, summary, report, fleet->generic_vehicle_count(), comparing,
                     [&geometry](const std::string& edge) { return geometry.edge(edge).lane_length_m; });
   return report;
