@@ -75,10 +75,25 @@ add_library(lab2road_model
   src/io/bags_csv.cpp
   src/io/model_json.cpp
   src/io/vehicle_json.cpp
+  src/io/vehicle_classes.cpp
 )
+# The generic class specs (calibrations/generic_<class>.vehicle.json) compiled in, in the order of
+# VehicleCategory after the car: one source of truth, and no file to find at run time.
+set(LAB2ROAD_GENERIC_CLASSES delivery bus coach truck trailer motorcycle moped)
+set(LAB2ROAD_GENERIC_CLASS_SPECS "inline constexpr const char* kGenericClassSpecs[] = {\n")
+foreach(class IN LISTS LAB2ROAD_GENERIC_CLASSES)
+  set(spec_file "${CMAKE_CURRENT_SOURCE_DIR}/calibrations/generic_${class}.vehicle.json")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${spec_file}")
+  file(READ "${spec_file}" spec_text)
+  string(APPEND LAB2ROAD_GENERIC_CLASS_SPECS "R\"lab2road_json(${spec_text})lab2road_json\",\n")
+endforeach()
+string(APPEND LAB2ROAD_GENERIC_CLASS_SPECS "};\n")
+file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/generated/generic_class_specs.inc"
+     CONTENT "${LAB2ROAD_GENERIC_CLASS_SPECS}")
 # Installed as include/lab2road/<the path under src/>: its headers include each other so (io/trip.hpp).
 target_include_directories(lab2road_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lab2road> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(lab2road_model PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json PRIVATE Ceres::ceres)
 set_target_properties(lab2road_model PROPERTIES EXPORT_NAME model)
 add_library(lab2road::model ALIAS lab2road_model)

@@ -179,7 +179,7 @@ void apply_calibration(const CalibratedValues& values, VehicleParams& params) {
   if (values.gears && !values.gears->ratios.empty()) {
     GearboxParams& gearbox = params.gearbox;
     const GearStrategy& gears = *values.gears;
-    gearbox.gear_count = static_cast<int>(std::min<std::size_t>(gears.ratios.size(), kMaxGears));
+    gearbox.gear_count = static_cast<int>(std::min<std::size_t>(gears.ratios.size(), kMaxCalibratedGears));
     for (int g = 0; g < gearbox.gear_count; ++g) {
       const auto i = static_cast<std::size_t>(g);
       gearbox.ratios[i] = gears.ratios[i];
@@ -273,7 +273,7 @@ GearIdentification identify_gears(const Trip& trip, double k_rpm_per_mps, double
       std::size_t support = 0;
       for (const double lr : log_ratio) support += std::isfinite(lr) && std::abs(lr - centre) < kGearClusterTolerance;
       if (static_cast<double>(support) >= min_count) centres.push_back(centre);
-      if (centres.size() == static_cast<std::size_t>(kMaxGears)) break;
+      if (centres.size() == static_cast<std::size_t>(kMaxCalibratedGears)) break;
     }
     // Refine each centre to the median of its samples.
     for (double& centre : centres) {
@@ -550,7 +550,7 @@ class Calibrator {
           if (std::isfinite(g)) top = std::max(top, static_cast<int>(std::lround(g)));
         }
       }
-      if (top > kMaxGears || (!any_engine_speed() && top > params_.gearbox.gear_count)) {
+      if (top > kMaxCalibratedGears || (!any_engine_speed() && top > params_.gearbox.gear_count)) {
         refuse("gears", format("the gear signal reaches gear %d; the model has %d gears and no engine speed to tell "
                                "the ratios of the others",
                                top, params_.gearbox.gear_count));

@@ -9,10 +9,14 @@ namespace lab2road {
 
 std::string_view to_string(TransmissionType type) {
   switch (type) {
-    case TransmissionType::automatic: return "automatic";
-    case TransmissionType::dct: return "dct";
-    case TransmissionType::cvt: return "cvt";
-    case TransmissionType::manual: break;
+    case TransmissionType::automatic:
+      return "automatic";
+    case TransmissionType::dct:
+      return "dct";
+    case TransmissionType::cvt:
+      return "cvt";
+    case TransmissionType::manual:
+      break;
   }
   return "manual";
 }
@@ -30,8 +34,8 @@ bool covers_demand(const GearboxParams& gearbox, const EngineParams& engine, dou
   return demand_kw <= gearbox.power_reserve * full_load_power_kw(engine, std::max(speed_rpm, engine.idle_speed_rpm));
 }
 
-int choose_manual(const GearboxParams& gearbox, const EngineParams& engine, double rpm_per_mps,
-                  const GearState& state, double speed_mps, double accel_mps2, double demand_kw) {
+int choose_manual(const GearboxParams& gearbox, const EngineParams& engine, double rpm_per_mps, const GearState& state,
+                  double speed_mps, double accel_mps2, double demand_kw) {
   const auto allowed = [&](int gear) {
     const double speed_rpm = speed_mps * rpm_per_mps * gearbox.ratios[gear - 1];
     return speed_rpm >= manual_min_speed_rpm(gearbox, engine, gear) && speed_rpm <= engine.max_gear_speed_rpm &&
@@ -57,8 +61,7 @@ int choose_manual(const GearboxParams& gearbox, const EngineParams& engine, doub
       }
     }
   }
-  if (state.gear >= 1 && best != state.gear && state.time_in_gear_s < gearbox.min_gear_hold_s &&
-      allowed(state.gear)) {
+  if (state.gear >= 1 && best != state.gear && state.time_in_gear_s < gearbox.min_gear_hold_s && allowed(state.gear)) {
     return state.gear;  // hold the gear: no shift within the minimum time while the gear still works
   }
   return best;
@@ -110,8 +113,10 @@ GearChoice choose_gear(const GearboxParams& gearbox, const EngineParams& engine,
 }
 
 double typical_ratio_spread(int gear_count) {
-  // First / top gear ratio of production gearboxes by gear count.
-  static constexpr std::array<double, kMaxGears + 1> spread{1.0, 1.0, 1.8, 2.6, 3.4, 4.3, 5.3, 6.3, 7.0, 8.5, 9.5};
+  // First / top gear ratio of production gearboxes by gear count; 12: a heavy truck's automated
+  // gearbox (ZF TraXon 12, direct drive, 16.69 to 1.00), 11 between.
+  static constexpr std::array<double, kMaxGears + 1> spread{1.0, 1.0, 1.8, 2.6, 3.4,  4.3, 5.3,
+                                                            6.3, 7.0, 8.5, 9.5, 13.0, 16.7};
   return spread[static_cast<std::size_t>(std::clamp(gear_count, 1, kMaxGears))];
 }
 

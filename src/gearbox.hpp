@@ -13,12 +13,15 @@ namespace lab2road {
 enum class TransmissionType { manual, automatic, dct, cvt };
 std::string_view to_string(TransmissionType type);
 
-inline constexpr int kMaxGears = 10;
+// A heavy truck's automated gearbox has 12 gears (docs/model.md, "Heavy-duty vehicles").
+inline constexpr int kMaxGears = 12;
+// The most gears a calibration identifies from measured engine speed (cars' gearboxes).
+inline constexpr int kMaxCalibratedGears = 10;
 
 struct GearboxParams {
   TransmissionType type = TransmissionType::manual;
   int gear_count = 6;
-  std::array<double, kMaxGears> ratios{};               // gearbox ratios, 1st to top (CVT: lowest, highest)
+  std::array<double, kMaxGears> ratios{};  // gearbox ratios, 1st to top (CVT: lowest, highest)
   // Automatic and DCT: vehicle speed for the shift from gear g to g+1 (up) and from g to g−1 (down),
   // at light load; `shift_load_gain` raises both by that fraction at full load.
   std::array<double, kMaxGears> upshift_speed_mps{};
@@ -26,9 +29,9 @@ struct GearboxParams {
   double shift_load_gain = 0.6;
   // A calibrated gear strategy: every gearbox type (manual too) shifts by the speed table above.
   bool shift_by_speed_table = false;
-  double min_gear_hold_s = 2.0;        // manual: a gear is held at least this long
+  double min_gear_hold_s = 2.0;           // manual: a gear is held at least this long
   double manual_min_drive_share = 0.125;  // manual, 3rd gear up: n ≥ idle + share·(rated − idle) (WLTP: 0.125)
-  double power_reserve = 0.9;          // a gear is allowed when this share of its full load covers the demand
+  double power_reserve = 0.9;             // a gear is allowed when this share of its full load covers the demand
   // CVT operating line: n = cvt_base_speed_rpm + cvt_speed_per_kw·P, within the ratio range.
   double cvt_base_speed_rpm = 1200.0;
   double cvt_speed_per_kw_rpm = 40.0;

@@ -102,6 +102,7 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   const BodySpec& body = spec.vehicle;
 
   p.id = spec.id;
+  p.category = spec.category;
   p.fuel = spec.fuel;
   p.fuel_constants = fuel_properties(spec.fuel);
 
@@ -177,7 +178,7 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   engine.max_gear_speed_rpm = speed_at_power_fraction_above_rated_rpm(engine, 0.95);
   engine.inertia_kgm2 = generic_engine_inertia_kgm2(es.capacity_cc, diesel);
   engine.auxiliary_torque_nm = generic_auxiliary_torque_nm(es.capacity_cc);
-  engine.auxiliary_power_kw = kGenericAuxiliaryPower_kw;
+  engine.auxiliary_power_kw = body.auxiliary_power_kw.value_or(kGenericAuxiliaryPower_kw);
 
   p.willans = default_willans(spec.fuel, turbo);
   if (!diesel) {
@@ -270,7 +271,7 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   // Electrics and start-stop (paper, Table 7: loads and battery scale with engine capacity).
   ElectricsParams& electrics = p.electrics;
   const double capacity_l = es.capacity_cc / 1000.0;
-  electrics.electric_load_w = kBaseElectricLoad_w + 60.0 * capacity_l;
+  electrics.electric_load_w = body.electric_load_w.value_or(kBaseElectricLoad_w + 60.0 * capacity_l);
   electrics.alternator_max_power_w = 1000.0 * body.alternator_nominal_power_kw.value_or(1.0 + 0.4 * capacity_l);
   const double battery_ah = body.battery_capacity_ah.value_or(40.0 + 15.0 * capacity_l);
   electrics.battery_capacity_wh = battery_ah * body.battery_voltage_v.value_or(12.0);

@@ -15,11 +15,13 @@
 #include "gearbox.hpp"
 #include "road_load.hpp"
 #include "thermal.hpp"
+#include "vehicle_spec.hpp"
 
 namespace lab2road {
 
 struct VehicleParams {
   std::string id;
+  VehicleCategory category = VehicleCategory::passenger;  // the class of vehicle (its spec's)
   FuelType fuel = FuelType::gasoline;
   FuelProperties fuel_constants = fuel_properties(FuelType::gasoline);
   RoadLoadParams road_load;

@@ -2,8 +2,10 @@
 // Optional fields are filled by the generic calibration (generic_calibration.hpp).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fuel.hpp"
@@ -36,8 +38,28 @@ struct RoadLoadSpec {
   double f0_n, f1_n_per_kmh, f2_n_per_kmh2;
 };
 
+// The kind of road vehicle a spec describes, named as SUMO's vClasses: it sets the ranges the spec
+// reader accepts (a 40 t truck's mass is a unit mistake for a car) and is the class a run counts the
+// vehicle under (docs/sumo.md). delivery: a van (N1); trailer: a tractor with semitrailer.
+enum class VehicleCategory { passenger, delivery, bus, coach, truck, trailer, motorcycle, moped };
+
+// The names, in the enum's order: the spec's "category" and the class a run reports a vehicle under.
+inline constexpr std::array<const char*, 8> kCategoryNames{"passenger", "delivery", "bus",        "coach",
+                                                           "truck",     "trailer",  "motorcycle", "moped"};
+
+inline std::string_view to_string(VehicleCategory category) {
+  return kCategoryNames[static_cast<std::size_t>(category)];
+}
+
+inline std::optional<VehicleCategory> category_from_name(std::string_view name) {
+  for (std::size_t i = 0; i < kCategoryNames.size(); ++i) {
+    if (name == kCategoryNames[i]) return static_cast<VehicleCategory>(i);
+  }
+  return std::nullopt;
+}
+
 struct BodySpec {
-  std::optional<double> mass_kg;       // in running order
+  std::optional<double> mass_kg;  // in running order
   std::optional<double> test_mass_kg;
   std::optional<double> max_mass_kg;
   std::optional<DrivenAxles> driven_axles;
@@ -53,10 +75,15 @@ struct BodySpec {
   std::optional<double> alternator_nominal_power_kw;
   std::optional<double> battery_capacity_ah;
   std::optional<double> battery_voltage_v;
+  // Loads the car defaults do not describe: a bus's HVAC, doors and compressor at the crank, a
+  // motorcycle's small electrics.
+  std::optional<double> auxiliary_power_kw;
+  std::optional<double> electric_load_w;
 };
 
 struct VehicleSpec {
   std::string id;
+  VehicleCategory category = VehicleCategory::passenger;
   FuelType fuel = FuelType::gasoline;
   EngineSpec engine;
   TransmissionSpec transmission;

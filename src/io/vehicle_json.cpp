@@ -50,12 +50,65 @@ const KeyRange kNv{{3, 300, "rpm/(km/h)"}, "an EPA n/v is in rpm/mph: divide by 
 const KeyRange kAlternator{{0.1, 10, "kW"}, ""};
 const KeyRange kBatteryAh{{5, 500, "Ah"}, ""};
 const KeyRange kBatteryV{{6, 60, "V"}, ""};
+const KeyRange kAuxiliaryPower{{0, 60, "kW"}, "give kW at the crankshaft"};
+const KeyRange kElectricLoad{{20, 10000, "W"}, "give W"};
+
+// The ranges that depend on what kind of vehicle a spec describes ("category"): the car's above;
+// a bus's or truck's (EU: up to 40 t, 44 t in combined transport; engines to 16 L, 3500 N·m; 12-speed
+// gearboxes spreading about 17, 1st gear to 17); a two-wheeler's (a 50 cm³ moped of 2 kW and 3 N·m,
+// idling near 2000 rpm, 100 kg).
+struct CategoryRanges {
+  KeyRange capacity, power, idle, torque, mass, f0, f2, ratio, battery_ah;
+  double max_ratio_spread;
+};
+
+const CategoryRanges kCarRanges{kCapacity, kPower, kIdleSpeed, kTorque,    kMass,
+                                kF0,       kF2,    kRatio,     kBatteryAh, kMaxRatioSpread};
+const CategoryRanges kHeavyRanges{{{1000, 16500, "cm³"}, "give cm³, e.g. 12800"},
+                                  kPower,
+                                  kIdleSpeed,
+                                  {{100, 3600, "N·m"}, ""},
+                                  {{2500, 60000, "kg"}, "give kg"},
+                                  {{0, 8000, "N"}, ""},
+                                  {{0, 0.6, "N/(km/h)²"}, "a value above 0.6 looks like N/(m/s)²: divide by 12.96"},
+                                  {{0.3, 18, "-"}, ""},
+                                  kBatteryAh,
+                                  20.0};
+const CategoryRanges kTwoWheelerRanges{{{40, 2500, "cm³"}, "a value below 40 looks like litres: give cm³, e.g. 471"},
+                                       {{1, 250, "kW"}, "give kW (1 hp = 0.7457 kW)"},
+                                       {{600, 2500, "rpm"}, ""},
+                                       {{2, 250, "N·m"}, ""},
+                                       {{60, 600, "kg"}, "give kg"},
+                                       {{0, 300, "N"}, ""},
+                                       kF2,
+                                       {{0.3, 7, "-"}, ""},
+                                       {{2, 100, "Ah"}, ""},
+                                       kMaxRatioSpread};
+
+const CategoryRanges& ranges_for(VehicleCategory category) {
+  switch (category) {
+    case VehicleCategory::bus:
+    case VehicleCategory::coach:
+    case VehicleCategory::truck:
+    case VehicleCategory::trailer:
+      return kHeavyRanges;
+    case VehicleCategory::motorcycle:
+    case VehicleCategory::moped:
+      return kTwoWheelerRanges;
+    case VehicleCategory::passenger:
+    case VehicleCategory::delivery:
+      break;
+  }
+  return kCarRanges;
+}
 
 class SpecReader {
  public:
   explicit SpecReader(std::string source) : source_(std::move(source)) {}
 
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const { throw InputError(source_, "key '" + key + "'", what); }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(source_, "key '" + key + "'", what);
+  }
 
   const json& section(const json& root, const char* name, bool required) {
     static const json empty = json::object();
@@ -93,7 +146,8 @@ class SpecReader {
     const std::string full = prefix + key;
     if (!obj.contains(key) || obj.at(key).is_null()) return std::nullopt;
     const json& value = obj.at(key);
-    if (!value.is_number_integer() && !value.is_number_unsigned()) fail(full, "expected an integer, got " + describe(value));
+    if (!value.is_number_integer() && !value.is_number_unsigned())
+      fail(full, "expected an integer, got " + describe(value));
     // An unsigned beyond long long's range would wrap to a negative number: said as written.
     const bool huge = value.is_number_unsigned() && value.get<unsigned long long>() > static_cast<unsigned>(max);
     const long long number = huge ? max + 1LL : value.get<long long>();
@@ -110,7 +164,8 @@ class SpecReader {
     return obj.at(key).get<bool>();
   }
 
-  std::optional<std::string> string(const json& obj, const std::string& prefix, const char* key, bool required = false) {
+  std::optional<std::string> string(const json& obj, const std::string& prefix, const char* key,
+                                    bool required = false) {
     if (!obj.contains(key) || obj.at(key).is_null()) {
       if (required) fail(prefix + key, "missing; expected a string");
       return std::nullopt;
@@ -120,8 +175,8 @@ class SpecReader {
   }
 
   template <std::size_t N>
-  std::string choice(const json& obj, const std::string& prefix, const char* key, const std::array<const char*, N>& allowed,
-                     bool required) {
+  std::string choice(const json& obj, const std::string& prefix, const char* key,
+                     const std::array<const char*, N>& allowed, bool required) {
     const auto value = string(obj, prefix, key, required);
     if (!value) return "";
     for (const char* option : allowed) {
@@ -178,16 +233,20 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
   if (spec.id.empty()) reader.fail("id", "expected a non-empty string");
   spec.fuel = reader.choice(root, "", "fuel", std::array{"gasoline", "diesel"}, true) == "diesel" ? FuelType::diesel
                                                                                                   : FuelType::gasoline;
-  reader.note_unknown_keys(root, "", {"id", "fuel", "engine", "transmission", "vehicle", "provenance", "reference",
-                                      "notes", "$schema"});
+  const std::string category = reader.choice(root, "", "category", kCategoryNames, false);
+  if (!category.empty()) spec.category = *category_from_name(category);
+  const CategoryRanges& ranges = ranges_for(spec.category);
+  reader.note_unknown_keys(
+      root, "",
+      {"id", "category", "fuel", "engine", "transmission", "vehicle", "provenance", "reference", "notes", "$schema"});
 
   const json& engine = reader.section(root, "engine", true);
   const std::string e = "engine.";
-  spec.engine.capacity_cc = *reader.number(engine, e, "capacity_cc", kCapacity, true);
-  spec.engine.rated_power_kw = *reader.number(engine, e, "rated_power_kw", kPower, true);
+  spec.engine.capacity_cc = *reader.number(engine, e, "capacity_cc", ranges.capacity, true);
+  spec.engine.rated_power_kw = *reader.number(engine, e, "rated_power_kw", ranges.power, true);
   spec.engine.rated_speed_rpm = reader.number(engine, e, "rated_speed_rpm", kEngineSpeed);
-  spec.engine.peak_torque_nm = reader.number(engine, e, "peak_torque_nm", kTorque);
-  spec.engine.idle_speed_rpm = reader.number(engine, e, "idle_speed_rpm", kIdleSpeed);
+  spec.engine.peak_torque_nm = reader.number(engine, e, "peak_torque_nm", ranges.torque);
+  spec.engine.idle_speed_rpm = reader.number(engine, e, "idle_speed_rpm", ranges.idle);
   spec.engine.stroke_mm = reader.number(engine, e, "stroke_mm", kStroke);
   spec.engine.cylinders = reader.integer(engine, e, "cylinders", 1, 16);
   spec.engine.turbo = reader.boolean(engine, e, "turbo");
@@ -195,8 +254,9 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
       *spec.engine.idle_speed_rpm >= *spec.engine.rated_speed_rpm) {
     reader.fail("engine.idle_speed_rpm", "expected an idle speed below the rated speed");
   }
-  reader.note_unknown_keys(engine, e, {"capacity_cc", "rated_power_kw", "rated_speed_rpm", "peak_torque_nm",
-                                       "idle_speed_rpm", "stroke_mm", "cylinders", "turbo"});
+  reader.note_unknown_keys(engine, e,
+                           {"capacity_cc", "rated_power_kw", "rated_speed_rpm", "peak_torque_nm", "idle_speed_rpm",
+                            "stroke_mm", "cylinders", "turbo"});
 
   const json& transmission = reader.section(root, "transmission", true);
   const std::string t = "transmission.";
@@ -212,20 +272,21 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
     if (!ratios.is_array() || ratios.empty()) reader.fail(t + "ratios", "expected a list of gear ratios, 1st to top");
     for (std::size_t i = 0; i < ratios.size(); ++i) {
       const json& ratio = ratios[i];
-      if (!ratio.is_number() || !kRatio.range.contains(ratio.get<double>())) {
+      if (!ratio.is_number() || !ranges.ratio.range.contains(ratio.get<double>())) {
         reader.fail(t + "ratios[" + std::to_string(i) + "]",
-                    "expected a gear ratio between " + number_text(kRatio.range.min) + " and " +
-                        number_text(kRatio.range.max) + ", got " + SpecReader::describe(ratio));
+                    "expected a gear ratio between " + number_text(ranges.ratio.range.min) + " and " +
+                        number_text(ranges.ratio.range.max) + ", got " + SpecReader::describe(ratio));
       }
       if (i > 0 && ratio.get<double>() >= ratios[i - 1].get<double>()) {
         reader.fail(t + "ratios[" + std::to_string(i) + "]", "expected ratios decreasing from 1st to top gear");
       }
       spec.transmission.ratios.push_back(ratio.get<double>());
     }
-    if (spec.transmission.ratios.front() / spec.transmission.ratios.back() > kMaxRatioSpread) {
+    if (spec.transmission.ratios.front() / spec.transmission.ratios.back() > ranges.max_ratio_spread) {
       reader.fail(t + "ratios", "1st gear " + number_text(spec.transmission.ratios.front()) + " over top gear " +
                                     number_text(spec.transmission.ratios.back()) + " spreads more than " +
-                                    number_text(kMaxRatioSpread) + " times; expected a car's gearbox");
+                                    number_text(ranges.max_ratio_spread) + " times; expected a " +
+                                    std::string(to_string(spec.category)) + "'s gearbox");
     }
     if (spec.transmission.ratios.size() > static_cast<std::size_t>(kMaxGears)) {
       reader.fail(t + "ratios", "expected at most " + std::to_string(kMaxGears) + " gears");
@@ -242,12 +303,12 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
   const json& vehicle = reader.section(root, "vehicle", true);
   const std::string v = "vehicle.";
   BodySpec& body = spec.vehicle;
-  body.mass_kg = reader.number(vehicle, v, "mass_kg", kMass);
-  body.test_mass_kg = reader.number(vehicle, v, "test_mass_kg", kMass);
+  body.mass_kg = reader.number(vehicle, v, "mass_kg", ranges.mass);
+  body.test_mass_kg = reader.number(vehicle, v, "test_mass_kg", ranges.mass);
   if (!body.mass_kg && !body.test_mass_kg) {
     reader.fail("vehicle.mass_kg", "missing; expected vehicle.mass_kg or vehicle.test_mass_kg in kg");
   }
-  body.max_mass_kg = reader.number(vehicle, v, "max_mass_kg", kMass);
+  body.max_mass_kg = reader.number(vehicle, v, "max_mass_kg", ranges.mass);
   if (const std::string axles = reader.choice(vehicle, v, "driven_axles", std::array{"front", "rear", "awd"}, false);
       !axles.empty()) {
     body.driven_axles = axles == "awd" ? DrivenAxles::awd : axles == "rear" ? DrivenAxles::rear : DrivenAxles::front;
@@ -260,26 +321,47 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
   body.dynamic_radius_mm = reader.number(vehicle, v, "dynamic_radius_mm", kRadius);
   body.start_stop = reader.boolean(vehicle, v, "start_stop");
   body.max_speed_kmh = reader.number(vehicle, v, "max_speed_kmh", kMaxSpeed);
-  const auto f0 = reader.number(vehicle, v, "f0_n", kF0);
+  const auto f0 = reader.number(vehicle, v, "f0_n", ranges.f0);
   const auto f1 = reader.number(vehicle, v, "f1_n_per_kmh", kF1);
-  const auto f2 = reader.number(vehicle, v, "f2_n_per_kmh2", kF2);
+  const auto f2 = reader.number(vehicle, v, "f2_n_per_kmh2", ranges.f2);
   if (f0 && f1 && f2) {
     check_road_load_positive(reader, *f0, *f1, *f2);
     body.road_load = RoadLoadSpec{*f0, *f1, *f2};
   } else if (f0 || f1 || f2) {
-    reader.fail(!f0 ? "vehicle.f0_n" : !f1 ? "vehicle.f1_n_per_kmh" : "vehicle.f2_n_per_kmh2",
+    reader.fail(!f0   ? "vehicle.f0_n"
+                : !f1 ? "vehicle.f1_n_per_kmh"
+                      : "vehicle.f2_n_per_kmh2",
                 "missing; the road load needs all of f0_n, f1_n_per_kmh and f2_n_per_kmh2, or none");
   }
   body.cd = reader.number(vehicle, v, "cd", kCd);
   body.frontal_area_m2 = reader.number(vehicle, v, "frontal_area_m2", kArea);
   body.n_v_ratio_rpm_per_kmh = reader.number(vehicle, v, "n_v_ratio_rpm_per_kmh", kNv);
   body.alternator_nominal_power_kw = reader.number(vehicle, v, "alternator_nominal_power_kw", kAlternator);
-  body.battery_capacity_ah = reader.number(vehicle, v, "battery_capacity_ah", kBatteryAh);
+  body.battery_capacity_ah = reader.number(vehicle, v, "battery_capacity_ah", ranges.battery_ah);
   body.battery_voltage_v = reader.number(vehicle, v, "battery_voltage_v", kBatteryV);
-  reader.note_unknown_keys(vehicle, v, {"mass_kg", "test_mass_kg", "max_mass_kg", "driven_axles", "tyre", "body",
-                                        "dynamic_radius_mm", "start_stop", "max_speed_kmh", "f0_n", "f1_n_per_kmh",
-                                        "f2_n_per_kmh2", "cd", "frontal_area_m2", "n_v_ratio_rpm_per_kmh",
-                                        "alternator_nominal_power_kw", "battery_capacity_ah", "battery_voltage_v"});
+  body.auxiliary_power_kw = reader.number(vehicle, v, "auxiliary_power_kw", kAuxiliaryPower);
+  body.electric_load_w = reader.number(vehicle, v, "electric_load_w", kElectricLoad);
+  reader.note_unknown_keys(vehicle, v,
+                           {"mass_kg",
+                            "test_mass_kg",
+                            "max_mass_kg",
+                            "driven_axles",
+                            "tyre",
+                            "body",
+                            "dynamic_radius_mm",
+                            "start_stop",
+                            "max_speed_kmh",
+                            "f0_n",
+                            "f1_n_per_kmh",
+                            "f2_n_per_kmh2",
+                            "cd",
+                            "frontal_area_m2",
+                            "n_v_ratio_rpm_per_kmh",
+                            "alternator_nominal_power_kw",
+                            "battery_capacity_ah",
+                            "battery_voltage_v",
+                            "auxiliary_power_kw",
+                            "electric_load_w"});
   if (body.mass_kg && body.test_mass_kg && *body.test_mass_kg < *body.mass_kg - 100.0) {
     reader.fail("vehicle.test_mass_kg", "expected the test mass at or above the mass in running order");
   }
