@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -20,13 +21,17 @@ struct Totals {
     vehicle_s += seconds;
     sumo_co2_g += sumo_co2;
   }
-  void add(const Totals& other) { add(other.co2_g, other.fuel_g, other.distance_km, other.vehicle_s, other.sumo_co2_g); }
+  void add(const Totals& other) {
+    add(other.co2_g, other.fuel_g, other.distance_km, other.vehicle_s, other.sumo_co2_g);
+  }
 };
 
 enum class TripStatus { running, arrived };
 
 struct TripRecord {
   std::string vehicle_id, vtype, model_file;
+  std::string vclass;         // SUMO's vClass of the vType
+  std::string vehicle_class;  // what it is counted as (Fleet: a class name, or electric_<class>)
   double depart_s = 0.0, arrival_s = -1.0;
   Totals totals;
   double cold_co2_g = 0.0;  // emitted with the coolant below 70 °C
@@ -46,6 +51,9 @@ class Accounting {
   void add(std::size_t edge, double time_s, const Totals& step, bool cold_engine, TripRecord& trip);
 
   void finish_trip(TripRecord trip) { trips_.push_back(std::move(trip)); }
+  // A vehicle left out of the accounting (a bicycle, a pedestrian, a train), by its vClass.
+  void count_excluded(const std::string& vclass) { ++excluded_[vclass]; }
+  const std::map<std::string, std::size_t>& excluded() const { return excluded_; }
 
   double interval_s() const { return interval_s_; }
   std::size_t interval_count() const { return network_.size(); }
@@ -61,6 +69,7 @@ class Accounting {
   std::vector<std::vector<Totals>> edges_;  // [interval][edge]
   std::vector<Totals> network_;             // [interval]
   std::vector<TripRecord> trips_;
+  std::map<std::string, std::size_t> excluded_;  // ordered: outputs are reproducible
 };
 
 }  // namespace lab2road

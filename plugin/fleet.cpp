@@ -1,5 +1,6 @@
 #include "fleet.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 
 #include "generic_calibration.hpp"
 #include "io/input_error.hpp"
+#include "io/vehicle_classes.hpp"
 #include "io/vehicle_json.hpp"
 
 namespace lab2road {
@@ -29,20 +31,6 @@ std::string param_value(const pugi::xml_node& element) {
   return "";
 }
 
-// The generic cars by vClass: what is known of a typical one.
-VehicleSpec generic_spec(const std::string& vclass) {
-  VehicleSpec spec;
-  spec.id = "generic_" + vclass;
-  spec.fuel = FuelType::gasoline;
-  spec.engine.capacity_cc = 1498;
-  spec.engine.rated_power_kw = 96;
-  spec.transmission.type = TransmissionType::manual;
-  spec.transmission.gears = 6;
-  spec.vehicle.mass_kg = 1350;
-  spec.vehicle.tyre = "205/55 R16";
-  return spec;
-}
-
 // SUMO's built-in vTypes (1.15), which a scenario's vehicles get without a type of their own.
 constexpr const char* kSumoDefaultTypes[] = {"DEFAULT_VEHTYPE",  "DEFAULT_PEDTYPE",  "DEFAULT_BIKETYPE",
                                              "DEFAULT_TAXITYPE", "DEFAULT_RAILTYPE", "DEFAULT_CONTAINERTYPE"};
@@ -58,12 +46,61 @@ std::string list_of(const std::set<std::string>& names) {
   return text;
 }
 
-bool is_passenger_class(const std::string& vclass) {
-  return vclass.empty() || vclass == "passenger" || vclass == "private" || vclass == "taxi" || vclass == "evehicle" ||
-         vclass == "custom1" || vclass == "custom2";
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+bool starts_with(const std::string& text, std::string_view prefix) { return text.rfind(prefix, 0) == 0; }
+
+// SUMO 1.15's vClasses that are not motor road vehicles (and the newer ones of that kind).
+constexpr std::string_view kExcludedClasses[] = {"pedestrian",    "bicycle",   "tram",  "rail_urban", "rail",
+                                                 "rail_electric", "rail_fast", "ship",  "subway",     "cable_car",
+                                                 "wheelchair",    "scooter",   "drone", "aircraft",   "container"};
+
+// The road vClasses: each a class of its own; the private, service and taxi classes are cars.
+std::optional<VehicleCategory> category_of_vclass(const std::string& vclass) {
+  if (const auto category = category_from_name(vclass)) return category;
+  for (const char* car : {"private", "taxi", "emergency", "authority", "army", "vip", "hov", "evehicle"}) {
+    if (vclass == car) return VehicleCategory::passenger;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
+
+bool is_electric_emission_class(const std::string& emission_class) {
+  const std::string name = lower(emission_class);
+  const std::size_t slash = name.rfind('/');
+  return starts_with(name, "energy") || starts_with(name, "mmpevem") || starts_with(name, "zero") ||
+         (slash != std::string::npos && name.substr(slash + 1) == "zero");
+}
+
+std::optional<VehicleCategory> category_of_emission_class(const std::string& emission_class) {
+  const std::string text = lower(emission_class);
+  const std::string name = text.substr(text.rfind('/') == std::string::npos ? 0 : text.rfind('/') + 1);
+  // Longest prefixes first: "hdv_tt" before "hdv".
+  static constexpr std::pair<std::string_view, VehicleCategory> kPrefixes[] = {
+      {"hdv_tt", VehicleCategory::trailer}, {"hgv_tt", VehicleCategory::trailer}, {"tt_", VehicleCategory::trailer},
+      {"ldv", VehicleCategory::delivery},   {"lcv", VehicleCategory::delivery},   {"hdv", VehicleCategory::truck},
+      {"hgv", VehicleCategory::truck},      {"rt_", VehicleCategory::truck},      {"ubus", VehicleCategory::bus},
+      {"bus", VehicleCategory::bus},        {"coach", VehicleCategory::coach},    {"mc", VehicleCategory::motorcycle},
+      {"mop", VehicleCategory::moped},      {"pc", VehicleCategory::passenger},   {"p_", VehicleCategory::passenger}};
+  for (const auto& [prefix, category] : kPrefixes) {
+    if (starts_with(name, prefix)) return category;
+  }
+  return std::nullopt;
+}
+
+VehicleClass classify_vehicle(const std::string& vclass, const std::string& emission_class) {
+  for (const std::string_view excluded : kExcludedClasses) {
+    if (vclass == excluded) return {Treatment::excluded, std::nullopt};
+  }
+  std::optional<VehicleCategory> category = category_of_vclass(vclass);
+  if (!category) category = category_of_emission_class(emission_class);
+  const bool electric = vclass == "evehicle" || is_electric_emission_class(emission_class);
+  return {electric ? Treatment::electric : Treatment::modelled, category};
+}
 
 std::vector<std::filesystem::path> sumocfg_inputs(const std::filesystem::path& sumocfg, const char* key) {
   std::vector<std::filesystem::path> files;
@@ -194,11 +231,11 @@ const VehicleParams& Fleet::load(const std::string& file) {
   return *slot;
 }
 
-const VehicleParams& Fleet::generic_for(const std::string& vclass) {
-  const std::string key = "generic:" + vclass;
+const VehicleParams& Fleet::generic_for(VehicleCategory category) {
+  const std::string key = std::string("generic:") + kCategoryNames[static_cast<std::size_t>(category)];
   auto& slot = models_[key];
   if (!slot) {
-    VehicleParams params = generic_calibration(generic_spec(vclass)).params;
+    VehicleParams params = generic_calibration(generic_class_spec(category)).params;
     params.effects = effects_;
     apply_road_load_override(params.road_load, road_load_);
     slot = std::make_unique<VehicleParams>(std::move(params));
@@ -206,13 +243,50 @@ const VehicleParams& Fleet::generic_for(const std::string& vclass) {
   return *slot;
 }
 
-FleetModel Fleet::model_for(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass) {
-  if (const auto it = vehicle_files_.find(vehicle_id); it != vehicle_files_.end())
-    return {&load(it->second), it->second};
+FleetModel Fleet::by_class(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass,
+                           const std::string& emission_class) {
+  const VehicleClass kind = classify_vehicle(vclass, emission_class);
+  if (kind.treatment == Treatment::excluded) return {nullptr, "excluded", vclass, Treatment::excluded};
+  const std::string class_name = kind.category ? kCategoryNames[static_cast<std::size_t>(*kind.category)] : "other";
+  // Electric and SUMO-modelled vehicles step a generic model too (one batch for all): only its CO2 and
+  // fuel are replaced.
+  const VehicleParams& stand_in = generic_for(kind.category.value_or(VehicleCategory::passenger));
+  if (kind.treatment == Treatment::electric)
+    return {&stand_in, "electric", "electric_" + class_name, Treatment::electric};
+  if (on_missing_ == OnMissingModel::sumo) return {&stand_in, "sumo:" + emission_class, class_name, Treatment::sumo};
+  const std::string what = "vehicle '" + vehicle_id + "' of vType '" + vtype + "' (vClass " + vclass +
+                           ", emission class " + (emission_class.empty() ? "unknown" : emission_class) + ")";
+  if (!kind.category) {
+    throw InputError(sumocfg_, "vType '" + vtype + "'",
+                     what +
+                         " says no vehicle class (neither its vClass nor its emission class is a road "
+                         "vehicle's): give the vType a vClass (passenger, delivery, bus, coach, truck, trailer, "
+                         "motorcycle, moped), a <param key=\"lab2road.vehicle\" value=\"FILE\"/>, or map it in "
+                         "--fleet; or use --on-missing sumo for SUMO's model of its emission class");
+  }
+  if (on_missing_ == OnMissingModel::generic) {
+    ++generic_vehicles_;
+    return {&stand_in, "generic:" + class_name, class_name, Treatment::modelled};
+  }
+  throw InputError(sumocfg_, "vType '" + vtype + "'",
+                   what +
+                       " has no model: give the vType <param key=\"lab2road.vehicle\" value=\"FILE\"/>, map it "
+                       "in --fleet, or use --on-missing generic (the generic " +
+                       class_name + " model) or --on-missing sumo (SUMO's model of its emission class)");
+}
+
+FleetModel Fleet::model_for(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass,
+                            const std::string& emission_class) {
+  // A model file given for a vehicle: counted under the class of the model's spec.
+  const auto named = [&](const std::string& file) {
+    const VehicleParams& params = load(file);
+    return FleetModel{&params, file, kCategoryNames[static_cast<std::size_t>(params.category)], Treatment::modelled};
+  };
+  if (const auto it = vehicle_files_.find(vehicle_id); it != vehicle_files_.end()) return named(it->second);
   // A flow's vehicles are FLOW.N.
   if (const auto dot = vehicle_id.rfind('.'); dot != std::string::npos) {
     if (const auto it = vehicle_files_.find(vehicle_id.substr(0, dot)); it != vehicle_files_.end()) {
-      return {&load(it->second), it->second};
+      return named(it->second);
     }
   }
   // Shares: each vehicle of the vType draws its model by a hash of its id, the same in every run.
@@ -229,24 +303,16 @@ FleetModel Fleet::model_for(const std::string& vehicle_id, const std::string& vt
     double cumulative = 0.0;
     for (const auto& [file, share] : it->second) {
       cumulative += share;
-      if (u < cumulative) return {&load(file), file};
+      if (u < cumulative) return named(file);
     }
-    return {&load(it->second.back().first), it->second.back().first};
+    return named(it->second.back().first);
   }
   // The run's --fleet mapping before the scenario's vType params: a what-if (a fleet renewal)
   // replaces the scenario's cars without editing it. A vehicle's own param still wins.
   for (const auto* files : {&mapped_files_, &vtype_files_}) {
-    if (const auto it = files->find(vtype); it != files->end()) return {&load(it->second), it->second};
+    if (const auto it = files->find(vtype); it != files->end()) return named(it->second);
   }
-  if (on_missing_ == OnMissingModel::generic && is_passenger_class(vclass)) {
-    ++generic_vehicles_;
-    return {&generic_for("passenger"), "generic:passenger"};
-  }
-  throw InputError(sumocfg_, "vType '" + vtype + "'",
-                   "vehicle '" + vehicle_id + "' of vType '" + vtype + "' (vClass " + vclass +
-                       ") has no model: give the vType <param key=\"lab2road.vehicle\" value=\"FILE\"/>, map it "
-                       "in --fleet, or use --on-missing generic" +
-                       (is_passenger_class(vclass) ? "" : " (generic models exist for passenger cars only)"));
+  return by_class(vehicle_id, vtype, vclass, emission_class);
 }
 
 }  // namespace lab2road

@@ -1,27 +1,57 @@
 // Which model each simulated vehicle gets. In order: the vehicle's own, or its vType's,
 // <param key="lab2road.vehicle" value="FILE"/> (FILE relative to the XML file that names it); else a
-// fleet mapping file (vType or vTypeDistribution id → FILE, relative to the mapping file); else, with
-// on_missing = generic, a generic model for the vClass; else an error naming the vType.
+// fleet mapping file (vType or vTypeDistribution id → FILE, relative to the mapping file); else by its
+// class (docs/sumo.md, "Vehicle classes"): an electric vehicle has no tailpipe CO2, a bicycle, a
+// pedestrian or a train is left out and counted, and a road vehicle gets, with on_missing = generic,
+// the generic model of its class, with on_missing = sumo SUMO's model of its emission class; else an
+// error naming the vType.
 #pragma once
 
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "effects.hpp"
 #include "vehicle_model.hpp"
+#include "vehicle_spec.hpp"
 
 namespace lab2road {
 
-enum class OnMissingModel { error, generic };
+enum class OnMissingModel { error, generic, sumo };
 
 inline constexpr const char* kVehicleParamKey = "lab2road.vehicle";
 
+// How a vehicle is accounted.
+enum class Treatment {
+  modelled,  // our model's CO2
+  electric,  // no tailpipe CO2 (its distance counts)
+  sumo,      // SUMO's model of its emission class (the controller reads the CO2 per step)
+  excluded,  // not a motor road vehicle: left out of the accounting, counted
+};
+
+// What a vehicle's vClass and emission class say it is.
+struct VehicleClass {
+  Treatment treatment = Treatment::modelled;  // modelled (a road vehicle), electric or excluded
+  std::optional<VehicleCategory> category;    // the road class; none: the vType does not say
+};
+// vClass first; `ignoring`, `custom1`, `custom2` (and an unknown one) from the emission class.
+VehicleClass classify_vehicle(const std::string& vclass, const std::string& emission_class);
+// SUMO's electric emission models (Energy, MMPEVEM, Zero) and HBEFA's zero class.
+bool is_electric_emission_class(const std::string& emission_class);
+// A road class from an emission class name (HBEFA, PHEMlight): PC/P_ car, LDV/LCV van, HDV/HGV/RT
+// truck, TT tractor-trailer, Bus/UBus, Coach, MC motorcycle, MOP moped; none when it says none.
+std::optional<VehicleCategory> category_of_emission_class(const std::string& emission_class);
+
 struct FleetModel {
-  const VehicleParams* params;
-  std::string file;  // the model file, or "generic:<vClass>"
+  const VehicleParams* params;  // null when excluded; for electric and sumo, the class's generic (its
+                                // engine state only: CO2 and fuel come from elsewhere)
+  std::string file;             // the model file, "generic:<class>", "electric", "sumo:<emission class>" or "excluded"
+  std::string vehicle_class;    // what the vehicle is counted as: a class name (kCategoryNames), electric_<class>,
+                                // or, excluded, its vClass
+  Treatment treatment = Treatment::modelled;
 };
 
 class Fleet {
@@ -32,7 +62,9 @@ class Fleet {
         const Effects& effects, const RoadLoadOverride& road_load = {});
 
   // The model of a vehicle; throws InputError naming the scenario and the vType when it has none.
-  FleetModel model_for(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass);
+  // `emission_class` is SUMO's for the vType (empty: unknown, e.g. a replay).
+  FleetModel model_for(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass,
+                       const std::string& emission_class = "");
 
   std::size_t generic_vehicle_count() const { return generic_vehicles_; }
   // Every model file named anywhere, loaded eagerly so that bad files fail before the run.
@@ -40,7 +72,9 @@ class Fleet {
 
  private:
   const VehicleParams& load(const std::string& file);
-  const VehicleParams& generic_for(const std::string& vclass);
+  const VehicleParams& generic_for(VehicleCategory category);
+  FleetModel by_class(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass,
+                      const std::string& emission_class);
 
   std::map<std::string, std::string> vtype_files_;    // vType id → model file (absolute)
   std::map<std::string, std::string> vehicle_files_;  // vehicle or flow id → model file

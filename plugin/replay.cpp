@@ -136,6 +136,9 @@ std::string edge_of_lane(const std::string& lane) {
 RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   const RunEnvironment& environment = options.environment;
+  if (environment.on_missing == OnMissingModel::sumo) {
+    throw std::invalid_argument("--on-missing sumo: a replay has no SUMO to evaluate its model; use error or generic");
+  }
   Fleet fleet(options.scenario, environment.fleet_file, environment.on_missing, environment.effects,
               environment.road_load_override);
   fleet.load_all_named();
@@ -240,6 +243,7 @@ RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop
   summary["source"] = {{"fcd", options.fcd.string()}, {"scenario", options.scenario.string()}};
   summary["parameters"] = environment_json(environment);
   summary["parameters"]["step_length_s"] = dt_s;
+  report.class_lines = class_summary_lines(accounting);
   write_run_outputs(options.out_dir, accounting, summary, report, fleet.generic_vehicle_count(), false);
   return report;
 }

@@ -1,6 +1,7 @@
 #include "run_outputs.hpp"
 
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -22,7 +23,9 @@ std::string number(double value) {
 }
 
 double gkm(const Totals& totals) { return totals.distance_km > 0.0 ? totals.co2_g / totals.distance_km : 0.0; }
-double sumo_gkm(const Totals& totals) { return totals.distance_km > 0.0 ? totals.sumo_co2_g / totals.distance_km : 0.0; }
+double sumo_gkm(const Totals& totals) {
+  return totals.distance_km > 0.0 ? totals.sumo_co2_g / totals.distance_km : 0.0;
+}
 
 std::string meandata_edge(const std::string& id, const Totals& e) {
   return "        <edge id=\"" + xml_attribute(id) + "\" sampledSeconds=\"" + number(e.vehicle_s) + "\" CO2_abs=\"" +
@@ -30,7 +33,37 @@ std::string meandata_edge(const std::string& id, const Totals& e) {
          "\" co2_gkm=\"" + number(gkm(e)) + "\" distance_km=\"" + number(e.distance_km) + "\"/>\n";
 }
 
-const char* status_text(const TripRecord& trip) { return trip.status == TripStatus::arrived ? "arrived" : "running_at_end"; }
+const char* status_text(const TripRecord& trip) {
+  return trip.status == TripStatus::arrived ? "arrived" : "running_at_end";
+}
+
+struct ClassTotals {
+  std::size_t vehicles = 0;
+  Totals totals;
+};
+
+// Ordered by class name: outputs are reproducible.
+std::map<std::string, ClassTotals> totals_by_class(const Accounting& accounting) {
+  std::map<std::string, ClassTotals> classes;
+  for (const TripRecord& trip : accounting.trips()) {
+    ClassTotals& c = classes[trip.vehicle_class];
+    ++c.vehicles;
+    c.totals.add(trip.totals);
+  }
+  return classes;
+}
+
+const char* on_missing_text(OnMissingModel on_missing) {
+  switch (on_missing) {
+    case OnMissingModel::generic:
+      return "generic";
+    case OnMissingModel::sumo:
+      return "sumo";
+    case OnMissingModel::error:
+      break;
+  }
+  return "error";
+}
 
 }  // namespace
 
@@ -62,7 +95,22 @@ nlohmann::json environment_json(const RunEnvironment& environment) {
           {"start_coolant_c", environment.departure_coolant_c()},
           {"effects", environment.effect_assignments},
           {"fleet", environment.fleet_file.string()},
-          {"on_missing", environment.on_missing == OnMissingModel::generic ? "generic" : "error"}};
+          {"on_missing", on_missing_text(environment.on_missing)}};
+}
+
+std::vector<std::string> class_summary_lines(const Accounting& accounting) {
+  std::vector<std::string> lines;
+  char line[256];
+  for (const auto& [name, c] : totals_by_class(accounting)) {
+    std::snprintf(line, sizeof line, "  %s: %zu vehicles, %.1f km, %.1f kg CO2 (%.0f g/km)", name.c_str(), c.vehicles,
+                  c.totals.distance_km, c.totals.co2_g / 1000.0, gkm(c.totals));
+    lines.emplace_back(line);
+  }
+  for (const auto& [vclass, count] : accounting.excluded()) {
+    std::snprintf(line, sizeof line, "  %s: %zu left out (not a motor road vehicle)", vclass.c_str(), count);
+    lines.emplace_back(line);
+  }
+  return lines;
 }
 
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
@@ -122,7 +170,8 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
     edgedata << "    </interval>\n";
   }
   edgedata << "</meandata>\n";
-  edgedata_total << "    <interval begin=\"0\" end=\"" << number(static_cast<double>(accounting.interval_count()) * interval_s)
+  edgedata_total << "    <interval begin=\"0\" end=\""
+                 << number(static_cast<double>(accounting.interval_count()) * interval_s)
                  << "\" id=\"lab2road_total\">\n";
   for (std::size_t edge = 0; edge < edge_totals.size(); ++edge) {
     if (edge_totals[edge].vehicle_s > 0.0) edgedata_total << edge_xml(accounting.edge_ids()[edge], edge_totals[edge]);
@@ -130,16 +179,18 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
   edgedata_total << "    </interval>\n</meandata>\n";
 
   std::ostringstream vehicles;
-  vehicles << "vehicle,vtype,model,depart_s,arrival_s,distance_km,co2_g,co2_gkm,fuel_g,cold_co2_share,status,teleports"
+  vehicles << "vehicle,vtype,model,vclass,class,depart_s,arrival_s,distance_km,co2_g,co2_gkm,fuel_g,cold_co2_share,"
+              "status,teleports"
            << sumo_header << "\n";
   std::size_t arrived = 0, running = 0, teleports = 0;
   for (const TripRecord& trip : accounting.trips()) {
     const Totals& t = trip.totals;
     vehicles << csv_field(trip.vehicle_id) << ',' << csv_field(trip.vtype) << ',' << csv_field(trip.model_file) << ','
-             << number(trip.depart_s) << ',' << (trip.status == TripStatus::arrived ? number(trip.arrival_s) : "")
-             << ',' << number(t.distance_km) << ',' << number(t.co2_g) << ',' << number(gkm(t)) << ','
-             << number(t.fuel_g) << ',' << number(t.co2_g > 0.0 ? trip.cold_co2_g / t.co2_g : 0.0) << ','
-             << status_text(trip) << ',' << trip.teleports << sumo_cells(t) << '\n';
+             << csv_field(trip.vclass) << ',' << csv_field(trip.vehicle_class) << ',' << number(trip.depart_s) << ','
+             << (trip.status == TripStatus::arrived ? number(trip.arrival_s) : "") << ',' << number(t.distance_km)
+             << ',' << number(t.co2_g) << ',' << number(gkm(t)) << ',' << number(t.fuel_g) << ','
+             << number(t.co2_g > 0.0 ? trip.cold_co2_g / t.co2_g : 0.0) << ',' << status_text(trip) << ','
+             << trip.teleports << sumo_cells(t) << '\n';
     (trip.status == TripStatus::arrived ? arrived : running) += 1;
     teleports += static_cast<std::size_t>(trip.teleports);
   }
@@ -160,6 +211,21 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
   summary["counts"]["running_at_end"] = running;
   summary["counts"]["teleports"] = teleports;
   summary["counts"]["edges"] = accounting.edge_ids().size();
+  // Per class: what the vehicles.csv rows of that class add up to; then the vehicles left out.
+  summary["classes"] = nlohmann::json::object();
+  for (const auto& [name, c] : totals_by_class(accounting)) {
+    summary["classes"][name] = {{"vehicles", c.vehicles},
+                                {"distance_km", c.totals.distance_km},
+                                {"co2_g", c.totals.co2_g},
+                                {"co2_gkm", gkm(c.totals)}};
+  }
+  std::size_t excluded = 0;
+  summary["counts"]["excluded"] = nlohmann::json::object();
+  for (const auto& [vclass, count] : accounting.excluded()) {
+    summary["counts"]["excluded"][vclass] = count;
+    excluded += count;
+  }
+  summary["counts"]["excluded_total"] = excluded;
 
   const std::pair<const char*, std::string> files[] = {{"edges.csv", edges.str()},
                                                        {"network.csv", network.str()},

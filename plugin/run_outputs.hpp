@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "accounting.hpp"
 #include "run_environment.hpp"
@@ -19,8 +20,13 @@ struct RunReport {
   double simulated_s = 0.0;
   double wall_s = 0.0;
   std::size_t vehicle_steps = 0;
-  double power_limited_s = 0.0;  // vehicle-seconds at the engine's full load, the demand above it
+  double power_limited_s = 0.0;          // vehicle-seconds at the engine's full load, the demand above it
+  std::vector<std::string> class_lines;  // per class: vehicles, km, CO2 (class_summary_lines), for the run's end
 };
+
+// Per class a run counted (vehicles, km, CO2), then the vehicles left out by vClass: one line each,
+// "  truck: 12 vehicles, 34.5 km, 28.1 kg CO2 (815 g/km)".
+std::vector<std::string> class_summary_lines(const Accounting& accounting);
 
 // The run's environment for summary.json ("parameters").
 nlohmann::json environment_json(const RunEnvironment& environment);

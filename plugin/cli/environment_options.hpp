@@ -27,17 +27,19 @@ inline void add_environment_options(boost::program_options::options_description&
       ("start-coolant-c", po::value<double>(), "coolant temperature at departure, °C (default: ambient, a cold start)")
       ("effect", po::value(&arguments.effects)->composing(), ("an effect for the whole fleet, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())
       ("fleet", po::value(&arguments.fleet_file), "fleet mapping CSV: VTYPE,MODEL_FILE per line (vType or vTypeDistribution id)")
-      ("on-missing", po::value(&arguments.on_missing)->default_value("error"), "a vehicle without a model: error, or generic (a generic passenger car, counted)");
+      ("on-missing", po::value(&arguments.on_missing)->default_value("error"), "a vehicle without a model: error; generic (the generic model of its class: passenger car, van, bus, coach, truck, tractor-trailer, motorcycle, moped; counted); or sumo (SUMO's own model of its emission class, labelled sumo:CLASS)");
   add_road_load_options(options, arguments.road_load);
 }
 
 // After notify(): checks and converts what the strings say. Throws std::invalid_argument.
 inline void apply_environment_options(const boost::program_options::variables_map& vm, const EnvironmentArguments& arguments,
                                       RunEnvironment& environment) {
-  if (arguments.on_missing != "error" && arguments.on_missing != "generic") {
-    throw std::invalid_argument("--on-missing: expected error or generic, got '" + arguments.on_missing + "'");
+  if (arguments.on_missing != "error" && arguments.on_missing != "generic" && arguments.on_missing != "sumo") {
+    throw std::invalid_argument("--on-missing: expected error, generic or sumo, got '" + arguments.on_missing + "'");
   }
-  environment.on_missing = arguments.on_missing == "generic" ? OnMissingModel::generic : OnMissingModel::error;
+  environment.on_missing = arguments.on_missing == "generic" ? OnMissingModel::generic
+                           : arguments.on_missing == "sumo"  ? OnMissingModel::sumo
+                                                             : OnMissingModel::error;
   checked_option("interval", environment.interval_s, kIntervalOption);
   checked_option("ambient-c", environment.ambient_c, kAmbientOption);
   checked_option("altitude-offset-m", environment.altitude_offset_m, kAltitudeOffsetOption);

@@ -109,6 +109,8 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
                     ? ", " + std::to_string(std::lround(report.power_limited_s)) + " vehicle-s at full load"
                     : "")
             << ")\n";
+  if (!report.class_lines.empty()) std::cerr << "by class:\n";
+  for (const std::string& line : report.class_lines) std::cerr << line << "\n";
   return report.partial ? kExitFailure : kExitOk;
 }
 

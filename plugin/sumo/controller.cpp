@@ -233,13 +233,17 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
 
       for (const std::string& id : S::Simulation::getDepartedIDList()) {
         const std::string vtype = S::Vehicle::getTypeID(id);
-        running.depart(id, vtype, S::VehicleType::getVehicleClass(vtype), step_start_s);
-        if (comparing) S::Vehicle::setEmissionClass(id, options.compare_sumo_class);
+        const std::size_t i = running.depart(id, vtype, S::VehicleType::getVehicleClass(vtype), step_start_s,
+                                             S::VehicleType::getEmissionClass(vtype));
+        if (i == FleetRun::kNotAccounted) continue;  // a bicycle: counted, not followed
+        // A vehicle on SUMO's model keeps its emission class: its comparison figure is its own.
+        if (comparing && !running.uses_sumo_model(i)) S::Vehicle::setEmissionClass(id, options.compare_sumo_class);
         if (kOverTraci) {
           S::Vehicle::subscribe(id, {libsumo::VAR_SPEED, libsumo::VAR_ROUTE_INDEX, libsumo::VAR_ROAD_ID,
                                      libsumo::VAR_LANEPOSITION, libsumo::VAR_ACCELERATION});
         }
       }
+      for (int k = S::Simulation::getDepartedPersonNumber(); k > 0; --k) running.count_person();  // pedestrians
       for (const std::string& id : S::Simulation::getStartingTeleportIDList()) running.start_teleport(id);
       for (const std::string& id : S::Simulation::getEndingTeleportIDList()) running.end_teleport(id);
       for (const std::string& id : S::Simulation::getArrivedIDList()) running.arrive(id, time_s);
@@ -287,6 +291,10 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
         input.altitude_m = edge.start_z_m + edge.grade_pct / 100.0 * std::min(track.edge_position_m, edge.length_m) +
                            environment.altitude_offset_m;
         input.ambient_c = environment.ambient_c;
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        // --on-missing sumo: SUMO's model of the vehicle's emission class, mg/s.
+        if (running.uses_sumo_model(i)) running.set_sumo_co2_rate(i, S::Vehicle::getCO2Emission(running.id(i)));
       }
       if (comparing) {
         // SUMO's model: mg/s, evaluated on every call (so only when asked for).
@@ -338,6 +346,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   report.vehicle_steps = running.vehicle_steps();
   report.power_limited_s = running.power_limited_s();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  report.class_lines = class_summary_lines(accounting);
 
   nlohmann::json summary;
   summary["scenario"] = options.sumocfg.string();
