@@ -15,6 +15,7 @@ add_executable(model_tests
   src/effects_test.cpp
   src/generic_calibration_test.cpp
   src/io/vehicle_json_test.cpp
+  src/io/vehicle_classes_test.cpp
   src/io/trip_csv_test.cpp
   src/io/bags_csv_test.cpp
   src/io/cycles_test.cpp
@@ -42,7 +43,7 @@ gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
 # Tests of the command-line tool run the built executable, as a user does.
 add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/cli_calibrate_test.cpp plugin/run_test.cpp plugin/cli_diagnose_test.cpp
   plugin/cli_study_test.cpp plugin/failure_injection_test.cpp plugin/cli_hostile_names_test.cpp
-  plugin/cli_hostile_input_test.cpp plugin/property_test.cpp)
+  plugin/cli_hostile_input_test.cpp plugin/property_test.cpp plugin/run_classes_test.cpp)
 target_link_libraries(cli_tests PRIVATE lab2road_coupling GTest::gtest_main)
 add_dependencies(cli_tests lab2road)
 target_compile_definitions(cli_tests PRIVATE

@@ -41,7 +41,10 @@ TEST(Fleet, MappingFileAndGenericFallback) {
   Fleet lenient(kUnmapped, {}, OnMissingModel::generic, {});
   EXPECT_EQ(lenient.model_for("east.0", "unmapped", "passenger").file, "generic:passenger");
   EXPECT_EQ(lenient.generic_vehicle_count(), 1u);
-  EXPECT_THROW(lenient.model_for("truck.0", "unmapped", "truck"), InputError) << "no generic truck";
+  const FleetModel truck = lenient.model_for("truck.0", "unmapped", "truck");
+  EXPECT_EQ(truck.file, "generic:truck");
+  EXPECT_EQ(truck.vehicle_class, "truck");
+  EXPECT_EQ(truck.params->category, VehicleCategory::truck);
 }
 
 TEST(Fleet, EffectsApplyToEveryModel) {
@@ -118,6 +121,98 @@ TEST(Fleet, AMappingOfAVTypeTheScenarioDoesNotHaveIsAnError) {
   // SUMO's default type is one of the scenario's.
   std::ofstream(mapping) << "DEFAULT_VEHTYPE," << LAB2ROAD_SOURCE_DIR << "/calibrations/paper_vehicle_4.vehicle.json\n";
   EXPECT_NO_THROW(Fleet(kUnmapped, mapping, OnMissingModel::error, {}));
+}
+
+}  // namespace
+}  // namespace lab2road
+
+namespace lab2road {
+namespace {
+
+TEST(FleetClasses, EachRoadVClassIsItsOwnClass) {
+  for (const char* name : kCategoryNames) {
+    const VehicleClass kind = classify_vehicle(name, "");
+    EXPECT_EQ(kind.treatment, Treatment::modelled) << name;
+    ASSERT_TRUE(kind.category) << name;
+    EXPECT_EQ(to_string(*kind.category), name);
+  }
+  for (const char* car : {"private", "taxi", "emergency", "authority", "army", "vip", "hov"}) {
+    EXPECT_EQ(classify_vehicle(car, "").category, VehicleCategory::passenger) << car;
+  }
+}
+
+TEST(FleetClasses, AVClassThatSaysNothingTakesTheEmissionClass) {
+  const std::pair<const char*, VehicleCategory> cases[] = {{"HBEFA3/PC_G_EU4", VehicleCategory::passenger},
+                                                           {"HBEFA2/P_7_7", VehicleCategory::passenger},
+                                                           {"HBEFA4/PC_petrol_Euro-4", VehicleCategory::passenger},
+                                                           {"HBEFA3/LDV_D_EU6", VehicleCategory::delivery},
+                                                           {"PHEMlight/LCV_D_EU6", VehicleCategory::delivery},
+                                                           {"HBEFA3/HDV_D_EU4", VehicleCategory::truck},
+                                                           {"PHEMlight/HDV_TT_D_EU6", VehicleCategory::trailer},
+                                                           {"HBEFA3/Bus", VehicleCategory::bus},
+                                                           {"HBEFA3/Coach", VehicleCategory::coach},
+                                                           {"PHEMlight/MC_4S_EU4", VehicleCategory::motorcycle}};
+  for (const char* vclass : {"ignoring", "custom1", "custom2"}) {
+    for (const auto& [emission_class, category] : cases) {
+      EXPECT_EQ(classify_vehicle(vclass, emission_class).category, category) << vclass << " " << emission_class;
+    }
+  }
+  EXPECT_FALSE(classify_vehicle("ignoring", "HBEFA3/unknown_thing").category);
+}
+
+TEST(FleetClasses, ElectricAndNonRoadVehicles) {
+  for (const char* electric : {"Energy/unknown", "MMPEVEM/unknown", "Zero/default", "HBEFA3/zero"}) {
+    EXPECT_TRUE(is_electric_emission_class(electric)) << electric;
+    EXPECT_EQ(classify_vehicle("passenger", electric).treatment, Treatment::electric) << electric;
+  }
+  EXPECT_EQ(classify_vehicle("evehicle", "HBEFA3/PC_G_EU4").treatment, Treatment::electric);
+  EXPECT_FALSE(is_electric_emission_class("HBEFA3/PC_G_EU4"));
+  for (const char* other : {"bicycle", "pedestrian", "tram", "rail", "rail_urban", "rail_electric", "ship"}) {
+    EXPECT_EQ(classify_vehicle(other, "HBEFA3/PC_G_EU4").treatment, Treatment::excluded) << other;
+  }
+}
+
+TEST(FleetClasses, ByClassUnderEachOnMissing) {
+  Fleet generic(kUnmapped, {}, OnMissingModel::generic, {});
+  const FleetModel bus = generic.model_for("b.0", "unmapped", "bus", "HBEFA3/Bus");
+  EXPECT_EQ(bus.file, "generic:bus");
+  EXPECT_EQ(bus.params->category, VehicleCategory::bus);
+  const FleetModel bike = generic.model_for("k.0", "unmapped", "bicycle", "");
+  EXPECT_EQ(bike.treatment, Treatment::excluded);
+  EXPECT_EQ(bike.params, nullptr);
+  const FleetModel ev = generic.model_for("e.0", "unmapped", "passenger", "Energy/unknown");
+  EXPECT_EQ(ev.treatment, Treatment::electric);
+  EXPECT_EQ(ev.vehicle_class, "electric_passenger");
+
+  Fleet sumo(kUnmapped, {}, OnMissingModel::sumo, {});
+  const FleetModel van = sumo.model_for("v.0", "unmapped", "delivery", "HBEFA3/LDV_D_EU6");
+  EXPECT_EQ(van.treatment, Treatment::sumo);
+  EXPECT_EQ(van.file, "sumo:HBEFA3/LDV_D_EU6");
+  EXPECT_EQ(van.vehicle_class, "delivery");
+  // SUMO's model needs no class: a vType that says none still gets it.
+  EXPECT_EQ(sumo.model_for("x.0", "unmapped", "ignoring", "HBEFA3/odd").treatment, Treatment::sumo);
+}
+
+TEST(FleetClasses, TheErrorNamesTheVTypeAndOnlyOptionsNotGiven) {
+  Fleet generic(kUnmapped, {}, OnMissingModel::generic, {});
+  try {
+    generic.model_for("x.0", "unmapped", "ignoring", "HBEFA3/odd");
+    FAIL() << "expected an error";
+  } catch (const InputError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("vType 'unmapped'"), std::string::npos) << what;
+    EXPECT_NE(what.find("HBEFA3/odd"), std::string::npos) << what;
+    EXPECT_EQ(what.find("--on-missing generic"), std::string::npos) << "already given: " << what;
+  }
+  Fleet strict(kUnmapped, {}, OnMissingModel::error, {});
+  try {
+    strict.model_for("t.0", "unmapped", "truck", "HBEFA3/HDV");
+    FAIL() << "expected an error";
+  } catch (const InputError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("--on-missing generic (the generic truck model)"), std::string::npos) << what;
+    EXPECT_EQ(what.find("passenger cars only"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

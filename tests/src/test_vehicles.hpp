@@ -16,11 +16,14 @@ namespace lab2road::test {
 inline std::string shared_data(const std::string& relative) { return std::string(LAB2ROAD_DATA_DIR) + "/" + relative; }
 inline std::string source_file(const std::string& relative) { return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative; }
 
-// Every vehicle spec in calibrations/, sorted.
+// Every passenger-car spec in calibrations/, sorted. The generic class specs (generic_<vClass>: vans,
+// buses, trucks, two-wheelers) are not cars: tests/src/io/vehicle_classes_test.cpp holds them to their
+// classes' bounds.
 inline std::vector<std::filesystem::path> calibration_files() {
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(source_file("calibrations"))) {
-    if (entry.path().string().ends_with(".vehicle.json")) files.push_back(entry.path());
+    const std::string name = entry.path().filename().string();
+    if (name.ends_with(".vehicle.json") && !name.starts_with("generic_")) files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;
