@@ -179,18 +179,19 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
   edgedata_total << "    </interval>\n</meandata>\n";
 
   std::ostringstream vehicles;
-  vehicles << "vehicle,vtype,model,vclass,class,depart_s,arrival_s,distance_km,co2_g,co2_gkm,fuel_g,cold_co2_share,"
-              "status,teleports"
+  vehicles << "vehicle,vtype,model,depart_s,arrival_s,distance_km,co2_g,co2_gkm,fuel_g,cold_co2_share,status,"
+              "teleports,vclass,class"
            << sumo_header << "\n";
   std::size_t arrived = 0, running = 0, teleports = 0;
   for (const TripRecord& trip : accounting.trips()) {
     const Totals& t = trip.totals;
+    // vclass and class last: a reader by column number keeps working.
     vehicles << csv_field(trip.vehicle_id) << ',' << csv_field(trip.vtype) << ',' << csv_field(trip.model_file) << ','
-             << csv_field(trip.vclass) << ',' << csv_field(trip.vehicle_class) << ',' << number(trip.depart_s) << ','
-             << (trip.status == TripStatus::arrived ? number(trip.arrival_s) : "") << ',' << number(t.distance_km)
-             << ',' << number(t.co2_g) << ',' << number(gkm(t)) << ',' << number(t.fuel_g) << ','
-             << number(t.co2_g > 0.0 ? trip.cold_co2_g / t.co2_g : 0.0) << ',' << status_text(trip) << ','
-             << trip.teleports << sumo_cells(t) << '\n';
+             << number(trip.depart_s) << ',' << (trip.status == TripStatus::arrived ? number(trip.arrival_s) : "")
+             << ',' << number(t.distance_km) << ',' << number(t.co2_g) << ',' << number(gkm(t)) << ','
+             << number(t.fuel_g) << ',' << number(t.co2_g > 0.0 ? trip.cold_co2_g / t.co2_g : 0.0) << ','
+             << status_text(trip) << ',' << trip.teleports << ',' << csv_field(trip.vclass) << ','
+             << csv_field(trip.vehicle_class) << sumo_cells(t) << '\n';
     (trip.status == TripStatus::arrived ? arrived : running) += 1;
     teleports += static_cast<std::size_t>(trip.teleports);
   }
