@@ -17,6 +17,7 @@
 #include <random>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "cli_support.hpp"
 
@@ -155,12 +156,20 @@ TEST(FailureInjection, ADiskFullRerunLeavesNoSummaryToBeTakenAsComplete) {
 TEST(FailureInjection, AnUnwritableOutputFolderFailsBeforeSumoStarts) {
   // Root passes permission bits, so the folder is made impossible: it would be under a regular file.
   const fs::path file = temp_file("not_a_dir", "x");
-  const auto start = std::chrono::steady_clock::now();
-  const CliRun r = run_cli("run " + kTown + " --out " + (file / "out").string() + " --quiet");
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto wall_s = [](const std::string& arguments) {
+    const auto start = std::chrono::steady_clock::now();
+    const CliRun r = run_cli(arguments);
+    return std::make_pair(r, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  };
+  const auto [r, failed_s] = wall_s("run " + kTown + " --out " + (file / "out").string() + " --quiet");
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find((file / "out").string()), std::string::npos) << r.out;
-  EXPECT_LT(wall_s, 3.0) << "the folder is checked before the simulation, not after it";
+  // Against one second of the same run (SUMO loading the town, then one step), on the same machine
+  // and build: a fixed limit failed on a loaded machine under the sanitizers.
+  const auto [one_step, one_step_s] = wall_s("run " + kTown + " --out " + fresh_dir("one_step").string() +
+                                             " --end 1 --quiet");
+  EXPECT_EQ(one_step.status, 0) << one_step.out;
+  EXPECT_LT(failed_s, one_step_s) << "the folder is checked before the simulation, not after it";
   if (geteuid() != 0) {
     const fs::path locked = fresh_dir("locked");
     fs::create_directories(locked);
@@ -321,7 +330,9 @@ TEST(FailureInjection, ASigtermToTheStudyAloneStopsItsRunsToo) {
   kill(pid, SIGTERM);
   EXPECT_EQ(wait_exit_status(pid), 1) << read_file(log);
   const double stop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
-  EXPECT_LT(stop_s, 20.0) << "the runs stopped rather than ran to their end";
+  // That the runs stopped rather than ran to their end is the simulated_s below; this only bounds a
+  // hang (a fixed 20 s failed on a loaded machine under the sanitizers, the outputs being written).
+  EXPECT_LT(stop_s, 300.0) << "the study did not stop";
   for (const char* run : {"baseline/seed_1", "heavy/seed_1"}) {
     expect_valid_outputs(dir / run, true);
     EXPECT_LT(nlohmann::json::parse(read_file(dir / run / "summary.json"))["simulated_s"].get<double>(), 4500.0);
@@ -353,7 +364,9 @@ TEST(FailureInjection, AStudyKilledOutrightTakesItsRunsWithIt) {
   kill(pid, SIGKILL);
   EXPECT_EQ(wait_exit_status(pid), 128 + SIGKILL);
   for (const pid_t run : runs) {
-    for (int tries = 0; tries < 400 && running(run); ++tries)
+    // Told by the kernel (PR_SET_PDEATHSIG), each writes its partial outputs first: up to minutes
+    // under the sanitizers on a loaded machine.
+    for (int tries = 0; tries < 6000 && running(run); ++tries)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     EXPECT_FALSE(running(run)) << "a run of the killed study goes on";
   }
