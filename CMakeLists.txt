@@ -44,6 +44,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(pugixml REQUIRED)
 find_package(Ceres REQUIRED)  # calibration: bounded, robust least squares
+find_package(fmt REQUIRED)  # src/io/text_format.hpp: strings of any length (what std::format standardised)
 find_package(SUMO REQUIRED)  # no version argument: Debian's package has no SUMOConfigVersion.cmake
 
 # The model library: no SUMO inside.
@@ -64,6 +65,8 @@ add_library(lab2road_model
   src/signal_quality.cpp
   src/validation.cpp
   src/calibration.cpp
+  src/calibration/context.cpp
+  src/calibration/residuals.cpp
   src/diagnosis.cpp
   src/io/atomic_file.cpp
   src/io/output_text.cpp
@@ -79,7 +82,7 @@ add_library(lab2road_model
 # Installed as include/lab2road/<the path under src/>: its headers include each other so (io/trip.hpp).
 target_include_directories(lab2road_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lab2road> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json PRIVATE Ceres::ceres)
+target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json fmt::fmt PRIVATE Ceres::ceres)
 set_target_properties(lab2road_model PROPERTIES EXPORT_NAME model)
 add_library(lab2road::model ALIAS lab2road_model)
 

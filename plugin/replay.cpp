@@ -20,7 +20,6 @@ namespace lab2road {
 
 namespace {
 
-constexpr double kMaxGrade_pct = 20.0;
 constexpr std::size_t kReadChunk = 1 << 20;
 
 // Yields the fcd file's <timestep> elements one at a time, reading the file in chunks, with the line

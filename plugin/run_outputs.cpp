@@ -65,6 +65,15 @@ nlohmann::json environment_json(const RunEnvironment& environment) {
           {"on_missing", environment.on_missing == OnMissingModel::generic ? "generic" : "error"}};
 }
 
+std::string edges_csv::header() {
+  std::string text;
+  for (const char* column : kColumns) {
+    if (!text.empty()) text += ',';
+    text += column;
+  }
+  return text;
+}
+
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
                        const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2) {
   summary["simulated_s"] = report.simulated_s;
@@ -91,7 +100,7 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
   const double interval_s = accounting.interval_s();
   std::ostringstream edges, network, edgedata, edgedata_total;
   std::vector<Totals> edge_totals(accounting.edge_ids().size());
-  edges << "interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm" << sumo_header << "\n";
+  edges << edges_csv::header() << sumo_header << "\n";
   network << "interval_begin_s,interval_end_s,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm" << sumo_header << "\n";
   const char* header =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

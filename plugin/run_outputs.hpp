@@ -22,6 +22,18 @@ struct RunReport {
   double power_limited_s = 0.0;  // vehicle-seconds at the engine's full load, the demand above it
 };
 
+// edges.csv: one row per edge and interval with vehicles on it, these columns (then SUMO's two when
+// compared). Written by write_run_outputs, read back by a study (plugin/study.cpp) by these names.
+namespace edges_csv {
+inline constexpr const char* kColumns[] = {"interval_begin_s", "interval_end_s", "edge",    "co2_g",
+                                           "fuel_g",           "distance_km",    "vehicle_s", "co2_gkm"};
+inline constexpr const char* kEdge = kColumns[2];
+inline constexpr const char* kCo2_g = kColumns[3];
+inline constexpr const char* kDistance_km = kColumns[5];
+// The header without SUMO's columns: the names, comma-separated.
+std::string header();
+}  // namespace edges_csv
+
 // The run's environment for summary.json ("parameters").
 nlohmann::json environment_json(const RunEnvironment& environment);
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -15,18 +14,14 @@
 #include "io/input_file.hpp"
 #include "io/json_text.hpp"
 #include "io/output_text.hpp"
+#include "io/text_format.hpp"
+#include "run_outputs.hpp"
 
 namespace lab2road {
 
 namespace {
 
 using nlohmann::json;
-
-std::string format(const char* pattern, auto... values) {
-  char text[512];
-  std::snprintf(text, sizeof text, pattern, values...);
-  return text;
-}
 
 std::filesystem::path resolve(const std::filesystem::path& study_file, const std::string& relative) {
   const std::filesystem::path p(relative);
@@ -374,6 +369,18 @@ std::string comparison_markdown(const Study& study, const std::vector<VariantCom
   return md.str();
 }
 
+namespace {
+// Where a column of edges.csv is, by the name run_outputs writes (edges_csv::kColumns).
+std::size_t edges_column(const std::filesystem::path& file, const std::vector<std::string>& header, const char* name) {
+  const auto found = std::find(header.begin(), header.end(), name);
+  if (found == header.end()) {
+    throw InputError(file.string(), "line 1", std::string("expected a column '") + name + "' (" + edges_csv::header() +
+                                                  "), as `lab2road run` writes");
+  }
+  return static_cast<std::size_t>(found - header.begin());
+}
+}  // namespace
+
 std::map<std::string, EdgeTotals> edge_means_by_variant(const Study& study, const std::vector<StudyRun>& runs) {
   std::map<std::string, EdgeTotals> means;
   for (const StudyVariant& variant : study.variants) {
@@ -382,14 +389,20 @@ std::map<std::string, EdgeTotals> edge_means_by_variant(const Study& study, cons
     for (const StudyRun& r : runs) {
       if (r.variant != variant.name || !run_complete(r.out_dir)) continue;
       ++n;
-      std::ifstream in(r.out_dir / "edges.csv");
+      const std::filesystem::path file = r.out_dir / "edges.csv";
+      std::ifstream in(file);
       std::string line;
-      std::getline(in, line);  // header: interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,...
+      std::getline(in, line);
+      const std::vector<std::string> header = csv_record(line);
+      const std::size_t edge = edges_column(file, header, edges_csv::kEdge);
+      const std::size_t co2 = edges_column(file, header, edges_csv::kCo2_g);
+      const std::size_t km = edges_column(file, header, edges_csv::kDistance_km);
+      const std::size_t needed = std::max({edge, co2, km}) + 1;
       while (std::getline(in, line)) {
         const std::vector<std::string> cells = csv_record(line);  // an edge id may be quoted
-        if (cells.size() < 6) continue;
-        sum[cells[2]].first += std::stod(cells[3]);
-        sum[cells[2]].second += std::stod(cells[5]);
+        if (cells.size() < needed) continue;
+        sum[cells[edge]].first += std::stod(cells[co2]);
+        sum[cells[edge]].second += std::stod(cells[km]);
       }
     }
     const double runs_n = static_cast<double>(std::max<std::size_t>(1, n));

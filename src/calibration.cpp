@@ -9,10 +9,16 @@
 #include <map>
 #include <numeric>
 
+#include "calibration/context.hpp"
+#include "calibration/residuals.hpp"
+#include "generic_calibration.hpp"
+#include "io/text_format.hpp"
 #include "signal_quality.hpp"
 #include "units.hpp"
 
 namespace lab2road {
+
+using namespace calibration;
 
 namespace {
 
@@ -38,7 +44,6 @@ constexpr double kColdScaleBounds[2] = {0.05, 20.0};
 constexpr double kColdShapeExponents[] = {0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
 constexpr double kColdShapeStretch_s = 30.0;  // the warm-up's course is compared over stretches this long
 constexpr double kColdShapeMinGain = 0.01;
-constexpr int kWillansL2 = 3;  // index of l2 in the shape block {b, c, a2, l2}
 // Analyser + transport time constants (s) tried when a delay is told from a lag: none to a slow bench.
 constexpr double kAnalyserLagsTried_s[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
 constexpr double kSmoothingWindow_s = 5.0;  // the trace smoothing is told on CO2 over windows this long
@@ -51,125 +56,11 @@ constexpr double kConverterMinGain = 0.01;
 constexpr double kWarmWithin_c = 5.0;
 constexpr int kSplitTotalRounds = 4;
 
-std::string format(const char* pattern, auto... values) {
-  char text[512];
-  std::snprintf(text, sizeof text, pattern, values...);
-  return text;
-}
-
-double median(std::vector<double> values) {
-  if (values.empty()) return kNaN;
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  return *mid;
-}
-
 double rpm_per_mps_per_ratio(const VehicleParams& params) {
   return params.drivetrain.final_drive_ratio * kRpmPerRadps / params.dynamic_radius_m;
 }
 
 bool has(const std::vector<double>& signal) { return !signal.empty(); }
-
-// ---------------------------------------------------------------------------------------------
-// The Willans line as a template, for Ceres' automatic derivatives. Same equation as fuel.cpp.
-template <typename T>
-T willans_fuel_gps(const T* line /*a, l*/, const T* shape /*b, c, a2, l2*/, const T* cold /*t, k*/, double bmep_bar,
-                   double cm_mps, double tn, double speed_rpm, double capacity_cc, double lhv_kj_per_kg) {
-  const T& a = line[0];
-  const T& l = line[1];
-  const T& b = shape[0];
-  const T& c = shape[1];
-  const T& a2 = shape[2];
-  const T& l2 = shape[3];
-  const T cold_multiplier = tn < 1.0 ? T(1.0) + cold[1] * (pow(T(tn), -cold[0]) - T(1.0)) : T(1.0);
-  const T linear = a + (b + c * cm_mps) * cm_mps;
-  const T constant = (l + l2 * cm_mps * cm_mps) * cold_multiplier - bmep_bar;
-  const T discriminant = linear * linear - 4.0 * a2 * constant;
-  T x;
-  if (ceres::abs(a2) < T(1e-12)) {
-    x = -constant / linear;
-  } else if (discriminant <= T(0.0)) {
-    x = -linear / (2.0 * a2);
-  } else {
-    x = (-linear + sqrt(discriminant)) / (2.0 * a2);
-  }
-  if (x < T(0.0)) x = T(0.0);
-  return x * (speed_rpm * capacity_cc / (lhv_kj_per_kg * 1200.0));
-}
-
-// One simulated step, where the engine burns fuel, with what the fit needs of it.
-struct FuelSample {
-  double bmep_bar, cm_mps, tn, speed_rpm, duration_s;
-  double coolant_c;
-  double measured_fuel_gps;  // NaN where not measured per second
-  int bag = -1;              // index of the bag the step falls in, −1 for none
-};
-
-// Residual per second: simulated − measured fuel rate, in units of the measurement noise.
-struct FuelRateResidual {
-  FuelSample sample;
-  double capacity_cc, lhv_kj_per_kg, noise_gps;
-  template <typename T>
-  bool operator()(const T* line, const T* shape, const T* cold, T* residual) const {
-    residual[0] = (willans_fuel_gps(line, shape, cold, sample.bmep_bar, sample.cm_mps, sample.tn, sample.speed_rpm,
-                                    capacity_cc, lhv_kj_per_kg) -
-                   sample.measured_fuel_gps) /
-                  noise_gps;
-    return true;
-  }
-};
-
-// Residual per bag: simulated − measured CO2 of the phase, in g/km, relative to 1 % of the bag value.
-// `weight` > 1 makes a trip's total outweigh its many per-second residuals: a robust per-second fit
-// discounts the transients the model does not follow, and would otherwise come out low in g/km.
-struct BagResidual {
-  std::vector<FuelSample> samples;
-  double distance_km, measured_gkm, co2_per_fuel, capacity_cc, lhv_kj_per_kg;
-  double weight = 1.0;
-  template <typename T>
-  bool operator()(const T* line, const T* shape, const T* cold, T* residual) const {
-    T fuel_g(0.0);
-    for (const FuelSample& s : samples) {
-      fuel_g +=
-          willans_fuel_gps(line, shape, cold, s.bmep_bar, s.cm_mps, s.tn, s.speed_rpm, capacity_cc, lhv_kj_per_kg) *
-          s.duration_s;
-    }
-    residual[0] = weight * (fuel_g * co2_per_fuel / distance_km - measured_gkm) / (0.01 * measured_gkm);
-    return true;
-  }
-};
-
-// A weak pull towards the generic value: keeps what the data barely sees where physics puts it.
-struct PriorResidual {
-  int index;
-  double target, sigma;
-  template <typename T>
-  bool operator()(const T* block, T* residual) const {
-    residual[0] = (block[index] - target) / sigma;
-    return true;
-  }
-};
-
-// ---------------------------------------------------------------------------------------------
-struct PreparedTrip {
-  const MeasuredTrip* source;
-  Trip trip;                    // measured signals shifted into line with the speed
-  std::vector<double> co2_gps;  // measured CO2 rate (aligned), empty if none
-  bool co2_usable = false;
-  bool engine_speed_usable = false;
-  bool gear_usable = false;
-  bool coolant_usable = false;
-  bool currents_usable = false;
-};
-
-TripResult simulate(const VehicleParams& params, const Trip& trip, const SimulationOptions& options, bool history) {
-  SimulationOptions sim = options;
-  sim.record_history = history;
-  VehicleState state = initial_state(params, start_coolant_c(trip, sim));
-  return simulate_trip(params, state, trip, sim);
-}
-
-std::string trip_name(const Trip& trip) { return std::filesystem::path(trip.source).filename().string(); }
 
 }  // namespace
 
@@ -922,29 +813,6 @@ class Calibrator {
                                           : std::string("off: the engine never stopped")});
   }
 
-  // Coolant residuals of all trips with a usable coolant trace, for thermal parameters
-  // (heat capacity scale, heat-to-coolant share, block loss).
-  struct CoolantResidual {
-    Calibrator* self;
-    std::size_t residuals;
-    bool operator()(const double* const* parameters, double* residual) const {
-      VehicleParams params = self->params_;
-      params.thermal.heat_capacity_j_per_k = self->generic_.thermal.heat_capacity_j_per_k * parameters[0][0];
-      params.thermal.block_loss_w_per_k = parameters[0][1];
-      std::size_t r = 0;
-      for (const PreparedTrip& p : self->prepared_) {
-        if (!p.coolant_usable) continue;
-        const TripResult sim = simulate(params, p.trip, self->options_.simulation, true);
-        const SimulatedSignals s = simulated_per_sample(p.trip, sim);
-        for (std::size_t i = 0; i < p.trip.size(); ++i) {
-          if (!std::isfinite(p.trip.coolant_temp_c[i])) continue;
-          residual[r++] = std::isfinite(s.coolant_c[i]) ? s.coolant_c[i] - p.trip.coolant_temp_c[i] : 0.0;
-        }
-      }
-      return r == residuals;
-    }
-  };
-
   void fit_thermal() {
     std::size_t residuals = 0;
     double rise_c = 0.0;
@@ -992,10 +860,13 @@ class Calibrator {
       // stays generic and the capacity carries the rate; the block loss shapes the curve.
       double x[2] = {1.0, thermal.block_loss_w_per_k};
       ceres::Problem problem;
-      auto* cost = new ceres::DynamicNumericDiffCostFunction<CoolantResidual>(new CoolantResidual{this, residuals});
-      cost->AddParameterBlock(2);
-      cost->SetNumResiduals(static_cast<int>(residuals));
-      problem.AddResidualBlock(cost, new ceres::HuberLoss(2.0), x);
+      std::vector<const Trip*> coolant_trips;
+      for (const PreparedTrip& p : prepared_) {
+        if (p.coolant_usable) coolant_trips.push_back(&p.trip);
+      }
+      problem.AddResidualBlock(CoolantResidual::Create(params_, generic_.thermal.heat_capacity_j_per_k,
+                                                       std::move(coolant_trips), options_.simulation),
+                               new ceres::HuberLoss(2.0), x);
       const double lower[2] = {0.2, 0.0}, upper[2] = {5.0, 80.0};
       for (int i = 0; i < 2; ++i) {
         problem.SetParameterLowerBound(x, i, lower[i]);
@@ -1151,9 +1022,8 @@ class Calibrator {
       // Friction (l) is seen at idle and light load; a trip with little of either (a motorway run)
       // trades it against the efficiency a, so it is held near the generic value unless the data insist.
       const auto add_friction_prior = [&](ceres::Problem& problem) {
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 1, 2>(
-                                     new PriorResidual{1, generic_.willans.l, 0.4 * std::abs(generic_.willans.l)}),
-                                 nullptr, line);
+        problem.AddResidualBlock(
+            PriorResidual::Create<kLineSize>(1, generic_.willans.l, 0.4 * std::abs(generic_.willans.l)), nullptr, line);
       };
       const auto add_priors = [&](ceres::Problem& problem, bool shape_free) {
         add_friction_prior(problem);
@@ -1163,9 +1033,7 @@ class Calibrator {
                                   std::max(0.001, 0.5 * std::abs(w.a2)), std::max(0.001, 0.5 * std::abs(w.l2))};
         const double targets[4] = {generic_.willans.b, generic_.willans.c, generic_.willans.a2, generic_.willans.l2};
         for (int i = extended ? 0 : kWillansL2; i < 4; ++i) {
-          problem.AddResidualBlock(
-              new ceres::AutoDiffCostFunction<PriorResidual, 1, 4>(new PriorResidual{i, targets[i], sigmas[i]}),
-              nullptr, shape);
+          problem.AddResidualBlock(PriorResidual::Create<kShapeSize>(i, targets[i], sigmas[i]), nullptr, shape);
         }
         // Classic line: of the shape, only the friction's rise with piston speed is fitted.
         if (!extended) problem.SetManifold(shape, new ceres::SubsetManifold(4, {0, 1, 2}));
@@ -1192,25 +1060,22 @@ class Calibrator {
       };
       const auto add_totals = [&](ceres::Problem& problem) {
         for (const BagResidual& t : trip_totals) {
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 2>(new BagResidual(t)),
-                                   nullptr, line, shape, cold);
+          problem.AddResidualBlock(BagResidual::Create(t), nullptr, line, shape, cold);
         }
       };
       const auto add_rates = [&](ceres::Problem& problem, const std::vector<FuelSample>& samples) {
         for (const FuelSample& f : samples) {
           // Noise of a per-second fuel measurement: a floor plus a share of the rate.
           const double noise = 0.02 + 0.05 * std::abs(f.measured_fuel_gps);
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FuelRateResidual, 1, 2, 4, 2>(
-                                       new FuelRateResidual{f, capacity, lhv, noise}),
-                                   new ceres::HuberLoss(2.0), line, shape, cold);
+          problem.AddResidualBlock(FuelRateResidual::Create(f, capacity, lhv, noise), new ceres::HuberLoss(2.0), line,
+                                   shape, cold);
         }
       };
       if (!bag_residuals.empty() && hot.empty() && cold_part.empty()) {
         // Bags: a handful of values. a and l with 2+ bags, the cold exponent with 3+ and a cold part.
         ceres::Problem problem;
         for (BagResidual& b : bag_residuals) {
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BagResidual, 1, 2, 4, 2>(new BagResidual(b)),
-                                   nullptr, line, shape, cold);
+          problem.AddResidualBlock(BagResidual::Create(b), nullptr, line, shape, cold);
         }
         problem.SetParameterBlockConstant(shape);
         bool cold_in_bags = false;
@@ -1287,7 +1152,7 @@ class Calibrator {
         double grams = 0.0;
         for (const FuelSample& f : part) {
           grams +=
-              willans_fuel_gps(trial_line, shape, trial_cold, f.bmep_bar, f.cm_mps, f.tn, f.speed_rpm, capacity, lhv) *
+              willans_fuel_gps(trial_line, shape, trial_cold, f, capacity, lhv) *
               f.duration_s * co2_per_fuel;
         }
         return grams;
@@ -1329,7 +1194,7 @@ class Calibrator {
         const double trial_cold[2] = {exponent, scale};
         double sse = 0.0, model_g = 0.0, measured_g = 0.0, stretch_s = 0.0;
         for (const FuelSample& f : warm_up_samples) {
-          model_g += willans_fuel_gps(line, shape, trial_cold, f.bmep_bar, f.cm_mps, f.tn, f.speed_rpm, capacity, lhv) *
+          model_g += willans_fuel_gps(line, shape, trial_cold, f, capacity, lhv) *
                      f.duration_s;
           measured_g += f.measured_fuel_gps * f.duration_s;
           stretch_s += f.duration_s;
@@ -1622,6 +1487,13 @@ CalibrationResult calibrate(const VehicleParams& generic, std::span<const Measur
                             const CalibrationOptions& options) {
   if (trips.empty()) throw CalibrationRefused("no trips to calibrate on");
   return Calibrator(generic, trips, options).run();
+}
+
+CalibrationResult calibrate_spec(const VehicleSpec& spec, std::span<const MeasuredTrip> trips,
+                                 CalibrationOptions options) {
+  options.trust_spec_ratios = !spec.transmission.ratios.empty();
+  options.spec_gear_count = spec.transmission.gears.value_or(0);
+  return calibrate(generic_calibration(spec).params, trips, options);
 }
 
 }  // namespace lab2road

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "validation.hpp"
+#include "vehicle_spec.hpp"
 #include "vehicle_model.hpp"
 
 namespace lab2road {
@@ -117,6 +118,12 @@ class CalibrationRefused : public std::runtime_error {
 
 CalibrationResult calibrate(const VehicleParams& generic, std::span<const MeasuredTrip> trips,
                             const CalibrationOptions& options);
+
+// A spec to its calibrated model: its generic model (generic_calibration) calibrated on the trips, the
+// gears identified against the spec's ratios and count where it gives them (the options' own
+// trust_spec_ratios and spec_gear_count are replaced). What `calibrate` and `diagnose` do.
+CalibrationResult calibrate_spec(const VehicleSpec& spec, std::span<const MeasuredTrip> trips,
+                                 CalibrationOptions options);
 
 // Gear identification: the gear per sample (0 where unknown: standstill, clutch open, shifting) from
 // the ratio of engine speed to vehicle speed, clustered around `ratios` (empty: find the clusters).

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
 #include "effects.hpp"
 #include "io/input_error.hpp"
 #include "units.hpp"
+#include "io/text_format.hpp"
 
 namespace lab2road {
 
@@ -17,12 +17,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kGoldenIterations = 20;
-
-std::string format(const char* pattern, auto... values) {
-  char text[768];
-  std::snprintf(text, sizeof text, pattern, values...);
-  return text;
-}
 
 // Centred moving mean over `window_s`, skipping unmeasured samples (NaN where none is measured).
 std::vector<double> moving_mean(const std::vector<double>& time_s, const std::vector<double>& values, double window_s) {
@@ -169,12 +163,10 @@ class Diagnoser {
   // no base to take it of (it would read inf % or nan %), so the trip is refused up front.
   static void refuse_zero_base(const PreparedRoadTrip& p) {
     if (p.measured_g > 0.0 && p.distance_km > 0.0 && std::isfinite(p.measured_g / p.distance_km)) return;
-    char what[200];
-    std::snprintf(what, sizeof what,
-                  "measures %.3g g of CO2 over %.3g km: a gap in percent of that is not a number; leave the trip "
-                  "out (or check its fuel or CO2 column)",
-                  p.measured_g, p.distance_km);
-    throw InputError(p.trip->source, "", what);
+    throw InputError(p.trip->source, "",
+                     format("measures %.3g g of CO2 over %.3g km: a gap in percent of that is not a number; leave "
+                            "the trip out (or check its fuel or CO2 column)",
+                            p.measured_g, p.distance_km));
   }
 
   void stage(const std::string& name) const {

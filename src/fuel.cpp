@@ -49,20 +49,18 @@ WillansParams default_willans(FuelType fuel, bool turbo) {
   return willans;
 }
 
+double normalised_coolant(double coolant_c, double target_coolant_c) {
+  return std::min(1.0, celsius_to_kelvin(coolant_c) / celsius_to_kelvin(target_coolant_c));
+}
+
 double cold_friction_multiplier(const WillansParams& willans, double coolant_c, double cold_start_factor) {
-  const double tn = std::min(1.0, celsius_to_kelvin(coolant_c) / celsius_to_kelvin(willans.target_coolant_c));
-  if (tn >= 1.0) return 1.0;
-  return 1.0 + (1.0 + cold_start_factor) * willans.cold_scale * (std::pow(tn, -willans.cold_exponent) - 1.0);
+  return cold_friction_multiplier(willans.cold_exponent, willans.cold_scale,
+                                  normalised_coolant(coolant_c, willans.target_coolant_c), cold_start_factor);
 }
 
 double fuel_mep_bar(const WillansParams& willans, double bmep_bar, double cm_mps, double cold_multiplier) {
-  const double linear = willans.a + (willans.b + willans.c * cm_mps) * cm_mps;
-  const double friction = (willans.l + willans.l2 * cm_mps * cm_mps) * cold_multiplier;
-  const double constant = friction - bmep_bar;  // a2·x² + linear·x + constant = 0
-  if (willans.a2 == 0.0) return std::max(0.0, -constant / linear);
-  const double discriminant = linear * linear - 4.0 * willans.a2 * constant;
-  if (discriminant <= 0.0) return std::max(0.0, -linear / (2.0 * willans.a2));
-  return std::max(0.0, (-linear + std::sqrt(discriminant)) / (2.0 * willans.a2));
+  const WillansLine<double> line{willans.a, willans.b, willans.c, willans.a2, willans.l, willans.l2};
+  return fuel_mep_bar(line, bmep_bar, cm_mps, cold_multiplier);
 }
 
 }  // namespace lab2road

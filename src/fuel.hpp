@@ -5,6 +5,7 @@
 // x is the fuel mean effective pressure (fuel energy per displacement and cycle, bar).
 #pragma once
 
+#include <cmath>
 #include <string_view>
 
 namespace lab2road {
@@ -33,10 +34,45 @@ struct WillansParams {
 // overpredicts it by 80 %, so friction is per displacement here (docs/validation.md).
 WillansParams default_willans(FuelType fuel, bool turbo);
 
-// 1 + k·(Tn^(−t) − 1), its cold part scaled by the cold_start effect: 1 for a warm engine, > 1 when cold.
+// The Willans line's coefficients for one scalar type: double in the model's step, a Ceres Jet in the
+// calibration's residuals (src/calibration/residuals.hpp), so both solve the one equation below.
+template <typename T>
+struct WillansLine {
+  T a, b, c, a2, l, l2;
+};
+
+// Tn = (T + 273)/(T_target + 273), at most 1 (a warm engine).
+double normalised_coolant(double coolant_c, double target_coolant_c);
+
+// 1 + (1 + cold_start_factor)·k·(Tn^(−t) − 1): 1 for a warm engine (Tn = 1), > 1 when cold.
+template <typename T>
+T cold_friction_multiplier(const T& cold_exponent, const T& cold_scale, double tn, double cold_start_factor) {
+  using std::pow;
+  if (tn >= 1.0) return T(1.0);
+  return T(1.0) + (1.0 + cold_start_factor) * cold_scale * (pow(T(tn), -cold_exponent) - T(1.0));
+}
+// The same from a coolant temperature, the cold part scaled by the cold_start effect.
 double cold_friction_multiplier(const WillansParams& willans, double coolant_c, double cold_start_factor);
 
-// Solves the Willans quadratic for x ≥ 0 (bar). Above the curve's maximum, x is held at the vertex.
+// Solves the Willans quadratic a2·x² + (a + b·Cm + c·Cm²)·x + (l + l2·Cm²)·cold − BMEP = 0 for x ≥ 0
+// (bar). Above the curve's maximum, x is held at the vertex. |a2| below 1e-12 is the linear line: the
+// quadratic's root loses its digits to cancellation there (the classic line has a2 exactly 0).
+template <typename T>
+T fuel_mep_bar(const WillansLine<T>& w, double bmep_bar, double cm_mps, const T& cold_multiplier) {
+  using std::abs;
+  using std::sqrt;
+  const T linear = w.a + (w.b + w.c * cm_mps) * cm_mps;
+  const T constant = (w.l + w.l2 * cm_mps * cm_mps) * cold_multiplier - bmep_bar;
+  T x;
+  if (abs(w.a2) < T(1e-12)) {
+    x = -constant / linear;
+  } else if (const T discriminant = linear * linear - 4.0 * w.a2 * constant; discriminant <= T(0.0)) {
+    x = -linear / (2.0 * w.a2);
+  } else {
+    x = (-linear + sqrt(discriminant)) / (2.0 * w.a2);
+  }
+  return x > T(0.0) ? x : T(0.0);  // as std::max(0.0, x): NaN and −0 give 0
+}
 double fuel_mep_bar(const WillansParams& willans, double bmep_bar, double mean_piston_speed_mps,
                     double cold_friction_multiplier);
 

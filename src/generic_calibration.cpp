@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "environment.hpp"
+#include "io/text_format.hpp"
 #include "units.hpp"
 #include "wheels.hpp"
 
@@ -34,12 +34,6 @@ constexpr double kTurboSpecificPower_kw_per_l = 75.0;
 // Downsized turbo gasoline engines reach their peak torque at about 1500 rpm (VW 1.4 TSI 1500–3500,
 // Ford 1.0 EcoBoost 1400–4500, BMW B48 1350–4600); diesels' curve already starts high.
 constexpr double kTurboGasolinePlateauFrom_rpm = 1500.0;
-
-std::string format(const char* pattern, double value) {
-  char text[160];
-  std::snprintf(text, sizeof text, pattern, value);
-  return text;
-}
 
 double default_rated_speed_rpm(FuelType fuel, bool turbo) {
   if (fuel == FuelType::diesel) return 4000.0;
@@ -158,7 +152,7 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   if (!es.turbo)
     derived.push_back(turbo ? "turbocharged (from specific power)" : "naturally aspirated (from specific power)");
   engine.cylinders = es.cylinders.value_or(default_cylinders(es.capacity_cc));
-  if (!es.cylinders) derived.push_back(format("%.0f cylinders (from capacity)", engine.cylinders));
+  if (!es.cylinders) derived.push_back(format("%.0f cylinders (from capacity)", static_cast<double>(engine.cylinders)));
   engine.rated_speed_rpm = es.rated_speed_rpm.value_or(default_rated_speed_rpm(spec.fuel, turbo));
   if (!es.rated_speed_rpm) derived.push_back(format("rated speed %.0f rpm (generic)", engine.rated_speed_rpm));
   engine.idle_speed_rpm = es.idle_speed_rpm.value_or(diesel ? 800.0 : 750.0);
@@ -217,7 +211,7 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
 
   gearbox.gear_count =
       cvt ? 2 : ts.gears.value_or(ts.ratios.empty() ? default_gear_count(ts.type) : static_cast<int>(ts.ratios.size()));
-  if (!cvt && !ts.gears && ts.ratios.empty()) derived.push_back(format("%.0f gears (generic)", gearbox.gear_count));
+  if (!cvt && !ts.gears && ts.ratios.empty()) derived.push_back(format("%.0f gears (generic)", static_cast<double>(gearbox.gear_count)));
   const double rpm_per_mps_per_overall_ratio = kRpmPerRadps / p.dynamic_radius_m;
 
   // Overall top-gear ratio: from n/v, from the given ratios, or from the maximum speed.

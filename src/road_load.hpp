@@ -9,6 +9,11 @@
 
 namespace lab2road {
 
+// The steepest grade, up or down, a step is given (a measured trip's grade from its altitude, a SUMO
+// edge's from the network, a replayed slope): steeper is an altitude or network error, not a road.
+// One value for all three; no data or scenario of the repository reaches it (hilly_town: 7.4 %).
+inline constexpr double kMaxGrade_pct = 20.0;
+
 struct RoadLoadParams {
   double f0_n = 0.0;
   double f1_n_per_kmh = 0.0;

@@ -10,7 +10,6 @@ namespace lab2road {
 namespace {
 
 constexpr double kGradeBaseline_m = 20.0;
-constexpr double kMaxGrade_pct = 25.0;
 
 // Value at sample i, holding the last measured one over gaps; `fallback` before the first.
 class HeldSignal {

@@ -28,12 +28,14 @@ add_executable(model_tests
   src/signal_quality_test.cpp
   src/validation_test.cpp
   src/calibration_test.cpp
+  src/calibration/residuals_test.cpp
   src/io/model_json_test.cpp
   src/diagnosis_generator_test.cpp
   src/diagnosis_test.cpp
   src/spec_property_test.cpp
 )
-target_link_libraries(model_tests PRIVATE lab2road_model GTest::gtest_main)
+target_link_libraries(model_tests PRIVATE lab2road_model Ceres::ceres GTest::gtest_main)
+target_include_directories(model_tests PRIVATE src)  # tests/src/calibration/ includes test_vehicles.hpp
 target_compile_definitions(model_tests PRIVATE
   LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}"
   LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -6,7 +6,6 @@
 
 #include "calibration.hpp"
 #include "commands.hpp"
-#include "generic_calibration.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
@@ -117,9 +116,6 @@ int calibrate_command(int argc, const char* const* argv) {
   progress("reading the spec and the trips");
   const SpecInput input = read_spec_input(vehicle_path);
   for (const std::string& w : input.spec.warnings) std::cerr << "lab2road calibrate: warning: " << w << "\n";
-  const GenericCalibration generic = generic_calibration(input.spec.spec);
-  calibration.trust_spec_ratios = !input.spec.spec.transmission.ratios.empty();
-  calibration.spec_gear_count = input.spec.spec.transmission.gears.value_or(0);
   const std::vector<MeasuredTrip> measured = load_measured_trips(trip_files, bags_files);
   for (const MeasuredTrip& m : measured) {
     for (const std::string& w : m.trip.warnings) std::cerr << "lab2road calibrate: warning: " << w << "\n";
@@ -127,7 +123,7 @@ int calibrate_command(int argc, const char* const* argv) {
 
   CalibrationResult result;
   try {
-    result = calibrate(generic.params, measured, calibration);
+    result = calibrate_spec(input.spec.spec, measured, calibration);
   } catch (const CalibrationRefused& refused) {
     std::cerr << "lab2road calibrate: refused: " << refused.what() << "\n";
     return kExitBadInput;

@@ -14,7 +14,6 @@
 #include "commands.hpp"
 #include "diagnosis.hpp"
 #include "effects.hpp"
-#include "generic_calibration.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
@@ -269,18 +268,15 @@ int diagnose_command(int argc, const char* const* argv) {
   } else {
     const std::string text = read_input_file(vehicle_path, "file");
     const VehicleSpecFile spec = parse_vehicle_spec(text, vehicle_path);
-    const GenericCalibration generic = generic_calibration(spec.spec);
     std::vector<std::string> bags_files;
     if (!bags.empty()) bags_files.push_back(bags);
     const std::vector<MeasuredTrip> lab = load_measured_trips({calibration_trip}, bags_files);
     CalibrationOptions calibration;
     calibration.simulation = diagnosis.simulation;
     calibration.on_stage = [&progress](std::string_view stage) { progress("calibration: " + std::string(stage)); };
-    calibration.trust_spec_ratios = !spec.spec.transmission.ratios.empty();
-    calibration.spec_gear_count = spec.spec.transmission.gears.value_or(0);
     CalibrationResult calibrated;
     try {
-      calibrated = calibrate(generic.params, lab, calibration);
+      calibrated = calibrate_spec(spec.spec, lab, calibration);
     } catch (const CalibrationRefused& refused) {
       std::cerr << "lab2road diagnose: the calibration trip was refused: " << refused.what() << "\n";
       return kExitBadInput;

@@ -44,8 +44,6 @@ namespace S = LIBSUMO_NAMESPACE;
 
 namespace {
 
-// A steeper mean grade over an edge is a network error, not a road: hold grades to ±20 %.
-constexpr double kMaxGrade_pct = 20.0;
 constexpr double kProgressPeriod_s = 2.0;
 
 #ifdef LAB2ROAD_TRACI
