@@ -66,6 +66,17 @@ add_library(lab2road_model
   src/validation.cpp
   src/calibration.cpp
   src/calibration/context.cpp
+  src/calibration/prepare.cpp
+  src/calibration/gears.cpp
+  src/calibration/converter.cpp
+  src/calibration/electrics.cpp
+  src/calibration/thermal.cpp
+  src/calibration/willans.cpp
+  src/calibration/willans_samples.cpp
+  src/calibration/willans_solves.cpp
+  src/calibration/willans_totals.cpp
+  src/calibration/co2_choices.cpp
+  src/calibration/quality.cpp
   src/calibration/residuals.cpp
   src/diagnosis.cpp
   src/io/atomic_file.cpp

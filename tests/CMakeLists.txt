@@ -29,6 +29,12 @@ add_executable(model_tests
   src/validation_test.cpp
   src/calibration_test.cpp
   src/calibration/residuals_test.cpp
+  src/calibration/prepare_test.cpp
+  src/calibration/gears_test.cpp
+  src/calibration/converter_test.cpp
+  src/calibration/electrics_test.cpp
+  src/calibration/willans_test.cpp
+  src/calibration/co2_choices_test.cpp
   src/io/model_json_test.cpp
   src/diagnosis_generator_test.cpp
   src/diagnosis_test.cpp

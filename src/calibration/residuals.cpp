@@ -1,6 +1,8 @@
 #include "calibration/residuals.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "calibration/context.hpp"
 #include "validation.hpp"
@@ -21,6 +23,17 @@ bool CoolantResidual::operator()(const double* const* parameters, double* residu
     }
   }
   return r == residuals;
+}
+
+void solve(ceres::Problem& problem, int iterations) {
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = iterations;
+  solver.num_threads = 1;  // deterministic
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  if (std::getenv("LAB2ROAD_DEBUG_CERES")) std::fprintf(stderr, "%s\n", summary.BriefReport().c_str());
 }
 
 ceres::CostFunction* CoolantResidual::Create(const VehicleParams& base, double generic_heat_capacity_j_per_k,

@@ -110,4 +110,7 @@ struct CoolantResidual {
                                      std::vector<const Trip*> trips, const SimulationOptions& simulation);
 };
 
+// One thread, dense QR, silent (LAB2ROAD_DEBUG_CERES=1 prints Ceres' brief report): deterministic.
+void solve(ceres::Problem& problem, int iterations);
+
 }  // namespace lab2road::calibration

@@ -8,11 +8,11 @@
 #include <memory>
 #include <vector>
 
-#include "engine.hpp"
 #include "calibration/context.hpp"
+#include "engine.hpp"
 #include "io/cycles.hpp"
-#include "validation.hpp"
 #include "test_vehicles.hpp"
+#include "validation.hpp"
 
 namespace lab2road::calibration {
 namespace {
@@ -34,8 +34,12 @@ std::vector<FuelSample> synthetic_samples(const Blocks& truth) {
   for (const double speed_rpm : {900.0, 1800.0, 3200.0}) {
     for (const double power_kw : {2.0, 15.0, 40.0}) {
       for (const double tn : {0.85, 0.95, 1.0}) {
-        FuelSample s{bmep_bar(power_kw, speed_rpm, kCapacity_cc), mean_piston_speed_mps(kStroke_mm, speed_rpm), tn,
-                     speed_rpm, 1.0, 0.0};
+        FuelSample s{bmep_bar(power_kw, speed_rpm, kCapacity_cc),
+                     mean_piston_speed_mps(kStroke_mm, speed_rpm),
+                     tn,
+                     speed_rpm,
+                     1.0,
+                     0.0};
         s.measured_fuel_gps = willans_fuel_gps(truth.line, truth.shape, truth.cold, s, kCapacity_cc, kLhv);
         samples.push_back(s);
       }
@@ -85,7 +89,8 @@ TEST(WillansEquation, TheResidualsSolveTheModelsEquation) {
   w.cold_exponent = truth.cold[0], w.cold_scale = truth.cold[1];
   for (const FuelSample& s : synthetic_samples(truth)) {
     const double cold = cold_friction_multiplier(w.cold_exponent, w.cold_scale, s.tn, 0.0);
-    const double model_gps = fuel_rate_gps(fuel_mep_bar(w, s.bmep_bar, s.cm_mps, cold), s.speed_rpm, kCapacity_cc, kLhv);
+    const double model_gps =
+        fuel_rate_gps(fuel_mep_bar(w, s.bmep_bar, s.cm_mps, cold), s.speed_rpm, kCapacity_cc, kLhv);
     EXPECT_NEAR(s.measured_fuel_gps, model_gps, 1e-12 * model_gps);
     EXPECT_GT(model_gps, 0.0);
   }

@@ -1,0 +1,31 @@
+// The calibration's fits, one file each under src/calibration/, in the order calibrate() runs them
+// (src/calibration.cpp). Each reads the context's prepared trips and the model fitted so far, fits its
+// component or refuses it with the reason, and records what it did. Internal to the calibration.
+#pragma once
+
+#include "calibration/context.hpp"
+
+namespace lab2road::calibration {
+
+// prepare.cpp: a trip's usable signals, and the time shifts of engine speed and CO2.
+PreparedTrip prepare(Context& ctx, const MeasuredTrip& measured);
+// gears.cpp: the warm idle speed; the gear ratios and the shift strategy.
+void fit_idle_speed(Context& ctx);
+void fit_gears(Context& ctx);
+// converter.cpp: a torque converter's stall speed, from the engine speed at launch.
+void fit_converter_stall(Context& ctx);
+// electrics.cpp: the consumers' load, from the currents; start-stop, from the engine-off periods.
+void fit_electrics(Context& ctx);
+void fit_start_stop(Context& ctx);
+// thermal.cpp: thermostat, heat capacity and block loss, from the coolant trace.
+void fit_thermal(Context& ctx);
+// willans.cpp: the Willans line and the cold-start penalty, from the fuel or CO2 measured.
+void fit_willans(Context& ctx);
+// co2_choices.cpp: what only the CO2 rate can choose, the Willans line refitted for each candidate.
+void fit_trace_smoothing(Context& ctx);
+void fit_converter_drag(Context& ctx);
+void fit_fuel_cut_delay(Context& ctx);
+// quality.cpp: the calibrated and the generic model's error per signal and trip.
+void compute_quality(Context& ctx);
+
+}  // namespace lab2road::calibration
