@@ -45,7 +45,8 @@ struct GearChoice {
 };
 
 // `rpm_per_mps_per_ratio` = final drive · 60/(2π·r): gearbox input rpm per m/s per unit gear ratio.
-// `demand_kw` is the engine power needed (for the full-load check); `stopped` the vehicle at rest.
+// `demand_kw` is the engine power needed (for the full-load check). Below kStandstillSpeed_mps the
+// vehicle stands: neutral (gear 0), whatever the state.
 GearChoice choose_gear(const GearboxParams& gearbox, const EngineParams& engine, double rpm_per_mps_per_ratio,
                        GearState& state, double speed_mps, double accel_mps2, double demand_kw, double dt_s);
 

@@ -27,6 +27,8 @@ RunScenarioFunction load_controller(bool gui) {
   const std::filesystem::path dir = install_dir(InstallDir::modules);
   const std::filesystem::path module = dir / (gui ? "liblab2road_traci.so" : "liblab2road_sumo.so");
   const char* entry = gui ? kRunScenarioTraciSymbol : kRunScenarioSymbol;
+  // The module's entry is lab2road::run_scenario (plugin/sumo/controller.cpp), found by its symbol's
+  // name: "find callers" on run_scenario finds this, and only this, through the name.
   void* handle = dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) throw std::runtime_error("cannot load the SUMO coupling " + module.string() + ": " + dlerror());
   void* symbol = dlsym(handle, entry);

@@ -1,6 +1,7 @@
 // The SUMO coupling: steps a scenario, gives every vehicle its model when it departs, advances all
-// models each step (batch form) from SUMO's speed, acceleration, slope and height, and adds the
-// results up per edge, vehicle and interval.
+// models each step (batch form) from SUMO's speed and the vehicle's place on its route, with the
+// grade and height of its edge from the network file (plugin/network_geometry.hpp), not from SUMO,
+// and adds the results up per edge, vehicle and interval.
 #pragma once
 
 #include <atomic>
@@ -31,6 +32,8 @@ struct RunOptions {
 // Runs the scenario embedded (libsumo) and writes the outputs into options.out_dir. Stops early, with
 // complete outputs marked partial, when `stop` becomes true (Ctrl-C). Throws std::runtime_error with
 // SUMO's own message when SUMO cannot load the scenario.
+// Called by no C++ code: `lab2road run` and `gui` load the module and look up kRunScenarioSymbol or
+// kRunScenarioTraciSymbol (load_controller in plugin/cli/run_command.cpp, dlopen and dlsym).
 RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop);
 
 // The controller lives in a module (liblab2road_sumo.so) loaded on demand; this is its entry point.
