@@ -45,6 +45,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(pugixml REQUIRED)
 find_package(ZLIB REQUIRED)  # gzipped SUMO inputs (*.net.xml.gz), as SUMO reads them
 find_package(Ceres REQUIRED)  # calibration: bounded, robust least squares
+find_package(fmt REQUIRED)  # src/io/text_format.hpp: strings of any length (what std::format standardised)
 find_package(SUMO REQUIRED)  # no version argument: Debian's package has no SUMOConfigVersion.cmake
 
 # The model library: no SUMO inside.
@@ -65,6 +66,19 @@ add_library(lab2road_model
   src/signal_quality.cpp
   src/validation.cpp
   src/calibration.cpp
+  src/calibration/context.cpp
+  src/calibration/prepare.cpp
+  src/calibration/gears.cpp
+  src/calibration/converter.cpp
+  src/calibration/electrics.cpp
+  src/calibration/thermal.cpp
+  src/calibration/willans.cpp
+  src/calibration/willans_samples.cpp
+  src/calibration/willans_solves.cpp
+  src/calibration/willans_totals.cpp
+  src/calibration/co2_choices.cpp
+  src/calibration/quality.cpp
+  src/calibration/residuals.cpp
   src/diagnosis.cpp
   src/io/atomic_file.cpp
   src/io/output_text.cpp
@@ -95,7 +109,7 @@ file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/generated/generic_class_specs.
 target_include_directories(lab2road_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lab2road> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(lab2road_model PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
-target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json PRIVATE Ceres::ceres)
+target_link_libraries(lab2road_model PUBLIC nlohmann_json::nlohmann_json fmt::fmt PRIVATE Ceres::ceres)
 set_target_properties(lab2road_model PROPERTIES EXPORT_NAME model)
 add_library(lab2road::model ALIAS lab2road_model)
 

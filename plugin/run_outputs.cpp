@@ -224,6 +224,15 @@ std::vector<std::string> class_summary_lines(const Accounting& accounting) {
   return lines;
 }
 
+std::string edges_csv::header() {
+  std::string text;
+  for (const char* column : kColumns) {
+    if (!text.empty()) text += ',';
+    text += column;
+  }
+  return text;
+}
+
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
                        const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2,
                        const EdgeLengthFunction& edge_length_m) {
@@ -242,7 +251,7 @@ void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& a
   prepare_run_outputs(out_dir);
   const double interval_s = accounting.interval_s();
   std::ostringstream edges, network;
-  edges << "interval_begin_s,interval_end_s,edge,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm" << sumo_header << "\n";
+  edges << edges_csv::header() << sumo_header << "\n";
   network << "interval_begin_s,interval_end_s,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm" << sumo_header << "\n";
   Totals total;
   for (std::size_t interval = 0; interval < accounting.interval_count(); ++interval) {

@@ -29,12 +29,20 @@ add_executable(model_tests
   src/signal_quality_test.cpp
   src/validation_test.cpp
   src/calibration_test.cpp
+  src/calibration/residuals_test.cpp
+  src/calibration/prepare_test.cpp
+  src/calibration/gears_test.cpp
+  src/calibration/converter_test.cpp
+  src/calibration/electrics_test.cpp
+  src/calibration/willans_test.cpp
+  src/calibration/co2_choices_test.cpp
   src/io/model_json_test.cpp
   src/diagnosis_generator_test.cpp
   src/diagnosis_test.cpp
   src/spec_property_test.cpp
 )
-target_link_libraries(model_tests PRIVATE lab2road_model GTest::gtest_main)
+target_link_libraries(model_tests PRIVATE lab2road_model Ceres::ceres GTest::gtest_main)
+target_include_directories(model_tests PRIVATE src)  # tests/src/calibration/ includes test_vehicles.hpp
 target_compile_definitions(model_tests PRIVATE
   LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}"
   LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -55,7 +63,8 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "SUMO
 
 # The SUMO-free parts of the coupling.
 add_executable(coupling_tests plugin/accounting_test.cpp plugin/fleet_test.cpp plugin/study_test.cpp plugin/process_test.cpp
-  plugin/network_geometry_test.cpp plugin/sumo_config_test.cpp plugin/speed_limits_test.cpp)
+  plugin/network_geometry_test.cpp plugin/sumo_config_test.cpp plugin/speed_limits_test.cpp
+  plugin/run_outputs_test.cpp)
 target_link_libraries(coupling_tests PRIVATE lab2road_coupling ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(coupling_tests PRIVATE LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60)
