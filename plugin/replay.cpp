@@ -158,9 +158,10 @@ RunReport replay_fcd(const ReplayOptions& options, const std::atomic<bool>& stop
       if (running.find(id) || seen.count(id) > 0) continue;  // a vehicle back from a teleport stays out
       for (const char* attribute : {"speed", "acceleration", "slope", "lane", "type"}) {
         if (!vehicle.attribute(attribute)) {
-          throw InputError(options.fcd.string(), "vehicle '" + id + "' at time " + std::to_string(time_s),
-                           std::string("no '") + attribute +
-                               "' attribute; write the fcd with --fcd-output.attributes speed,acceleration,slope,z,type,lane");
+          throw InputError(
+              options.fcd.string(), "vehicle '" + id + "' at time " + std::to_string(time_s),
+              std::string("no '") + attribute +
+                  "' attribute; write the fcd with --fcd-output.attributes speed,acceleration,slope,z,type,lane");
         }
       }
       running.depart(id, vehicle.attribute("type").value(), "passenger", time_s);

@@ -14,7 +14,7 @@
 namespace lab2road {
 
 struct RunEnvironment {
-  double interval_s = 300.0;              // aggregation interval of the outputs
+  double interval_s = 300.0;  // aggregation interval of the outputs
   double ambient_c = 20.0;
   double altitude_offset_m = 0.0;         // added to the network's heights
   std::optional<double> start_coolant_c;  // default: the ambient (every trip a cold start)
@@ -22,7 +22,7 @@ struct RunEnvironment {
   std::vector<std::string> effect_assignments;  // as given, for the summary
   std::filesystem::path fleet_file;
   OnMissingModel on_missing = OnMissingModel::error;
-  RoadLoadOverride road_load_override;    // --mass-kg, --road-load: for every model of the run
+  RoadLoadOverride road_load_override;  // --mass-kg, --road-load: for every model of the run
 
   double departure_coolant_c() const { return start_coolant_c.value_or(ambient_c); }
 };

@@ -32,7 +32,7 @@ std::vector<std::string> class_summary_lines(const Accounting& accounting);
 // edges.csv: one row per edge and interval with vehicles on it, these columns (then SUMO's two when
 // compared). Written by write_run_outputs, read back by a study (plugin/study.cpp) by these names.
 namespace edges_csv {
-inline constexpr const char* kColumns[] = {"interval_begin_s", "interval_end_s", "edge",    "co2_g",
+inline constexpr const char* kColumns[] = {"interval_begin_s", "interval_end_s", "edge",      "co2_g",
                                            "fuel_g",           "distance_km",    "vehicle_s", "co2_gkm"};
 inline constexpr const char* kEdge = kColumns[2];
 inline constexpr const char* kCo2_g = kColumns[3];

@@ -222,9 +222,7 @@ Study parse_study(const std::string& text, const std::filesystem::path& path) {
   return study;
 }
 
-Study read_study(const std::filesystem::path& path) {
-  return parse_study(read_input_file(path, "study file"), path);
-}
+Study read_study(const std::filesystem::path& path) { return parse_study(read_input_file(path, "study file"), path); }
 
 std::vector<StudyRun> study_runs(const Study& study, const std::filesystem::path& out_dir) {
   std::vector<StudyRun> runs;
@@ -374,8 +372,9 @@ namespace {
 std::size_t edges_column(const std::filesystem::path& file, const std::vector<std::string>& header, const char* name) {
   const auto found = std::find(header.begin(), header.end(), name);
   if (found == header.end()) {
-    throw InputError(file.string(), "line 1", std::string("expected a column '") + name + "' (" + edges_csv::header() +
-                                                  "), as `lab2road run` writes");
+    throw InputError(
+        file.string(), "line 1",
+        std::string("expected a column '") + name + "' (" + edges_csv::header() + "), as `lab2road run` writes");
   }
   return static_cast<std::size_t>(found - header.begin());
 }

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "validation.hpp"
-#include "vehicle_spec.hpp"
 #include "vehicle_model.hpp"
+#include "vehicle_spec.hpp"
 
 namespace lab2road {
 

@@ -8,8 +8,8 @@
 
 #include "effects.hpp"
 #include "io/input_error.hpp"
-#include "units.hpp"
 #include "io/text_format.hpp"
+#include "units.hpp"
 
 namespace lab2road {
 
@@ -230,7 +230,8 @@ class Diagnoser {
           if (!samples.includes(static_cast<int>(b))) continue;
           const double duration_s = p.bags[b].end_s - p.bags[b].start_s;
           const double rate_error =
-              (integrate_trip(*p.trip, s.signals.co2_gps, p.bags[b].start_s, p.bags[b].end_s).co2_g - p.bag_measured_g[b]) /
+              (integrate_trip(*p.trip, s.signals.co2_gps, p.bags[b].start_s, p.bags[b].end_s).co2_g -
+               p.bag_measured_g[b]) /
               duration_s;
           sum += duration_s * rate_error * rate_error;
         }

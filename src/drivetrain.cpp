@@ -21,7 +21,8 @@ void set_generic_gearbox_losses(DrivetrainParams& drivetrain, double max_torque_
 double gearbox_input_torque_nm(const DrivetrainParams& drivetrain, double output_torque_nm, double input_speed_rpm,
                                double oil_temp_c) {
   const double hot_weight = std::clamp(
-      (oil_temp_c - drivetrain.cold_reference_c) / (drivetrain.hot_reference_c - drivetrain.cold_reference_c), 0.0, 1.0);
+      (oil_temp_c - drivetrain.cold_reference_c) / (drivetrain.hot_reference_c - drivetrain.cold_reference_c), 0.0,
+      1.0);
   const auto blend = [hot_weight](double cold, double hot) { return cold + hot_weight * (hot - cold); };
   const double constant_nm = blend(drivetrain.cold.constant_nm, drivetrain.hot.constant_nm);
   const double per_rpm_nm = blend(drivetrain.cold.per_rpm_nm, drivetrain.hot.per_rpm_nm);
@@ -43,12 +44,10 @@ CouplingPoint couple_engine(const DrivetrainParams& drivetrain, double gearbox_s
   }
   const double load = std::min(1.0, gearbox_torque_nm / max_torque_nm);
   const double stall_rise_rpm = drivetrain.converter_stall_speed_rpm * drivetrain.converter_stall_speed_rpm * load;
-  const double engine_rpm =
-      std::max(idle_speed_rpm, std::sqrt(gearbox_speed_rpm * gearbox_speed_rpm + stall_rise_rpm));
+  const double engine_rpm = std::max(idle_speed_rpm, std::sqrt(gearbox_speed_rpm * gearbox_speed_rpm + stall_rise_rpm));
   const double speed_ratio = gearbox_speed_rpm / engine_rpm;
-  const double torque_ratio =
-      1.0 + (drivetrain.converter_stall_torque_ratio - 1.0) *
-                std::max(0.0, 1.0 - speed_ratio / drivetrain.converter_coupling_speed_ratio);
+  const double torque_ratio = 1.0 + (drivetrain.converter_stall_torque_ratio - 1.0) *
+                                        std::max(0.0, 1.0 - speed_ratio / drivetrain.converter_coupling_speed_ratio);
   return {engine_rpm, gearbox_torque_nm / torque_ratio};
 }
 

@@ -21,13 +21,13 @@ struct DrivetrainParams {
   double cold_reference_c = 40.0;
   double hot_reference_c = 80.0;
   bool torque_converter = false;
-  double converter_stall_speed_rpm = 2200.0;   // engine speed at stall with maximum torque
+  double converter_stall_speed_rpm = 2200.0;  // engine speed at stall with maximum torque
   double converter_stall_torque_ratio = 1.9;
   double converter_coupling_speed_ratio = 0.87;  // above it, no torque multiplication
   double converter_lockup_speed_mps = 13.3;      // 48 km/h (CO2MPAS)
   // Engine torque the converter absorbs at rest in Drive, brakes on.
   double converter_standstill_torque_nm = 0.0;
-  double clutch_launch_speed_rpm = 0.0;          // engine speed held while a clutch slips at launch
+  double clutch_launch_speed_rpm = 0.0;  // engine speed held while a clutch slips at launch
 };
 
 // CO2MPAS's defaults, linear in the engine's maximum torque.

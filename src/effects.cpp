@@ -70,7 +70,8 @@ std::string strength_text(double strength, std::string_view unit) {
 void set_effect_from_assignment(Effects& effects, std::string_view assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos) {
-    throw std::invalid_argument("effect '" + std::string(assignment) + "': expected NAME=STRENGTH, e.g. payload_mass=150");
+    throw std::invalid_argument("effect '" + std::string(assignment) +
+                                "': expected NAME=STRENGTH, e.g. payload_mass=150");
   }
   const std::string_view name = assignment.substr(0, eq);
   std::string_view value = assignment.substr(eq + 1);

@@ -9,13 +9,13 @@
 namespace lab2road {
 
 struct Effects {
-  double payload_mass_kg = 0.0;                 // added to the vehicle mass (inertia, grade, rolling)
-  double rolling_resistance_factor = 0.0;       // F0 *= 1 + factor
-  double aero_drag_factor = 0.0;                // F2 *= 1 + factor
-  double auxiliary_load_ambient_kw_per_k = 0.0; // shaft power per K of ambient above 20 °C (A/C)
-  double auxiliary_load_constant_kw = 0.0;      // electric consumers, supplied through the alternator
-  double altitude_engine_per_km = 0.0;          // fuel *= 1 + strength * altitude_km under load
-  double cold_start_factor = 0.0;               // cold-engine friction penalty *= 1 + factor
+  double payload_mass_kg = 0.0;                  // added to the vehicle mass (inertia, grade, rolling)
+  double rolling_resistance_factor = 0.0;        // F0 *= 1 + factor
+  double aero_drag_factor = 0.0;                 // F2 *= 1 + factor
+  double auxiliary_load_ambient_kw_per_k = 0.0;  // shaft power per K of ambient above 20 °C (A/C)
+  double auxiliary_load_constant_kw = 0.0;       // electric consumers, supplied through the alternator
+  double altitude_engine_per_km = 0.0;           // fuel *= 1 + strength * altitude_km under load
+  double cold_start_factor = 0.0;                // cold-engine friction penalty *= 1 + factor
 };
 
 struct EffectInfo {

@@ -15,11 +15,11 @@ struct ElectricsParams {
   // rating; a 12 V lead-acid battery near its balance charge takes a fraction of an ampere per Ah.
   double charge_acceptance_w = 0.25 * 70.0 * 14.0;
   double balance_soc = 0.80;
-  double min_soc = 0.50;                 // below it the engine does not stop
-  double soc_gain_w = 10000.0;           // charging power per unit SOC below balance
+  double min_soc = 0.50;        // below it the engine does not stop
+  double soc_gain_w = 10000.0;  // charging power per unit SOC below balance
   bool brake_energy_recuperation = true;
   bool start_stop = false;
-  double start_stop_activation_s = 30.0; // after the engine's first start
+  double start_stop_activation_s = 30.0;  // after the engine's first start
   double start_stop_min_coolant_c = 80.0;
 };
 

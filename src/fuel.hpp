@@ -23,10 +23,10 @@ std::string_view to_string(FuelType fuel);
 
 struct WillansParams {
   double a = 0.0, b = 0.0, c = 0.0, a2 = 0.0;
-  double l = 0.0, l2 = 0.0;              // friction terms, already scaled by cylinders/4
-  double cold_exponent = 3.5;            // t
-  double target_coolant_c = 85.0;        // the warm engine's coolant temperature
-  double cold_scale = 1.0;               // k: the cold penalty's size apart from its shape t
+  double l = 0.0, l2 = 0.0;        // friction terms, already scaled by cylinders/4
+  double cold_exponent = 3.5;      // t
+  double target_coolant_c = 85.0;  // the warm engine's coolant temperature
+  double cold_scale = 1.0;         // k: the cold penalty's size apart from its shape t
 };
 
 // CO2MPAS's initial guesses by engine type, with gasoline factors fitted on the EPA test cars. The

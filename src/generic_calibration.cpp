@@ -212,7 +212,8 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
 
   gearbox.gear_count =
       cvt ? 2 : ts.gears.value_or(ts.ratios.empty() ? default_gear_count(ts.type) : static_cast<int>(ts.ratios.size()));
-  if (!cvt && !ts.gears && ts.ratios.empty()) derived.push_back(format("%.0f gears (generic)", static_cast<double>(gearbox.gear_count)));
+  if (!cvt && !ts.gears && ts.ratios.empty())
+    derived.push_back(format("%.0f gears (generic)", static_cast<double>(gearbox.gear_count)));
   const double rpm_per_mps_per_overall_ratio = kRpmPerRadps / p.dynamic_radius_m;
 
   // Overall top-gear ratio: from n/v, from the given ratios, or from the maximum speed.

@@ -18,8 +18,8 @@ struct RoadLoadParams {
   double f0_n = 0.0;
   double f1_n_per_kmh = 0.0;
   double f2_n_per_kmh2 = 0.0;
-  double mass_kg = 0.0;                   // the simulated mass (test mass by default)
-  double rotating_mass_factor = 0.03;     // f_rot: 3 % on a one-axis dyno, 6 % on the road
+  double mass_kg = 0.0;                // the simulated mass (test mass by default)
+  double rotating_mass_factor = 0.03;  // f_rot: 3 % on a one-axis dyno, 6 % on the road
 };
 
 struct RoadLoadCoefficients {
@@ -41,8 +41,8 @@ inline constexpr double kStandstillSpeed_mps = 0.01;
 
 // Wheel force for the mean speed and acceleration over a step. Effects: payload adds mass (F0 scales
 // with it, as rolling resistance is proportional to load), rolling_resistance scales F0, aero_drag F2.
-double wheel_force_n(const RoadLoadParams& params, const Effects& effects, double speed_mps,
-                     double accel_mps2, double grade_pct, double air_density_ratio);
+double wheel_force_n(const RoadLoadParams& params, const Effects& effects, double speed_mps, double accel_mps2,
+                     double grade_pct, double air_density_ratio);
 
 // Generic F0/F1/F2 (CO2MPAS): F0 = m·g·RRC, F2 = Cd·A·ρ0/2/3.6², F1 = 1.38045 − 35.8675·F2,
 // A = 0.84·(0.4041·ln m − 0.338) when the frontal area is unknown.

@@ -103,10 +103,10 @@ SignalQuality assess_signal(const Trip& trip, std::string_view signal_name, cons
   std::size_t measured = 0;
   std::size_t first = n;
   std::size_t last = n;
-  bool in_run = false;           // the previous measured value equals the one before it
-  double run_s = 0.0;            // time the current value has been held while the speed changes
+  bool in_run = false;  // the previous measured value equals the one before it
+  double run_s = 0.0;   // time the current value has been held while the speed changes
   double run_from_s = 0.0;
-  std::size_t previous = n;      // the previous measured sample
+  std::size_t previous = n;  // the previous measured sample
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_measured(values[i])) continue;
     ++measured;
@@ -178,10 +178,10 @@ std::optional<std::string> unusable_reason(const SignalQuality& quality, const S
   if (quality.longest_stuck_s > limits.max_stuck_s) {
     std::string range;
     if (std::isfinite(limits.stuck_checked_below)) range = " below " + format_number(limits.stuck_checked_below);
-    return name + ": stuck at " + format_number(quality.stuck_value) + " for " + format_number(quality.longest_stuck_s) +
-           " s while the speed changes (from " + format_number(quality.stuck_from_s) +
-           " s): a frozen sensor; expected a held value" + range + " for at most " +
-           format_number(limits.max_stuck_s) + " s";
+    return name + ": stuck at " + format_number(quality.stuck_value) + " for " +
+           format_number(quality.longest_stuck_s) + " s while the speed changes (from " +
+           format_number(quality.stuck_from_s) + " s): a frozen sensor; expected a held value" + range +
+           " for at most " + format_number(limits.max_stuck_s) + " s";
   }
   return std::nullopt;
 }

@@ -103,8 +103,8 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
     const double t0 = trip.time_s[k], t1 = trip.time_s[k + 1];
     const double v0_mps = kmh_to_mps(trip.speed_kmh[k]), v1_mps = kmh_to_mps(trip.speed_kmh[k + 1]);
     const double altitude0_m = altitude.at(k);
-    const double altitude1_m = trip.altitude_m.empty() || std::isnan(trip.altitude_m[k + 1]) ? altitude0_m
-                                                                                               : trip.altitude_m[k + 1];
+    const double altitude1_m =
+        trip.altitude_m.empty() || std::isnan(trip.altitude_m[k + 1]) ? altitude0_m : trip.altitude_m[k + 1];
     const long substeps = options.step_s > 0.0 ? std::max(1L, std::lround((t1 - t0) / options.step_s)) : 1L;
     const double h_s = (t1 - t0) / static_cast<double>(substeps);
     StepInput input;
@@ -160,8 +160,8 @@ ProcedureResult simulate_procedure(const VehicleParams& params, const TestProced
   result.weighting = procedure.weighting;
   const Trip& first = procedure.segments.front().trip;
   result.ambient_c = start_ambient_c(first, options);
-  result.start_coolant_c = procedure.hot_start && !options.start_coolant_c ? params.thermal.thermostat_c
-                                                                           : start_coolant_c(first, options);
+  result.start_coolant_c =
+      procedure.hot_start && !options.start_coolant_c ? params.thermal.thermostat_c : start_coolant_c(first, options);
   VehicleState state = initial_state(params, result.start_coolant_c);
   for (const ProcedureSegment& segment : procedure.segments) {
     if (segment.soak_before_s > 0.0) {

@@ -17,9 +17,9 @@ inline constexpr double kColdEngineCoolant_c = 70.0;
 inline constexpr double kDefaultAmbient_c = 23.0;
 
 struct SimulationOptions {
-  double step_s = 0.0;                     // 0: one step per trip sample interval
-  std::optional<double> ambient_c;         // overrides the trip's ambient temperature
-  std::optional<double> start_coolant_c;   // overrides the trip's start temperature (default: ambient)
+  double step_s = 0.0;                    // 0: one step per trip sample interval
+  std::optional<double> ambient_c;        // overrides the trip's ambient temperature
+  std::optional<double> start_coolant_c;  // overrides the trip's start temperature (default: ambient)
   bool record_history = false;
 };
 
@@ -38,8 +38,8 @@ struct StepRecord {
 
 struct TripResult {
   double duration_s = 0.0, distance_km = 0.0, co2_g = 0.0, fuel_g = 0.0;
-  double cold_co2_g = 0.0;              // emitted while the coolant was below kColdEngineCoolant_c
-  double wheel_energy_kwh = 0.0;        // ∫ P_wheel dt (negative parts included)
+  double cold_co2_g = 0.0;        // emitted while the coolant was below kColdEngineCoolant_c
+  double wheel_energy_kwh = 0.0;  // ∫ P_wheel dt (negative parts included)
   double positive_wheel_energy_kwh = 0.0;
   std::size_t steps = 0, power_limited_steps = 0;
   double power_limited_s = 0.0;  // time the demand exceeded the full-load power (the engine at full load)

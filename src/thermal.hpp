@@ -7,12 +7,12 @@
 namespace lab2road {
 
 struct ThermalParams {
-  double heat_capacity_j_per_k = 0.0;      // ≈ 530 J/kg/K × engine mass
-  double heat_to_coolant_share = 0.35;     // share of fuel power that heats the engine
-  double block_loss_w_per_k = 15.0;        // to ambient, thermostat closed, at rest
-  double block_loss_w_per_k_per_mps = 1.8; // extra with air flow
-  double radiator_w_per_k = 400.0;         // radiator capacity at rest (fan), thermostat open
-  double radiator_w_per_k_per_mps = 40.0;  // extra with ram air
+  double heat_capacity_j_per_k = 0.0;       // ≈ 530 J/kg/K × engine mass
+  double heat_to_coolant_share = 0.35;      // share of fuel power that heats the engine
+  double block_loss_w_per_k = 15.0;         // to ambient, thermostat closed, at rest
+  double block_loss_w_per_k_per_mps = 1.8;  // extra with air flow
+  double radiator_w_per_k = 400.0;          // radiator capacity at rest (fan), thermostat open
+  double radiator_w_per_k_per_mps = 40.0;   // extra with ram air
   double thermostat_c = 85.0;
 };
 

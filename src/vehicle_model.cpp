@@ -49,8 +49,7 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
       effects.auxiliary_load_ambient_kw_per_k * std::max(0.0, input.ambient_c - kAuxiliaryAmbientThreshold_c);
 
   // Gear and the gearbox input speed.
-  const double rpm_per_mps_per_ratio =
-      params.drivetrain.final_drive_ratio * kRpmPerRadps / params.dynamic_radius_m;
+  const double rpm_per_mps_per_ratio = params.drivetrain.final_drive_ratio * kRpmPerRadps / params.dynamic_radius_m;
   const double demand_kw = std::max(0.0, wheel_power_kw) / kDemandDrivetrainEfficiency + auxiliary_kw +
                            electric_load_w / params.electrics.alternator_efficiency / 1000.0;
   const GearChoice choice = choose_gear(params.gearbox, engine, rpm_per_mps_per_ratio, state.gear, speed_mps,
@@ -63,8 +62,8 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
   bool over_revved = false;
   if (choice.gear > 0) {
     const double wheel_torque_nm = force_n * params.dynamic_radius_m;
-    const double overall_ratio = choice.gearbox_speed_rpm / (speed_mps * rpm_per_mps_per_ratio) *
-                                 params.drivetrain.final_drive_ratio;
+    const double overall_ratio =
+        choice.gearbox_speed_rpm / (speed_mps * rpm_per_mps_per_ratio) * params.drivetrain.final_drive_ratio;
     const double fd_efficiency = params.drivetrain.final_drive_efficiency;
     const double output_torque_at_input_nm =
         wheel_torque_nm / overall_ratio * (wheel_torque_nm >= 0.0 ? 1.0 / fd_efficiency : fd_efficiency);
@@ -92,16 +91,16 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
   if (stopped && params.drivetrain.torque_converter) {
     drive_kw = params.drivetrain.converter_standstill_torque_nm * rpm_to_radps(engine_speed_rpm) / 1000.0;
   }
-  const bool engine_on = !start_stop_engine_off(params.electrics, stopped, state.time_since_start_s, state.coolant_c,
-                                                state.soc);
+  const bool engine_on =
+      !start_stop_engine_off(params.electrics, stopped, state.time_since_start_s, state.coolant_c, state.soc);
   double alternator_w = 0.0;
   if (engine_on) {
     const double mechanical_kw =
         drive_kw + auxiliary_kw + engine.auxiliary_torque_nm * rpm_to_radps(engine_speed_rpm) / 1000.0;
     alternator_w = alternator_power_w(params.electrics, state.soc, electric_load_w, true, false);
     double engine_kw = mechanical_kw + alternator_w / params.electrics.alternator_efficiency / 1000.0;
-    const bool overrun = engine_kw < 0.0 && choice.gear > 0 &&
-                         engine_speed_rpm > engine.fuel_cutoff_speed_ratio * engine.idle_speed_rpm;
+    const bool overrun =
+        engine_kw < 0.0 && choice.gear > 0 && engine_speed_rpm > engine.fuel_cutoff_speed_ratio * engine.idle_speed_rpm;
     out.fuel_cut = overrun && state.overrun_s >= engine.fuel_cut_delay_s;
     state.overrun_s = overrun ? state.overrun_s + dt_s : 0.0;
     if (out.fuel_cut) {

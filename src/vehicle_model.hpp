@@ -57,9 +57,9 @@ struct VehicleState {
 VehicleState initial_state(const VehicleParams& params, double start_coolant_c);
 
 struct StepInput {
-  double speed_mps = 0.0;      // mean speed over the step
-  double accel_mps2 = 0.0;     // acceleration over the step
-  double grade_pct = 0.0;      // rise over run, percent
+  double speed_mps = 0.0;   // mean speed over the step
+  double accel_mps2 = 0.0;  // acceleration over the step
+  double grade_pct = 0.0;   // rise over run, percent
   double altitude_m = 0.0;
   double ambient_c = 23.0;
 };
@@ -70,12 +70,12 @@ struct StepOutput {
   double engine_speed_rpm = 0.0;
   double engine_power_kw = 0.0;  // at the crankshaft, including auxiliaries and alternator
   double wheel_power_kw = 0.0;
-  double coolant_c = 0.0;        // at the end of the step
-  double soc = 0.0;              // battery state of charge, 0..1, at the end of the step
+  double coolant_c = 0.0;  // at the end of the step
+  double soc = 0.0;        // battery state of charge, 0..1, at the end of the step
   int gear = 0;
   bool engine_on = false;
   bool fuel_cut = false;
-  bool power_limited = false;    // the demand exceeded the full-load power and was capped
+  bool power_limited = false;  // the demand exceeded the full-load power and was capped
 };
 
 // Advances one vehicle by dt_s (0.1 s … 1 s and beyond: every rate is integrated over the step).

@@ -11,8 +11,8 @@ namespace lab2road::cli {
 const std::atomic<bool>& stop_on_interrupt();
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;     // the run itself failed
-inline constexpr int kExitBadInput = 2;    // bad arguments or input files
+inline constexpr int kExitFailure = 1;   // the run itself failed
+inline constexpr int kExitBadInput = 2;  // bad arguments or input files
 
 int cycle_command(int argc, const char* const* argv);
 int run_command(int argc, const char* const* argv);

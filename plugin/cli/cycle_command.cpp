@@ -29,11 +29,11 @@ std::string timeseries_csv(const ProcedureResult& result) {
   char row[512];
   for (std::size_t s = 0; s < result.segments.size(); ++s) {
     for (const StepRecord& r : result.segments[s].history) {
-      std::snprintf(row, sizeof row, "%zu,%.2f,%.3f,%.4f,%.3f,%.1f,%d,%.1f,%.3f,%.3f,%.5f,%.5f,%.2f,%.2f,%d,%d,%d\n",
-                    s, r.time_s, mps_to_kmh(r.input.speed_mps), r.input.accel_mps2, r.input.grade_pct,
-                    r.input.ambient_c, r.output.gear, r.output.engine_speed_rpm, r.output.engine_power_kw,
-                    r.output.wheel_power_kw, r.output.fuel_gps, r.output.co2_gps, r.output.coolant_c,
-                    100.0 * r.output.soc, r.output.engine_on, r.output.fuel_cut, r.output.power_limited);
+      std::snprintf(row, sizeof row, "%zu,%.2f,%.3f,%.4f,%.3f,%.1f,%d,%.1f,%.3f,%.3f,%.5f,%.5f,%.2f,%.2f,%d,%d,%d\n", s,
+                    r.time_s, mps_to_kmh(r.input.speed_mps), r.input.accel_mps2, r.input.grade_pct, r.input.ambient_c,
+                    r.output.gear, r.output.engine_speed_rpm, r.output.engine_power_kw, r.output.wheel_power_kw,
+                    r.output.fuel_gps, r.output.co2_gps, r.output.coolant_c, 100.0 * r.output.soc, r.output.engine_on,
+                    r.output.fuel_cut, r.output.power_limited);
       csv << row;
     }
   }
@@ -57,13 +57,14 @@ nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& r
   const double density = params.fuel_constants.density_g_per_l;
   nlohmann::json phases = nlohmann::json::array();
   for (const PhaseResult& phase : result.phases) {
-    phases.push_back({{"name", phase.name},
-                      {"start_s", phase.start_s},
-                      {"end_s", phase.end_s},
-                      {"distance_km", phase.distance_km},
-                      {"co2_g", phase.co2_g},
-                      {"co2_gkm", phase.co2_gkm()},
-                      {"fuel_l_per_100km", phase.distance_km > 0 ? phase.fuel_g / density / phase.distance_km * 100 : 0.0}});
+    phases.push_back(
+        {{"name", phase.name},
+         {"start_s", phase.start_s},
+         {"end_s", phase.end_s},
+         {"distance_km", phase.distance_km},
+         {"co2_g", phase.co2_g},
+         {"co2_gkm", phase.co2_gkm()},
+         {"fuel_l_per_100km", phase.distance_km > 0 ? phase.fuel_g / density / phase.distance_km * 100 : 0.0}});
   }
   return {{"vehicle_id", params.id},
           {"cycle", result.name},
@@ -87,8 +88,9 @@ nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& r
 
 void print_text(const ProcedureResult& result, const VehicleParams& params, double step_s) {
   const double density = params.fuel_constants.density_g_per_l;
-  std::printf("vehicle  %s (%s, %s %d, test mass %.0f kg)\n", params.id.c_str(), std::string(to_string(params.fuel)).c_str(),
-              std::string(to_string(params.gearbox.type)).c_str(), params.gearbox.gear_count, params.road_load.mass_kg);
+  std::printf("vehicle  %s (%s, %s %d, test mass %.0f kg)\n", params.id.c_str(),
+              std::string(to_string(params.fuel)).c_str(), std::string(to_string(params.gearbox.type)).c_str(),
+              params.gearbox.gear_count, params.road_load.mass_kg);
   std::printf("cycle    %s, %.0f s, %.2f km, ambient %.1f °C, start coolant %.1f °C, step %s\n", result.name.c_str(),
               result.duration_s, result.distance_km, result.ambient_c, result.start_coolant_c,
               step_s > 0 ? (std::to_string(step_s) + " s").c_str() : "as sampled");
@@ -114,17 +116,20 @@ int cycle_command(int argc, const char* const* argv) {
   std::vector<std::string> effects;
   double step_s = 0.0;
   RoadLoadArguments road_load_arguments;
-  options.add_options()
-      ("help,h", "show this help")
-      ("vehicle", po::value(&vehicle_path)->required(), "vehicle spec (*.vehicle.json) or calibrated model (*.model.json)")
-      ("cycle", po::value(&cycle)->required(), ("cycle name (" + cycle_names() + ") or a trip CSV path").c_str())
-      ("ambient-c", po::value<double>(), "ambient temperature, °C (default: the trip's, else 23)")
-      ("start-coolant-c", po::value<double>(), "coolant temperature at the start, °C (default: the trip's first row, else ambient: a cold start)")
-      ("step-s", po::value(&step_s)->default_value(0.0), "step length, s (0: one step per sample of the cycle)")
-      ("effect", po::value(&effects)->composing(), ("switch on an effect, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())
-      ("timeseries", po::value(&timeseries_path), "write the per-step signals to this CSV")
-      ("json", "print one JSON object on stdout instead of the table")
-      ("cycles-dir", po::value(&cycles_dir), "directory of the cycle CSVs (default: $LAB2ROAD_CYCLES_DIR, else cycles/ in the data directory: $LAB2ROAD_DATA_DIR, data/ of the build tree or share/lab2road/data/ of the install)");
+  options.add_options()("help,h", "show this help")("vehicle", po::value(&vehicle_path)->required(),
+                                                    "vehicle spec (*.vehicle.json) or calibrated model (*.model.json)")(
+      "cycle", po::value(&cycle)->required(), ("cycle name (" + cycle_names() + ") or a trip CSV path").c_str())(
+      "ambient-c", po::value<double>(), "ambient temperature, °C (default: the trip's, else 23)")(
+      "start-coolant-c", po::value<double>(),
+      "coolant temperature at the start, °C (default: the trip's first row, else ambient: a cold start)")(
+      "step-s", po::value(&step_s)->default_value(0.0), "step length, s (0: one step per sample of the cycle)")(
+      "effect", po::value(&effects)->composing(),
+      ("switch on an effect, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())(
+      "timeseries", po::value(&timeseries_path), "write the per-step signals to this CSV")(
+      "json", "print one JSON object on stdout instead of the table")(
+      "cycles-dir", po::value(&cycles_dir),
+      "directory of the cycle CSVs (default: $LAB2ROAD_CYCLES_DIR, else cycles/ in the data directory: "
+      "$LAB2ROAD_DATA_DIR, data/ of the build tree or share/lab2road/data/ of the install)");
   add_road_load_options(options, road_load_arguments);
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, options), vm);
@@ -142,7 +147,8 @@ int cycle_command(int argc, const char* const* argv) {
   Effects asked;
   for (const std::string& effect : effects) set_effect_from_assignment(asked, effect);
   vehicle.params.effects = combined(vehicle.params.effects, asked);  // on top of a diagnosed model's
-  const TestProcedure procedure = load_procedure(cycle, cycles_dir.empty() ? cli::cycles_dir() : std::filesystem::path(cycles_dir));
+  const TestProcedure procedure =
+      load_procedure(cycle, cycles_dir.empty() ? cli::cycles_dir() : std::filesystem::path(cycles_dir));
 
   SimulationOptions sim;
   sim.step_s = step_s;
@@ -152,7 +158,8 @@ int cycle_command(int argc, const char* const* argv) {
   const ProcedureResult result = simulate_procedure(vehicle.params, procedure, sim);
 
   std::vector<std::string> warnings = vehicle.warnings;
-  for (const auto& segment : procedure.segments) warnings.insert(warnings.end(), segment.trip.warnings.begin(), segment.trip.warnings.end());
+  for (const auto& segment : procedure.segments)
+    warnings.insert(warnings.end(), segment.trip.warnings.begin(), segment.trip.warnings.end());
   if (const std::size_t limited = power_limited_steps(result); limited > 0) {
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%.1f", power_limited_s(result));

@@ -20,20 +20,26 @@ struct EnvironmentArguments {
 inline void add_environment_options(boost::program_options::options_description& options, RunEnvironment& environment,
                                     EnvironmentArguments& arguments) {
   namespace po = boost::program_options;
-  options.add_options()
-      ("interval", po::value(&environment.interval_s)->default_value(300.0), "aggregation interval of edges.csv and network.csv, s")
-      ("ambient-c", po::value(&environment.ambient_c)->default_value(20.0), "ambient temperature, °C")
-      ("altitude-offset-m", po::value(&environment.altitude_offset_m)->default_value(0.0), "added to the network's heights, m (a town at altitude)")
-      ("start-coolant-c", po::value<double>(), "coolant temperature at departure, °C (default: ambient, a cold start)")
-      ("effect", po::value(&arguments.effects)->composing(), ("an effect for the whole fleet, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())
-      ("fleet", po::value(&arguments.fleet_file), "fleet mapping CSV: VTYPE,MODEL_FILE per line (vType or vTypeDistribution id)")
-      ("on-missing", po::value(&arguments.on_missing)->default_value("error"), "a vehicle without a model: error; generic (the generic model of its class: passenger car, van, bus, coach, truck, tractor-trailer, motorcycle, moped; counted); or sumo (SUMO's own model of its emission class, labelled sumo:CLASS)");
+  options.add_options()("interval", po::value(&environment.interval_s)->default_value(300.0),
+                        "aggregation interval of edges.csv and network.csv, s")(
+      "ambient-c", po::value(&environment.ambient_c)->default_value(20.0), "ambient temperature, °C")(
+      "altitude-offset-m", po::value(&environment.altitude_offset_m)->default_value(0.0),
+      "added to the network's heights, m (a town at altitude)")(
+      "start-coolant-c", po::value<double>(), "coolant temperature at departure, °C (default: ambient, a cold start)")(
+      "effect", po::value(&arguments.effects)->composing(),
+      ("an effect for the whole fleet, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())(
+      "fleet", po::value(&arguments.fleet_file),
+      "fleet mapping CSV: VTYPE,MODEL_FILE per line (vType or vTypeDistribution id)")(
+      "on-missing", po::value(&arguments.on_missing)->default_value("error"),
+      "a vehicle without a model: error; generic (the generic model of its class: passenger car, van, bus, coach, "
+      "truck, tractor-trailer, motorcycle, moped; counted); or sumo (SUMO's own model of its emission class, labelled "
+      "sumo:CLASS)");
   add_road_load_options(options, arguments.road_load);
 }
 
 // After notify(): checks and converts what the strings say. Throws std::invalid_argument.
-inline void apply_environment_options(const boost::program_options::variables_map& vm, const EnvironmentArguments& arguments,
-                                      RunEnvironment& environment) {
+inline void apply_environment_options(const boost::program_options::variables_map& vm,
+                                      const EnvironmentArguments& arguments, RunEnvironment& environment) {
   if (arguments.on_missing != "error" && arguments.on_missing != "generic" && arguments.on_missing != "sumo") {
     throw std::invalid_argument("--on-missing: expected error, generic or sumo, got '" + arguments.on_missing + "'");
   }

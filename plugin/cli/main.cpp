@@ -52,7 +52,8 @@ constexpr Subcommand kSubcommands[] = {
 void print_usage(std::ostream& out) {
   out << "lab2road " << LAB2ROAD_VERSION << ": calibrated vehicle CO2 models for SUMO\n\n"
       << "usage: lab2road SUBCOMMAND [OPTIONS]   (lab2road SUBCOMMAND --help for its options)\n\nsubcommands:\n";
-  for (const auto& sub : kSubcommands) out << "  " << sub.name << std::string(11 - sub.name.size(), ' ') << sub.summary << "\n";
+  for (const auto& sub : kSubcommands)
+    out << "  " << sub.name << std::string(11 - sub.name.size(), ' ') << sub.summary << "\n";
 }
 
 // The subcommand's exit status; its errors said on stderr.

@@ -14,16 +14,16 @@ int replay_command(int argc, const char* const* argv) {
   po::options_description options(
       "lab2road replay: the per-vehicle models over a trajectory SUMO wrote (offline coupling)\n\n"
       "usage: lab2road replay --fcd FCD.xml --out DIR [--scenario S.sumocfg | --fleet F.csv] [options]\n"
-      "The fcd needs: sumo ... --fcd-output FCD.xml --fcd-output.attributes speed,acceleration,slope,z,type,lane\n\noptions");
+      "The fcd needs: sumo ... --fcd-output FCD.xml --fcd-output.attributes "
+      "speed,acceleration,slope,z,type,lane\n\noptions");
   ReplayOptions replay;
   std::string fcd, scenario, out_dir;
   EnvironmentArguments environment;
-  options.add_options()
-      ("help,h", "show this help")
-      ("fcd", po::value(&fcd)->required(), "SUMO fcd-output file")
-      ("out", po::value(&out_dir)->required(), "output directory: the files of lab2road run")
-      ("scenario", po::value(&scenario), "the sumocfg that made the fcd: its files name the models (lab2road.vehicle)")
-      ("net", po::value<std::string>(), "the network (accepted for symmetry with SUMO's tools; edges come from the fcd's lanes)");
+  options.add_options()("help,h", "show this help")("fcd", po::value(&fcd)->required(), "SUMO fcd-output file")(
+      "out", po::value(&out_dir)->required(), "output directory: the files of lab2road run")(
+      "scenario", po::value(&scenario), "the sumocfg that made the fcd: its files name the models (lab2road.vehicle)")(
+      "net", po::value<std::string>(),
+      "the network (accepted for symmetry with SUMO's tools; edges come from the fcd's lanes)");
   add_environment_options(options, replay.environment, environment);
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, options), vm);

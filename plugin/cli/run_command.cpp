@@ -2,11 +2,11 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include <dlfcn.h>
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
-#include <dlfcn.h>
 #include <fstream>
 #include <iostream>
 
@@ -30,7 +30,8 @@ RunScenarioFunction load_controller(bool gui) {
   // The module's entry is lab2road::run_scenario (plugin/sumo/controller.cpp), found by its symbol's
   // name: "find callers" on run_scenario finds this, and only this, through the name.
   void* handle = dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) throw std::runtime_error("cannot load the SUMO coupling " + module.string() + ": " + dlerror());
+  if (handle == nullptr)
+    throw std::runtime_error("cannot load the SUMO coupling " + module.string() + ": " + dlerror());
   void* symbol = dlsym(handle, entry);
   if (symbol == nullptr) throw std::runtime_error(module.string() + " has no " + entry);
   return reinterpret_cast<RunScenarioFunction>(symbol);
@@ -57,18 +58,22 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
   RunOptions run;
   std::string sumocfg, out_dir, config_file;
   EnvironmentArguments environment;
-  options.add_options()
-      ("help,h", "show this help")
-      ("scenario", po::value(&sumocfg)->required(), "the SUMO configuration (*.sumocfg); also the first positional argument")
-      ("out", po::value(&out_dir)->required(), "output directory (created): edges.csv, vehicles.csv, network.csv, edgedata.xml, summary.json")
-      ("step-length", po::value<double>(), "SUMO step length, s (default: the scenario's)")
-      ("end", po::value<double>(), "stop at this simulation time, s (default: the scenario's end, or when all vehicles arrived)")
-      ("seed", po::value<int>(), "SUMO's random seed")
-      ("demand-scale", po::value<double>(), "the scenario's demand times this (SUMO's --scale)")
-      ("speed-limit", po::value(&run.speed_limits)->composing(), "a speed limit, km/h: edge:ID=KMH, type:TYPE=KMH or all=KMH; repeatable")
-      ("config", po::value(&config_file), "read options from this file (KEY = VALUE per line, the long option names)")
-      ("compare-sumo", po::value(&run.compare_sumo_class), "also evaluate SUMO's own model of this emission class (e.g. HBEFA4/PC_petrol_Euro-4) for every vehicle: sumo_co2_g beside co2_g in every output")
-      ("quiet", "no progress line, no SUMO warnings");
+  options.add_options()("help,h", "show this help")(
+      "scenario", po::value(&sumocfg)->required(),
+      "the SUMO configuration (*.sumocfg); also the first positional argument")(
+      "out", po::value(&out_dir)->required(),
+      "output directory (created): edges.csv, vehicles.csv, network.csv, edgedata.xml, summary.json")(
+      "step-length", po::value<double>(), "SUMO step length, s (default: the scenario's)")(
+      "end", po::value<double>(),
+      "stop at this simulation time, s (default: the scenario's end, or when all vehicles arrived)")(
+      "seed", po::value<int>(), "SUMO's random seed")("demand-scale", po::value<double>(),
+                                                      "the scenario's demand times this (SUMO's --scale)")(
+      "speed-limit", po::value(&run.speed_limits)->composing(),
+      "a speed limit, km/h: edge:ID=KMH, type:TYPE=KMH or all=KMH; repeatable")(
+      "config", po::value(&config_file), "read options from this file (KEY = VALUE per line, the long option names)")(
+      "compare-sumo", po::value(&run.compare_sumo_class),
+      "also evaluate SUMO's own model of this emission class (e.g. HBEFA4/PC_petrol_Euro-4) for every vehicle: "
+      "sumo_co2_g beside co2_g in every output")("quiet", "no progress line, no SUMO warnings");
   add_environment_options(options, run.environment, environment);
   if (gui) options.add_options()("screenshot", po::value<std::string>(), "save the view as this PNG at the end");
   po::positional_options_description positional;
@@ -76,7 +81,8 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
   po::variables_map vm;
   po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
   if (vm.count("help")) {
-    std::cout << options << "\nCtrl-C stops the run and writes the outputs of what was simulated, with \"partial\": true.\n";
+    std::cout << options
+              << "\nCtrl-C stops the run and writes the outputs of what was simulated, with \"partial\": true.\n";
     return kExitOk;
   }
   if (vm.count("config")) {
@@ -94,7 +100,8 @@ int run_or_gui(int argc, const char* const* argv, bool gui) {
   if (vm.count("seed")) run.seed = static_cast<int>(checked_option("seed", vm["seed"].as<int>(), kSeedOption));
   if (vm.count("demand-scale")) {
     run.demand_scale = vm["demand-scale"].as<double>();
-    if (!(*run.demand_scale > 0.0 && *run.demand_scale <= 100.0)) throw std::invalid_argument("--demand-scale: expected a factor above 0 (1: the scenario's demand)");
+    if (!(*run.demand_scale > 0.0 && *run.demand_scale <= 100.0))
+      throw std::invalid_argument("--demand-scale: expected a factor above 0 (1: the scenario's demand)");
   }
   apply_environment_options(vm, environment, run.environment);
   run.quiet = vm.count("quiet") > 0;

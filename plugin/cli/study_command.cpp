@@ -154,7 +154,7 @@ int study_command(int argc, const char* const* argv) {
   }
   const std::vector<StudyRun> runs = study_runs(study, out_dir);
   if (world.rank == 0) remove_stale_temporaries(out_dir);  // of a study killed while writing its comparison
-  std::vector<const StudyRun*> mine;  // this rank's share: every size-th run
+  std::vector<const StudyRun*> mine;                       // this rank's share: every size-th run
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (static_cast<int>(i % static_cast<std::size_t>(world.size)) == world.rank) mine.push_back(&runs[i]);
   }

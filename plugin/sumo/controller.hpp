@@ -22,10 +22,10 @@ struct RunOptions {
   RunEnvironment environment;
   std::optional<double> end_s;
   std::optional<int> seed;
-  std::optional<double> demand_scale;  // SUMO's --scale: the scenario's demand times this
+  std::optional<double> demand_scale;     // SUMO's --scale: the scenario's demand times this
   std::vector<std::string> speed_limits;  // "edge:ID=KMH", "type:TYPE=KMH", "all=KMH" (speed_limits.hpp)
   bool quiet = false;
-  std::string compare_sumo_class;  // e.g. HBEFA4/PC_petrol_Euro-4: SUMO's CO2 beside ours
+  std::string compare_sumo_class;    // e.g. HBEFA4/PC_petrol_Euro-4: SUMO's CO2 beside ours
   std::filesystem::path screenshot;  // gui only: a PNG of the view at the end
 };
 
@@ -38,7 +38,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
 
 // The controller lives in a module (liblab2road_sumo.so) loaded on demand; this is its entry point.
 using RunScenarioFunction = RunReport (*)(const RunOptions&, const std::atomic<bool>&);
-inline constexpr const char* kRunScenarioSymbol = "lab2road_run_scenario";               // liblab2road_sumo.so
-inline constexpr const char* kRunScenarioTraciSymbol = "lab2road_run_scenario_traci";   // liblab2road_traci.so
+inline constexpr const char* kRunScenarioSymbol = "lab2road_run_scenario";             // liblab2road_sumo.so
+inline constexpr const char* kRunScenarioTraciSymbol = "lab2road_run_scenario_traci";  // liblab2road_traci.so
 
 }  // namespace lab2road

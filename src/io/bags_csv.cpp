@@ -97,8 +97,9 @@ std::vector<Bag> parse_bags_csv(const std::string& text, const std::string& sour
     const auto cells = split_csv_line(line);
     const std::string where = "line " + std::to_string(line_number);
     if (cells.size() < header.size()) {
-      throw InputError(source, where, "expected " + std::to_string(header.size()) + " cells as in the header, got " +
-                                          std::to_string(cells.size()));
+      throw InputError(
+          source, where,
+          "expected " + std::to_string(header.size()) + " cells as in the header, got " + std::to_string(cells.size()));
     }
     Bag bag;
     bag.phase = std::string(cells[phase_column]);
@@ -145,16 +146,17 @@ std::vector<Bag> parse_bags_csv(const std::string& text, const std::string& sour
       }
       if (bag.start_s < previous.end_s) {
         throw InputError(source, where + ", column 'start_s'",
-                         "phase '" + bag.phase + "' starts at " + format_number(bag.start_s) +
-                             " s, inside phase '" + previous.phase + "' (line " + std::to_string(bag_lines.back()) +
-                             ", to " + format_number(previous.end_s) + " s); expected phases that do not overlap");
+                         "phase '" + bag.phase + "' starts at " + format_number(bag.start_s) + " s, inside phase '" +
+                             previous.phase + "' (line " + std::to_string(bag_lines.back()) + ", to " +
+                             format_number(previous.end_s) + " s); expected phases that do not overlap");
       }
     }
     bags.push_back(bag);
     bag_lines.push_back(line_number);
   }
   if (bags.empty()) {
-    throw InputError(source, "", std::string("no phases; expected at least one row below the header ") + kExpectedHeader);
+    throw InputError(source, "",
+                     std::string("no phases; expected at least one row below the header ") + kExpectedHeader);
   }
   return bags;
 }
@@ -185,11 +187,11 @@ void check_bags_within_trip(const std::vector<Bag>& bags, const Trip& trip, cons
     }
     const double bag_distance_m = distance_m(trip, bag.start_s, bag.end_s);
     if (bag_distance_m < kMinBagDistance_m) {
-      throw InputError(bags_source, where,
-                       "the trip " + trip.source + " covers " + format_number(std::round(bag_distance_m * 10.0) / 10.0) +
-                           " m from " + format_number(bag.start_s) + " to " + format_number(bag.end_s) +
-                           " s; expected a distance (at least " + format_number(kMinBagDistance_m) +
-                           " m) for a value in g/km");
+      throw InputError(
+          bags_source, where,
+          "the trip " + trip.source + " covers " + format_number(std::round(bag_distance_m * 10.0) / 10.0) +
+              " m from " + format_number(bag.start_s) + " to " + format_number(bag.end_s) +
+              " s; expected a distance (at least " + format_number(kMinBagDistance_m) + " m) for a value in g/km");
     }
   }
 }

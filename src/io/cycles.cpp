@@ -19,9 +19,15 @@ struct NamedCycle {
 // Phase boundaries: WLTC per UNECE GTR 15, NEDC per UNECE R83, UDDS bags per 40 CFR 86.
 const std::vector<NamedCycle>& named_cycles() {
   static const std::vector<NamedCycle> cycles{
-      {"wltc3b", "wltc_class3b.csv", {{"low", 0, 589}, {"medium", 589, 1022}, {"high", 1022, 1477}, {"extra_high", 1477, 1800}}},
-      {"wltc3a", "wltc_class3a.csv", {{"low", 0, 589}, {"medium", 589, 1022}, {"high", 1022, 1477}, {"extra_high", 1477, 1800}}},
-      {"wltc2", "wltc_class2.csv", {{"low", 0, 589}, {"medium", 589, 1022}, {"high", 1022, 1477}, {"extra_high", 1477, 1800}}},
+      {"wltc3b",
+       "wltc_class3b.csv",
+       {{"low", 0, 589}, {"medium", 589, 1022}, {"high", 1022, 1477}, {"extra_high", 1477, 1800}}},
+      {"wltc3a",
+       "wltc_class3a.csv",
+       {{"low", 0, 589}, {"medium", 589, 1022}, {"high", 1022, 1477}, {"extra_high", 1477, 1800}}},
+      {"wltc2",
+       "wltc_class2.csv",
+       {{"low", 0, 589}, {"medium", 589, 1022}, {"high", 1022, 1477}, {"extra_high", 1477, 1800}}},
       {"wltc1", "wltc_class1.csv", {{"low", 0, 589}, {"medium", 589, 1022}, {"low_2", 1022, 1611}}},
       {"nedc", "nedc.csv", {{"udc", 0, 780}, {"eudc", 780, 1180}}},
       {"udds", "udds.csv", {{"bag1", 0, 505}, {"bag2", 505, 1369}}},
@@ -55,9 +61,10 @@ TestProcedure load_procedure(const std::string& name_or_path, const std::filesys
   const auto load_named = [&cycles_dir](const NamedCycle& cycle) {
     const std::filesystem::path path = cycles_dir / cycle.file;
     if (!std::filesystem::exists(path)) {
-      throw InputError(path.string(), "", std::string("cycle '") + cycle.name +
-                                              "' not found; set LAB2ROAD_CYCLES_DIR or --cycles-dir to the directory "
-                                              "of the cycle CSVs (data/cycles of the sources, share/lab2road/data/cycles of an install)");
+      throw InputError(path.string(), "",
+                       std::string("cycle '") + cycle.name +
+                           "' not found; set LAB2ROAD_CYCLES_DIR or --cycles-dir to the directory "
+                           "of the cycle CSVs (data/cycles of the sources, share/lab2road/data/cycles of an install)");
     }
     Trip trip = read_trip_csv(path);
     trip.phases = cycle.phases;

@@ -11,8 +11,8 @@
 namespace lab2road {
 
 enum class Weighting {
-  distance,    // total CO2 / total distance
-  epa_ftp75,   // 0.43·(bag1 + bag2)/(d1 + d2) + 0.57·(bag3 + bag2)/(d3 + d2)
+  distance,   // total CO2 / total distance
+  epa_ftp75,  // 0.43·(bag1 + bag2)/(d1 + d2) + 0.57·(bag3 + bag2)/(d3 + d2)
 };
 
 struct ProcedureSegment {

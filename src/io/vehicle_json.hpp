@@ -22,7 +22,7 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
 
 struct LoadedVehicle {
   VehicleParams params;
-  std::vector<std::string> derived;   // what the generic calibration supplied
+  std::vector<std::string> derived;  // what the generic calibration supplied
   std::vector<std::string> warnings;
 };
 

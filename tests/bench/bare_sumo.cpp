@@ -12,11 +12,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double end_s = argc > 2 ? std::stod(argv[2]) : -1.0;
-  S::Simulation::start({"sumo", "-c", argv[1], "--no-step-log", "true", "--duration-log.disable", "true",
-                        "--no-warnings", "true"});
+  S::Simulation::start(
+      {"sumo", "-c", argv[1], "--no-step-log", "true", "--duration-log.disable", "true", "--no-warnings", "true"});
   const double scenario_end_s = end_s > 0 ? end_s : S::Simulation::getEndTime();
   long long vehicle_steps = 0;
-  while (S::Simulation::getMinExpectedNumber() > 0 && (scenario_end_s < 0 || S::Simulation::getTime() < scenario_end_s - 1e-9)) {
+  while (S::Simulation::getMinExpectedNumber() > 0 &&
+         (scenario_end_s < 0 || S::Simulation::getTime() < scenario_end_s - 1e-9)) {
     S::Simulation::step();
     vehicle_steps += S::Vehicle::getIDCount();
   }

@@ -15,7 +15,9 @@
 namespace lab2road {
 namespace {
 
-std::string calibration_file(const std::string& name) { return std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/" + name; }
+std::string calibration_file(const std::string& name) {
+  return std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/" + name;
+}
 std::string data_file(const std::string& relative) { return std::string(LAB2ROAD_DATA_DIR) + "/" + relative; }
 
 void run_calibration(benchmark::State& bench, const VehicleParams& generic, const std::vector<MeasuredTrip>& trips) {

@@ -13,7 +13,9 @@ namespace {
 using lab2road::test::CliRun;
 using lab2road::test::temp_file;
 
-CliRun run(const std::string& arguments, bool with_stderr = true) { return lab2road::test::run_cli(arguments, with_stderr); }
+CliRun run(const std::string& arguments, bool with_stderr = true) {
+  return lab2road::test::run_cli(arguments, with_stderr);
+}
 
 std::string calibration(const std::string& file) { return std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/" + file; }
 
@@ -23,7 +25,8 @@ TEST(CliCycle, JsonHasTheDocumentedFields) {
   const CliRun r = run("cycle --vehicle " + kVehicle + " --cycle wltc3b --json", false);
   ASSERT_EQ(r.status, 0) << r.out;
   const auto json = nlohmann::json::parse(r.out);
-  for (const char* key : {"co2_gkm", "fuel_l_per_100km", "distance_km", "phases"}) EXPECT_TRUE(json.contains(key)) << key;
+  for (const char* key : {"co2_gkm", "fuel_l_per_100km", "distance_km", "phases"})
+    EXPECT_TRUE(json.contains(key)) << key;
   ASSERT_EQ(json["phases"].size(), 4u);
   EXPECT_EQ(json["phases"][0]["name"], "low");
   EXPECT_TRUE(json["phases"][0].contains("co2_gkm"));
@@ -46,7 +49,8 @@ TEST(CliCycle, ReadsATripByPathAndWritesTheTimeseries) {
   const auto timeseries = std::filesystem::temp_directory_path() / "lab2road_cli_test_timeseries.csv";
   std::filesystem::remove(timeseries);
   const CliRun r = run("cycle --vehicle " + calibration("camry_2018_xle.vehicle.json") + " --cycle " + trip +
-                    " --timeseries " + timeseries.string() + " --json", false);
+                           " --timeseries " + timeseries.string() + " --json",
+                       false);
   ASSERT_EQ(r.status, 0) << r.out;
   const auto json = nlohmann::json::parse(r.out);
   EXPECT_EQ(json["start_coolant_c"].get<double>(), 88.0);  // the trip's first-row start temperature
@@ -76,7 +80,8 @@ TEST(CliCycle, OptionsChangeTheResultTheExpectedWay) {
 TEST(CliCycle, HelpListsTheOptions) {
   const CliRun r = run("cycle --help");
   EXPECT_EQ(r.status, 0);
-  for (const char* option : {"--vehicle", "--cycle", "--ambient-c", "--start-coolant-c", "--timeseries", "--json", "--effect"}) {
+  for (const char* option :
+       {"--vehicle", "--cycle", "--ambient-c", "--start-coolant-c", "--timeseries", "--json", "--effect"}) {
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   }
   EXPECT_EQ(run("--help").status, 0);
@@ -92,9 +97,11 @@ TEST(CliCycle, BadInputFailsWithAMessageNamingTheProblem) {
       {"cycle --vehicle " + kVehicle + " --cycle wltc3b --effect bogus=1", "payload_mass"},
       {"cycle --vehicle " + kVehicle + " --cycle wltc3b --step-s -1", "--step-s"},
       {"frobnicate", "unknown subcommand"},
-      {"cycle --vehicle " + temp_file("no_capacity.vehicle.json",
-                                      R"({"id":"x","fuel":"gasoline","engine":{"rated_power_kw":70},
-                                          "transmission":{"type":"manual"},"vehicle":{"mass_kg":1200}})").string() +
+      {"cycle --vehicle " +
+           temp_file("no_capacity.vehicle.json",
+                     R"({"id":"x","fuel":"gasoline","engine":{"rated_power_kw":70},
+                                          "transmission":{"type":"manual"},"vehicle":{"mass_kg":1200}})")
+               .string() +
            " --cycle wltc3b",
        "engine.capacity_cc"},
       {"cycle --vehicle " + kVehicle + " --cycle " +

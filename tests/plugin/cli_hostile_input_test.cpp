@@ -121,9 +121,8 @@ TEST(CliHostileInput, CalibrateSaysEachStageWithTheElapsedTime) {
                        std::string(LAB2ROAD_DATA_DIR) +
                        "/real/anl_d3_2018_toyota_camry/61811012_udds_warm.trip.csv --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.out;
-  for (const char* stage :
-       {"signals and time shifts", "idle speed and gears", "thermal model and Willans line, round 2 of 2", "fit quality",
-        "model written"}) {
+  for (const char* stage : {"signals and time shifts", "idle speed and gears",
+                            "thermal model and Willans line, round 2 of 2", "fit quality", "model written"}) {
     const auto at = r.out.find(std::string(" s: ") + stage);
     ASSERT_NE(at, std::string::npos) << stage << "\n" << r.out;
     EXPECT_EQ(r.out.rfind("lab2road calibrate: ", at), r.out.rfind('\n', at) + 1) << stage;

@@ -1,14 +1,14 @@
 // Running the built lab2road as a user does, for the tests of plugin/.
 #pragma once
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 #include "process.hpp"
@@ -44,7 +44,9 @@ inline CliRun run_cli_words(const std::vector<std::string>& arguments) {
   return {result.started ? result.exit_code : -1, result.output};
 }
 
-inline std::string source_path(const std::string& relative) { return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative; }
+inline std::string source_path(const std::string& relative) {
+  return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative;
+}
 
 // Per process: ctest runs tests in parallel, each in its own process, and two tests may use one name.
 inline std::filesystem::path temp_path(const std::string& name) {

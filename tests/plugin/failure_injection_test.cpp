@@ -166,8 +166,8 @@ TEST(FailureInjection, AnUnwritableOutputFolderFailsBeforeSumoStarts) {
   EXPECT_NE(r.out.find((file / "out").string()), std::string::npos) << r.out;
   // Against one second of the same run (SUMO loading the town, then one step), on the same machine
   // and build: a fixed limit failed on a loaded machine under the sanitizers.
-  const auto [one_step, one_step_s] = wall_s("run " + kTown + " --out " + fresh_dir("one_step").string() +
-                                             " --end 1 --quiet");
+  const auto [one_step, one_step_s] =
+      wall_s("run " + kTown + " --out " + fresh_dir("one_step").string() + " --end 1 --quiet");
   EXPECT_EQ(one_step.status, 0) << one_step.out;
   EXPECT_LT(failed_s, one_step_s) << "the folder is checked before the simulation, not after it";
   if (geteuid() != 0) {

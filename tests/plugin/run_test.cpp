@@ -27,7 +27,9 @@ std::filesystem::path run_scenario(const std::string& name, const std::string& a
   return out;
 }
 
-nlohmann::json summary(const std::filesystem::path& out) { return nlohmann::json::parse(read_file(out / "summary.json")); }
+nlohmann::json summary(const std::filesystem::path& out) {
+  return nlohmann::json::parse(read_file(out / "summary.json"));
+}
 
 // Column sums of a CSV by column name.
 std::map<std::string, double> column_sums(const std::filesystem::path& file) {
@@ -96,17 +98,20 @@ TEST(Run, AHeavierCalibrationEmitsMore) {
   spec["vehicle"]["mass_kg"] = spec["vehicle"]["mass_kg"].get<double>() + 500.0;
   spec["vehicle"]["max_mass_kg"] = spec["vehicle"]["max_mass_kg"].get<double>() + 500.0;
   const auto heavy = temp_file("heavy.vehicle.json", spec.dump());
-  const auto light_fleet = temp_file("light_fleet.csv", "vtype,model\nunmapped," + source_path("calibrations/paper_vehicle_6.vehicle.json") + "\n");
+  const auto light_fleet = temp_file(
+      "light_fleet.csv", "vtype,model\nunmapped," + source_path("calibrations/paper_vehicle_6.vehicle.json") + "\n");
   const auto heavy_fleet = temp_file("heavy_fleet.csv", "vtype,model\nunmapped," + heavy.string() + "\n");
-  const double light_g = summary(run_scenario("light", kUnmapped + " --fleet " + light_fleet.string()))["totals"]["co2_g"];
-  const double heavy_g = summary(run_scenario("heavy", kUnmapped + " --fleet " + heavy_fleet.string()))["totals"]["co2_g"];
+  const double light_g =
+      summary(run_scenario("light", kUnmapped + " --fleet " + light_fleet.string()))["totals"]["co2_g"];
+  const double heavy_g =
+      summary(run_scenario("heavy", kUnmapped + " --fleet " + heavy_fleet.string()))["totals"]["co2_g"];
   EXPECT_GT(heavy_g, 1.05 * light_g);
 }
 
 TEST(Run, TakesACalibratedModelAndTheTestConditions) {
   // A calibrated model file in --fleet, as a vType would name it; then a heavier car, a higher road load.
-  const auto fleet = temp_file("model_fleet.csv", "vtype,model\nunmapped," +
-                                                      source_path("calibrations/co2mpas_demo_wltp_h.model.json") + "\n");
+  const auto fleet = temp_file(
+      "model_fleet.csv", "vtype,model\nunmapped," + source_path("calibrations/co2mpas_demo_wltp_h.model.json") + "\n");
   const std::string run = kUnmapped + " --fleet " + fleet.string();
   const auto base = summary(run_scenario("model", run));
   const double base_g = base["totals"]["co2_g"];
@@ -124,16 +129,21 @@ TEST(Run, TakesACalibratedModelAndTheTestConditions) {
 
 TEST(Run, FleetEffectsChangeTheTotalsTheExpectedWay) {
   const double base = summary(run_scenario("base", kHill))["totals"]["co2_g"];
-  EXPECT_GT(summary(run_scenario("payload", kHill + " --effect payload_mass=300"))["totals"]["co2_g"].get<double>(), base);
-  EXPECT_GT(summary(run_scenario("ac", kHill + " --ambient-c 35 --effect auxiliary_load_ambient=0.1"))["totals"]["co2_g"].get<double>(),
-            summary(run_scenario("hot", kHill + " --ambient-c 35"))["totals"]["co2_g"].get<double>());
+  EXPECT_GT(summary(run_scenario("payload", kHill + " --effect payload_mass=300"))["totals"]["co2_g"].get<double>(),
+            base);
+  EXPECT_GT(
+      summary(run_scenario("ac", kHill + " --ambient-c 35 --effect auxiliary_load_ambient=0.1"))["totals"]["co2_g"]
+          .get<double>(),
+      summary(run_scenario("hot", kHill + " --ambient-c 35"))["totals"]["co2_g"].get<double>());
   EXPECT_LT(summary(run_scenario("warm", kHill + " --start-coolant-c 85"))["totals"]["co2_g"].get<double>(), base);
 }
 
 TEST(Run, OptionsFromAConfigFileEqualTheCommandLine) {
-  const auto config = temp_file("hot_day.cfg", "ambient-c = 35\neffect = auxiliary_load_ambient=0.1\neffect = payload_mass=100\n");
+  const auto config =
+      temp_file("hot_day.cfg", "ambient-c = 35\neffect = auxiliary_load_ambient=0.1\neffect = payload_mass=100\n");
   const auto from_file = run_scenario("config_file", kHill + " --config " + config.string());
-  const auto from_line = run_scenario("config_line", kHill + " --ambient-c 35 --effect auxiliary_load_ambient=0.1 --effect payload_mass=100");
+  const auto from_line = run_scenario(
+      "config_line", kHill + " --ambient-c 35 --effect auxiliary_load_ambient=0.1 --effect payload_mass=100");
   EXPECT_EQ(read_file(from_file / "edges.csv"), read_file(from_line / "edges.csv"));
   EXPECT_EQ(summary(from_file)["parameters"]["ambient_c"].get<double>(), 35.0);
 }
@@ -159,11 +169,13 @@ TEST(Run, ATeleportEmitsNothingForTheJumpAndIsCounted) {
 TEST(Run, ArrivalsMatchSumosOwnCount) {
   const auto out = run_scenario("hill", kHill);
   const auto tripinfo = temp_path("tripinfo.xml");
-  const CliRun sumo = run_cli_command("SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} sumo -c " + kHill + " --tripinfo-output " + tripinfo.string() + " --no-step-log true");
+  const CliRun sumo = run_cli_command("SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} sumo -c " + kHill +
+                                      " --tripinfo-output " + tripinfo.string() + " --no-step-log true");
   ASSERT_EQ(sumo.status, 0) << sumo.out;
   const std::string trips = read_file(tripinfo);
   std::size_t sumo_arrivals = 0;
-  for (std::size_t at = trips.find("<tripinfo "); at != std::string::npos; at = trips.find("<tripinfo ", at + 1)) ++sumo_arrivals;
+  for (std::size_t at = trips.find("<tripinfo "); at != std::string::npos; at = trips.find("<tripinfo ", at + 1))
+    ++sumo_arrivals;
   EXPECT_EQ(summary(out)["counts"]["arrived"].get<std::size_t>(), sumo_arrivals);
   EXPECT_EQ(sumo_arrivals, 80u);
 }
@@ -245,8 +257,8 @@ TEST(Run, ComparesWithSumosOwnModel) {
 // SUMO's trajectory of a scenario, for the offline coupling.
 std::filesystem::path write_fcd(const std::string& scenario, const std::string& name, const std::string& attributes) {
   const auto fcd = temp_path(name);
-  const CliRun sumo = run_cli_command("SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} sumo -c " + scenario + " --fcd-output " + fcd.string() +
-                                      " --fcd-output.attributes " + attributes + " --no-step-log true");
+  const CliRun sumo = run_cli_command("SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} sumo -c " + scenario + " --fcd-output " +
+                                      fcd.string() + " --fcd-output.attributes " + attributes + " --no-step-log true");
   EXPECT_EQ(sumo.status, 0) << sumo.out;
   return fcd;
 }
@@ -256,8 +268,8 @@ TEST(Replay, GivesTheLiveRunsTotalsFromSumosTrajectory) {
     const std::string cfg = scenario.substr(0, scenario.find(' '));
     const std::string end = scenario.size() > cfg.size() ? scenario.substr(cfg.size()) : "";
     const auto live = run_scenario("live", scenario);
-    const auto fcd = write_fcd(cfg + (end.empty() ? "" : " --end 300"), "trajectory.xml",
-                               "speed,acceleration,slope,z,type,lane");
+    const auto fcd =
+        write_fcd(cfg + (end.empty() ? "" : " --end 300"), "trajectory.xml", "speed,acceleration,slope,z,type,lane");
     const auto replayed = temp_path("run_replayed");
     std::filesystem::remove_all(replayed);
     const CliRun r = run_cli("replay --fcd " + fcd.string() + " --scenario " + cfg + " --out " + replayed.string());
@@ -273,7 +285,8 @@ TEST(Replay, GivesTheLiveRunsTotalsFromSumosTrajectory) {
 
 TEST(Replay, SaysWhichFcdAttributesAreMissing) {
   const auto fcd = write_fcd(kHill, "thin_trajectory.xml", "speed,type,lane");
-  const CliRun r = run_cli("replay --fcd " + fcd.string() + " --scenario " + kHill + " --out " + temp_path("run_thin").string());
+  const CliRun r =
+      run_cli("replay --fcd " + fcd.string() + " --scenario " + kHill + " --out " + temp_path("run_thin").string());
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("acceleration"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--fcd-output.attributes"), std::string::npos) << r.out;
@@ -323,9 +336,10 @@ TEST(Gui, DrivesSumoGuiOverTraciWithTheSameResults) {
   const auto screenshot = temp_path("gui_view.png");
   std::filesystem::remove_all(out);
   std::filesystem::remove(screenshot);
-  const CliRun gui = run_cli_command("SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} xvfb-run -a -s '-screen 0 1600x1200x24' " +
-                                     std::string(LAB2ROAD_BINARY) + " gui " + kHill + " --end 120 --quiet --out " +
-                                     out.string() + " --screenshot " + screenshot.string());
+  const CliRun gui =
+      run_cli_command("SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} xvfb-run -a -s '-screen 0 1600x1200x24' " +
+                      std::string(LAB2ROAD_BINARY) + " gui " + kHill + " --end 120 --quiet --out " + out.string() +
+                      " --screenshot " + screenshot.string());
   ASSERT_EQ(gui.status, 0) << gui.out;
   const std::string png = read_file(screenshot);
   ASSERT_GT(png.size(), 500u) << "no screenshot";

@@ -5,8 +5,8 @@
 
 #include <stdexcept>
 
-#include "io/input_error.hpp"
 #include <map>
+#include "io/input_error.hpp"
 #include "plugin_test_support.hpp"
 
 namespace lab2road {

@@ -32,8 +32,12 @@ struct HiddenEffect {
 // clearly above the noise; and the seeds of their lab test and road trips.
 inline const std::map<std::string, double>& hidden_strengths() {
   static const std::map<std::string, double> strengths = {
-      {"payload_mass", 250.0},          {"rolling_resistance", 0.3},      {"aero_drag", 0.3},
-      {"auxiliary_load_ambient", 0.12}, {"auxiliary_load_constant", 1.0}, {"altitude_engine", 0.08},
+      {"payload_mass", 250.0},
+      {"rolling_resistance", 0.3},
+      {"aero_drag", 0.3},
+      {"auxiliary_load_ambient", 0.12},
+      {"auxiliary_load_constant", 1.0},
+      {"altitude_engine", 0.08},
       {"cold_start", 1.0},
   };
   return strengths;

@@ -86,7 +86,8 @@ TEST(TruthCar, ColdLabStartCostsFuelOverAWarmOne) {
     const auto first_wltc_g = [](const std::vector<double>& co2_gps) {
       return total_g(std::vector<double>(co2_gps.begin(), co2_gps.begin() + 1800));
     };
-    const double cold_g = first_wltc_g(drive(car, lab_route(), {}).co2_gps), warm_g = first_wltc_g(drive(car, warm, {}).co2_gps);
+    const double cold_g = first_wltc_g(drive(car, lab_route(), {}).co2_gps),
+                 warm_g = first_wltc_g(drive(car, warm, {}).co2_gps);
     EXPECT_GT(cold_g / warm_g, 1.02) << car.name;  // cold-start penalties of a 23 °C WLTC are a few %
     EXPECT_LT(cold_g / warm_g, 1.10) << car.name;
   }

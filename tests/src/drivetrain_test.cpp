@@ -113,7 +113,8 @@ TEST(Drivetrain, ClutchSlipsToLaunchSpeedOnlyInFirstGear) {
   // In 2nd gear just above idle the clutch is closed: the engine turns with the gearbox.
   EXPECT_DOUBLE_EQ(couple_engine(drivetrain, 900.0, 80.0, 4.0, kIdle_rpm, kMaxTorque_nm, 2).engine_speed_rpm, 900.0);
   // Below idle it slips, to keep the engine running.
-  EXPECT_DOUBLE_EQ(couple_engine(drivetrain, 500.0, 80.0, 2.0, kIdle_rpm, kMaxTorque_nm, 2).engine_speed_rpm, kIdle_rpm);
+  EXPECT_DOUBLE_EQ(couple_engine(drivetrain, 500.0, 80.0, 2.0, kIdle_rpm, kMaxTorque_nm, 2).engine_speed_rpm,
+                   kIdle_rpm);
 }
 
 TEST(Drivetrain, EngagedClutchTurnsEngineWithGearbox) {

@@ -12,8 +12,8 @@ namespace {
 double gasoline_lhv() { return fuel_properties(FuelType::gasoline).lower_heating_value_kj_per_kg; }
 
 // Fuel rate of a warm engine at a speed and brake power.
-double hot_fuel_gps(const WillansParams& willans, FuelType fuel, double capacity_cc, double stroke_mm,
-                    double speed_rpm, double power_kw) {
+double hot_fuel_gps(const WillansParams& willans, FuelType fuel, double capacity_cc, double stroke_mm, double speed_rpm,
+                    double power_kw) {
   const double x = fuel_mep_bar(willans, bmep_bar(power_kw, speed_rpm, capacity_cc),
                                 mean_piston_speed_mps(stroke_mm, speed_rpm), 1.0);
   return fuel_rate_gps(x, speed_rpm, capacity_cc, fuel_properties(fuel).lower_heating_value_kj_per_kg);
@@ -173,13 +173,12 @@ TEST(Fuel, IdleFuelOfTypicalEnginesIsPlausible) {
     bool turbo;
     double capacity_cc, stroke_mm, idle_rpm;
   };
-  for (const Case& c : {Case{FuelType::gasoline, false, 1598.0, 81.0, 750.0},
-                        Case{FuelType::gasoline, true, 1598.0, 85.0, 750.0},
-                        Case{FuelType::gasoline, true, 1998.0, 92.0, 750.0},
-                        Case{FuelType::diesel, true, 1598.0, 90.0, 800.0},
-                        Case{FuelType::diesel, true, 1968.0, 95.5, 800.0}}) {
-    const double fuel_gps = hot_fuel_gps(default_willans(c.fuel, c.turbo), c.fuel, c.capacity_cc, c.stroke_mm,
-                                         c.idle_rpm, 0.0);
+  for (const Case& c :
+       {Case{FuelType::gasoline, false, 1598.0, 81.0, 750.0}, Case{FuelType::gasoline, true, 1598.0, 85.0, 750.0},
+        Case{FuelType::gasoline, true, 1998.0, 92.0, 750.0}, Case{FuelType::diesel, true, 1598.0, 90.0, 800.0},
+        Case{FuelType::diesel, true, 1968.0, 95.5, 800.0}}) {
+    const double fuel_gps =
+        hot_fuel_gps(default_willans(c.fuel, c.turbo), c.fuel, c.capacity_cc, c.stroke_mm, c.idle_rpm, 0.0);
     EXPECT_GE(fuel_gps, 0.08) << to_string(c.fuel) << " " << c.capacity_cc << " cm³";
     EXPECT_LE(fuel_gps, 0.3) << to_string(c.fuel) << " " << c.capacity_cc << " cm³";
   }
@@ -203,8 +202,8 @@ TEST(Fuel, BrakeEfficiencyStaysBelowTheBestEnginesBuilt) {
         for (double power_kw : {5.0, 20.0, 40.0, 60.0}) {
           if (bmep_bar(power_kw, speed_rpm, 1600.0) > 20.0) continue;  // beyond any full-load curve
           const double fuel_kw = hot_fuel_gps(w, fuel, 1600.0, 85.0, speed_rpm, power_kw) * lhv / 1000.0;
-          EXPECT_LT(power_kw / fuel_kw, ceiling) << to_string(fuel) << (turbo ? " turbo " : " ") << speed_rpm
-                                                 << " rpm " << power_kw << " kW";
+          EXPECT_LT(power_kw / fuel_kw, ceiling)
+              << to_string(fuel) << (turbo ? " turbo " : " ") << speed_rpm << " rpm " << power_kw << " kW";
         }
       }
     }

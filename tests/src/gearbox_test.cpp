@@ -71,7 +71,8 @@ TEST(Gearbox, GenericRatiosAreAGeometricProgression) {
 }
 
 TEST(Gearbox, RatioSpreadGrowsWithGearCount) {
-  for (int gears = 2; gears <= kMaxGears; ++gears) EXPECT_GE(typical_ratio_spread(gears), typical_ratio_spread(gears - 1));
+  for (int gears = 2; gears <= kMaxGears; ++gears)
+    EXPECT_GE(typical_ratio_spread(gears), typical_ratio_spread(gears - 1));
   // A six-speed manual spans about 4–7 from first to top.
   EXPECT_GT(typical_ratio_spread(6), 4.0);
   EXPECT_LT(typical_ratio_spread(6), 7.0);
@@ -216,9 +217,9 @@ TEST(Gearbox, AutomaticKicksDownForFullPower) {
   GearState cruising;
   const int light = choose(p, cruising, v_mps, 0.0).gear;
   GearState kick = cruising;
-  const int heavy = choose_gear(p.gearbox, p.engine, rpm_per_mps_per_ratio(p), kick, v_mps, 2.0,
-                                0.85 * p.engine.rated_power_kw, 1.0)
-                        .gear;
+  const int heavy =
+      choose_gear(p.gearbox, p.engine, rpm_per_mps_per_ratio(p), kick, v_mps, 2.0, 0.85 * p.engine.rated_power_kw, 1.0)
+          .gear;
   EXPECT_LT(heavy, light);
 }
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "test_vehicles.hpp"
 #include "environment.hpp"
+#include "test_vehicles.hpp"
 #include "units.hpp"
 
 namespace lab2road {
@@ -47,7 +47,8 @@ TEST(Simulation, WheelEnergyEqualsTheRoadLoadIntegral) {
 }
 
 TEST(Simulation, StepLengthDoesNotChangeTheResult) {
-  for (const char* file : {"paper_vehicle_1.vehicle.json", "paper_vehicle_6.vehicle.json", "camry_2018_xle.vehicle.json"}) {
+  for (const char* file :
+       {"paper_vehicle_1.vehicle.json", "paper_vehicle_6.vehicle.json", "camry_2018_xle.vehicle.json"}) {
     const VehicleParams params = calibration(file);
     SimulationOptions fine, coarse;
     fine.step_s = 0.1;
@@ -59,7 +60,8 @@ TEST(Simulation, StepLengthDoesNotChangeTheResult) {
 }
 
 TEST(Simulation, HighwayCycleBurnsLessPerKmThanCity) {
-  for (const char* file : {"paper_vehicle_2.vehicle.json", "paper_vehicle_4.vehicle.json", "camry_2018_xle.vehicle.json"}) {
+  for (const char* file :
+       {"paper_vehicle_2.vehicle.json", "paper_vehicle_4.vehicle.json", "camry_2018_xle.vehicle.json"}) {
     const VehicleParams params = calibration(file);
     EXPECT_LT(co2_gkm(params, "hwfet"), co2_gkm(params, "udds")) << file;
   }
@@ -200,8 +202,8 @@ TEST(Simulation, GradeFromAltitude) {
   Trip trip;
   for (int i = 0; i <= 100; ++i) {
     trip.time_s.push_back(i);
-    trip.speed_kmh.push_back(36.0);         // 10 m/s
-    trip.altitude_m.push_back(0.5 * i);     // 0.5 m per 10 m: 5 %
+    trip.speed_kmh.push_back(36.0);      // 10 m/s
+    trip.altitude_m.push_back(0.5 * i);  // 0.5 m per 10 m: 5 %
   }
   const auto grade = trip_grade_pct(trip);
   EXPECT_NEAR(grade[10], 5.0, 0.01);

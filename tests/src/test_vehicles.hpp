@@ -14,7 +14,9 @@
 namespace lab2road::test {
 
 inline std::string shared_data(const std::string& relative) { return std::string(LAB2ROAD_DATA_DIR) + "/" + relative; }
-inline std::string source_file(const std::string& relative) { return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative; }
+inline std::string source_file(const std::string& relative) {
+  return std::string(LAB2ROAD_SOURCE_DIR) + "/" + relative;
+}
 
 // Every passenger-car spec in calibrations/, sorted. The generic class specs (generic_<vClass>: vans,
 // buses, trucks, two-wheelers) are not cars: tests/src/io/vehicle_classes_test.cpp holds them to their

@@ -29,7 +29,6 @@ double warm_fuel_gps(const VehicleParams& params, const StepInput& input) {
   return step(params, state, input, 1.0).fuel_gps;
 }
 
-
 TEST(VehicleModel, IdleFuelOfPassengerCarsIsPlausible) {
   for (const auto& file : test::calibration_files()) {
     const VehicleParams params = load_vehicle(file).params;
@@ -129,7 +128,8 @@ TEST(VehicleModel, BatchAdvancesEachVehicleAsTheSingleCallDoes) {
   const VehicleParams gasoline = small_gasoline();
   const VehicleParams diesel = calibration("paper_vehicle_3.vehicle.json");
   const std::vector<const VehicleParams*> params{&gasoline, &diesel, &gasoline};
-  std::vector<VehicleState> batch_states{initial_state(gasoline, 20), initial_state(diesel, 20), initial_state(gasoline, 90)};
+  std::vector<VehicleState> batch_states{initial_state(gasoline, 20), initial_state(diesel, 20),
+                                         initial_state(gasoline, 90)};
   std::vector<VehicleState> single_states = batch_states;
   const std::vector<StepInput> inputs{at_speed(30, 1.0), at_speed(90, 0.2, 3.0), at_speed(0)};
   std::vector<StepOutput> outputs(3);

@@ -72,8 +72,7 @@ TEST(BagsCsv, ColumnOrderIsFreeAndGapsBetweenPhasesAreAllowed) {
 TEST(BagsCsv, ReadsTheCalibrationsBagsAndTheyFitTheDemoTrips) {
   for (const char* test : {"wltp_h", "wltp_l"}) {
     SCOPED_TRACE(test);
-    const std::string bags_path =
-        std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/co2mpas_demo_" + test + ".bags.csv";
+    const std::string bags_path = std::string(LAB2ROAD_SOURCE_DIR) + "/calibrations/co2mpas_demo_" + test + ".bags.csv";
     const auto bags = read_bags_csv(bags_path);
     // The WLTC class 3b's four phases (GTR 15), each in the range of a diesel car's g/km.
     ASSERT_EQ(bags.size(), 4u);

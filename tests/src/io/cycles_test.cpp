@@ -84,7 +84,7 @@ TEST(Cycles, Wltc3bDistanceAndTopSpeed) {
 TEST(Cycles, DistancesAreThePublishedOnes) {
   // GTR 15, R83 and 40 CFR 86/600: WLTC 2 22.65 km, WLTC 1 11.43 km, NEDC 11.0 km, UDDS 7.45 mi,
   // HWFET 10.26 mi, US06 8.01 mi.
-  const std::pair<const char*, double> distances[] = {{"wltc2", 22.65}, {"wltc1", 11.43},  {"nedc", 11.01},
+  const std::pair<const char*, double> distances[] = {{"wltc2", 22.65}, {"wltc1", 11.43}, {"nedc", 11.01},
                                                       {"udds", 11.99},  {"hwfet", 16.51}, {"us06", 12.89}};
   for (const auto& [name, km] : distances) {
     EXPECT_NEAR(distance_km(only_trip(load_procedure(name, kCyclesDir))), km, 0.005 * km) << name;
