@@ -18,21 +18,22 @@ if(LAB2ROAD_WERROR)
   add_compile_options(-Werror)
 endif()
 
-# ASan + UBSan for the whole tree (scripts/test-sanitizers): every finding stops the program.
+# ASan + UBSan for the whole tree (scripts/test-sanitizers): every finding stops the program. With
+# LAB2ROAD_FUZZ too (clang), one tree serves both: the tests link the sanitizers, the fuzz targets
+# libFuzzer as well (the sanitizer runtime gives the coverage hooks to the tests). The build type's
+# optimisation is kept (scripts/instrumented-build: RelWithDebInfo, -O2 -g).
 option(LAB2ROAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-if(LAB2ROAD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1 -g)
+# libFuzzer targets (tests/fuzz, scripts/fuzz): clang only; implies the sanitizers.
+option(LAB2ROAD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(LAB2ROAD_SANITIZE OR LAB2ROAD_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# libFuzzer targets (tests/fuzz, scripts/fuzz): clang only.
-option(LAB2ROAD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if(LAB2ROAD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "LAB2ROAD_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  # The libraries get coverage and sanitizers; each target links libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the fuzzer; each target links libFuzzer's main
 endif()
 
 # The data (cycles, measured trips) the tests and benchmarks read: data/ of the sources. The program
