@@ -54,3 +54,15 @@ set_tests_properties(
   [=[CalibrateBadData.ADelayedFuelSignalIsFoundAsATimeShift]=]
   [=[CalibrateModelFile.CalibratingTwiceGivesTheSameBytes]=]
   PROPERTIES LABELS heavy_calibration)
+
+# The SUMO runs that take longest instrumented (CTestCostData of build-sanitize on a clean clone:
+# 63-203 s each, a third of the instrumented suite's test time between them): full runs of the town
+# or of SUMO's A10KW. They take turns with the heavy_calibration tests (scripts/test-sanitizers: one
+# slice per run); the other Run.*, Replay.* and RunClasses.* tests stay in every run.
+set_tests_properties(
+  [=[Run.TwoRunsGiveIdenticalOutputs]=]
+  [=[Run.EdgesVehiclesAndNetworkAddUpToTheSameTotals]=]
+  [=[Replay.GivesTheLiveRunsTotalsFromSumosTrajectory]=]
+  [=[RunScenarioForms.ASpeedLimitTakesEffectOnASumoConfigurationRootedGzippedScenario]=]
+  [=[RunClasses.SumosA10kwRunsWithTrucksModelled]=]
+  PROPERTIES LABELS heavy_run)
