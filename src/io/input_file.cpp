@@ -1,6 +1,7 @@
 #include "io/input_file.hpp"
 
 #include <fstream>
+#include <optional>
 #include <system_error>
 #include <utility>
 
@@ -11,6 +12,15 @@ namespace lab2road {
 namespace {
 
 std::string mib_text(std::uintmax_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
+// The size of a regular file; none for a pipe, a device or a file that cannot be stat'ed.
+std::optional<std::uintmax_t> regular_file_size(const std::filesystem::path& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) return std::nullopt;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error) return std::nullopt;
+  return size;
+}
 
 }  // namespace
 
@@ -29,11 +39,7 @@ void fail_input_too_large(const std::string& source, std::string_view kind) {
 std::ifstream open_input_file(const std::filesystem::path& path, std::string_view kind) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "", "cannot open the " + std::string(kind));
-  std::error_code error;
-  if (std::filesystem::is_regular_file(path, error) &&
-      std::filesystem::file_size(path, error) > max_input_file_bytes(kind) && !error) {
-    fail_input_too_large(path.string(), kind);
-  }
+  if (regular_file_size(path).value_or(0) > max_input_file_bytes(kind)) fail_input_too_large(path.string(), kind);
   return in;
 }
 
@@ -63,19 +69,14 @@ bool LineReader::next(std::string& line) {
 }
 
 std::string read_input_file(const std::filesystem::path& path, std::string_view kind) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", "cannot open the " + std::string(kind));
+  std::ifstream in = open_input_file(path, kind);  // the open and the size checks
   const std::uintmax_t limit = max_input_file_bytes(kind);
   // A regular file's size is known before reading: read it into one buffer of that size (no second
   // copy). A pipe or device has none: read in chunks, up to the limit.
-  std::error_code error;
-  const bool regular = std::filesystem::is_regular_file(path, error);
-  const std::uintmax_t size = regular ? std::filesystem::file_size(path, error) : 0;
-  if (regular && !error && size > limit) fail_input_too_large(path.string(), kind);
   std::string text;
-  if (regular && !error) {
-    text.resize(static_cast<std::size_t>(size));
-    in.read(text.data(), static_cast<std::streamsize>(size));
+  if (const auto size = regular_file_size(path)) {
+    text.resize(static_cast<std::size_t>(*size));
+    in.read(text.data(), static_cast<std::streamsize>(*size));
     text.resize(static_cast<std::size_t>(in.gcount()));
   }
   constexpr std::size_t kChunk = 1 << 16;  // the rest: a file that grew, or not a regular file
