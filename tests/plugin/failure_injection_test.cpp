@@ -153,23 +153,32 @@ TEST(FailureInjection, ADiskFullRerunLeavesNoSummaryToBeTakenAsComplete) {
   EXPECT_EQ(temporaries(out), std::vector<fs::path>{});
 }
 
+// The hill road with SUMO's own log switched on: SUMO creates the log as it starts, so whether the
+// file exists tells whether SUMO was started, on a machine of any load. The network and routes stay
+// where they are (the routes name their model by a path relative to themselves).
+fs::path hill_logging_to(const fs::path& log) {
+  const fs::path hill = fs::path(kHill).parent_path();
+  return temp_file("hill_with_log.sumocfg", "<configuration><input><net-file value=\"" +
+                                                (hill / "hill.net.xml").string() + "\"/><route-files value=\"" +
+                                                (hill / "hill.rou.xml").string() +
+                                                "\"/></input><report><no-step-log value=\"true\"/><log value=\"" +
+                                                log.string() + "\"/></report></configuration>\n");
+}
+
 TEST(FailureInjection, AnUnwritableOutputFolderFailsBeforeSumoStarts) {
   // Root passes permission bits, so the folder is made impossible: it would be under a regular file.
   const fs::path file = temp_file("not_a_dir", "x");
-  const auto wall_s = [](const std::string& arguments) {
-    const auto start = std::chrono::steady_clock::now();
-    const CliRun r = run_cli(arguments);
-    return std::make_pair(r, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  };
-  const auto [r, failed_s] = wall_s("run " + kTown + " --out " + (file / "out").string() + " --quiet");
+  const fs::path log = temp_path("sumo_started.log");
+  const std::string config = hill_logging_to(log).string();
+  fs::remove(log);
+  const CliRun r = run_cli("run " + config + " --out " + (file / "out").string() + " --quiet");
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find((file / "out").string()), std::string::npos) << r.out;
-  // Against one second of the same run (SUMO loading the town, then one step), on the same machine
-  // and build: a fixed limit failed on a loaded machine under the sanitizers.
-  const auto [one_step, one_step_s] =
-      wall_s("run " + kTown + " --out " + fresh_dir("one_step").string() + " --end 1 --quiet");
+  EXPECT_FALSE(fs::exists(log)) << "the folder is checked before SUMO starts, not after it";
+  // The probe can fail: the same run into a writable folder starts SUMO, which writes its log.
+  const CliRun one_step = run_cli("run " + config + " --out " + fresh_dir("one_step").string() + " --end 1 --quiet");
   EXPECT_EQ(one_step.status, 0) << one_step.out;
-  EXPECT_LT(failed_s, one_step_s) << "the folder is checked before the simulation, not after it";
+  EXPECT_TRUE(fs::exists(log)) << "SUMO's log option did not take effect, so the probe proves nothing";
   if (geteuid() != 0) {
     const fs::path locked = fresh_dir("locked");
     fs::create_directories(locked);
