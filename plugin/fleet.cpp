@@ -281,12 +281,27 @@ void Fleet::set_sumo_vtype_param(const std::string& vtype, const std::string& va
   load(file);
 }
 
+// --mass-kg and --road-load are a car's test mass and road load (their ranges are a car's): given to a
+// truck or a bus they would make a 40 t trailer weigh as a car, so a model of another class is an error.
+void Fleet::apply_car_override(VehicleParams& params, const std::string& model) const {
+  if (road_load_.empty()) return;
+  if (params.category != VehicleCategory::passenger) {
+    throw InputError(sumocfg_, "model " + model,
+                     "--mass-kg and --road-load replace a passenger car's test mass and road load, but this "
+                     "model is of class " +
+                         std::string(to_string(params.category)) +
+                         ": give that class its values in a vehicle spec (--fleet), or add load with --effect "
+                         "payload_mass=KG");
+  }
+  apply_road_load_override(params.road_load, road_load_);
+}
+
 const VehicleParams& Fleet::load(const std::string& file) {
   auto& slot = models_[file];
   if (!slot) {
     VehicleParams params = load_vehicle(file).params;
     params.effects = combined(params.effects, effects_);
-    apply_road_load_override(params.road_load, road_load_);
+    apply_car_override(params, file);
     slot = std::make_unique<VehicleParams>(std::move(params));
   }
   return *slot;
@@ -298,7 +313,7 @@ const VehicleParams& Fleet::generic_for(VehicleCategory category) {
   if (!slot) {
     VehicleParams params = generic_calibration(generic_class_spec(category)).params;
     params.effects = effects_;
-    apply_road_load_override(params.road_load, road_load_);
+    apply_car_override(params, key);
     slot = std::make_unique<VehicleParams>(std::move(params));
   }
   return *slot;

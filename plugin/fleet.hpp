@@ -59,7 +59,8 @@ struct FleetModel {
 class Fleet {
  public:
   // Reads the sumocfg's route and additional files for lab2road.vehicle params; `fleet_file` may be empty.
-  // `road_load` replaces every model's mass and road load where set.
+  // `road_load` replaces every model's mass and road load where set; a car's, so a model of another
+  // class is an error.
   Fleet(const std::filesystem::path& sumocfg, const std::filesystem::path& fleet_file, OnMissingModel on_missing,
         const Effects& effects, const RoadLoadOverride& road_load = {});
   // The same from the route and additional files SUMO loaded (as SUMO reports them: every form of
@@ -101,6 +102,7 @@ class Fleet {
   void add_mapping(const std::string& id, const std::string& file, std::optional<double> share,
                    const ScenarioTypes& types, const std::filesystem::path& fleet_file, int line_number);
   const VehicleParams& load(const std::string& file);
+  void apply_car_override(VehicleParams& params, const std::string& model) const;
   const VehicleParams& generic_for(VehicleCategory category);
   FleetModel by_class(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass,
                       const std::string& emission_class);

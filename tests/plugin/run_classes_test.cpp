@@ -145,6 +145,20 @@ TEST(RunClasses, WithoutAModelTheErrorOffersWhatWasNotGiven) {
   EXPECT_NE(r.out.find("vType '"), std::string::npos) << r.out;
 }
 
+// A car's test mass on a truck would make it weigh as a car: the override is a car's, so a truck's
+// model is an error naming its class, and the same override on a car-only scenario takes effect
+// (tests/plugin/run_test.cpp, "model_heavy").
+TEST(RunClasses, ACarsMassOverrideOnATruckIsAnError) {
+  const auto out = temp_path("classes_a10kw_mass");
+  for (const char* override_option : {"--mass-kg 1600", "--road-load 150,0.5,0.04"}) {
+    const CliRun r = run_cli("run " + a10kw_scenario().string() + " --on-missing generic " + override_option +
+                             " --end 60 --quiet --out " + out.string());
+    EXPECT_NE(r.status, 0) << override_option;
+    EXPECT_NE(r.out.find("class truck"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--mass-kg and --road-load"), std::string::npos) << r.out;
+  }
+}
+
 TEST(RunClasses, MixedCityAccountsEveryVehicleByClass) {
   const ClassRun& run = mixed_city_generic();
   ASSERT_EQ(run.cli.status, 0) << run.cli.out;
