@@ -13,6 +13,7 @@
 
 #include "generic_calibration.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "io/vehicle_classes.hpp"
 #include "io/vehicle_json.hpp"
 #include "xml_input.hpp"
@@ -209,12 +210,12 @@ MappingLine parse_mapping_line(const std::string& line, const std::filesystem::p
 }  // namespace
 
 void Fleet::read_mapping_file(const std::filesystem::path& fleet_file, const ScenarioTypes& types) {
-  std::ifstream in(fleet_file);
-  if (!in) throw InputError(fleet_file.string(), "", "cannot open the fleet mapping file");
+  // Through the input checks every file gets: a device, a huge file or a line without end is refused.
+  std::ifstream in = open_input_file(fleet_file, "fleet mapping file");
+  LineReader lines(in, fleet_file.string(), "fleet mapping file");
   std::string line;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
+  while (lines.next(line)) {
+    const int line_number = static_cast<int>(lines.line_number());
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#' || (line_number == 1 && line.rfind("vtype,", 0) == 0)) continue;
     const MappingLine mapping = parse_mapping_line(line, fleet_file, line_number);

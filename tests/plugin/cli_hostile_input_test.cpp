@@ -102,6 +102,15 @@ TEST(CliHostileInput, VehicleSpecRatiosAndRoadLoadMustBeACars) {
                    {f1.string() + ": key 'vehicle.f1_n_per_kmh'", "expected a resistance above 0 N"});
 }
 
+// The fleet mapping goes through the same input checks as a trip: /dev/zero has no line break and
+// would otherwise be read into memory until it ran out.
+TEST(CliHostileInput, AFleetMappingThatIsNotTextIsRefused) {
+  const std::string out = temp_path("fleet_not_text").string();
+  expect_bad_input("run " + kHill + " --fleet /dev/zero --out " + out, {"/dev/zero: line 1", "without a line break"});
+  expect_bad_input("run " + kHill + " --fleet /no/such/fleet.csv --out " + out,
+                   {"/no/such/fleet.csv", "cannot open the fleet mapping file"});
+}
+
 TEST(CliHostileInput, NumericOptionsHaveRangesAndNanIsOutsideEvery) {
   const std::string cycle = "cycle --vehicle " + kVehicle + " --cycle wltc3b";
   expect_bad_input(cycle + " --effect cold_start=-1e300", {"cold_start", "-1e+300 is outside -1..20"});
