@@ -64,6 +64,7 @@ add_library(lab2road_model
   src/generic_calibration.cpp
   src/vehicle_model.cpp
   src/simulation.cpp
+  src/key_off.cpp
   src/signal_quality.cpp
   src/validation.cpp
   src/calibration.cpp

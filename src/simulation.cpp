@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "key_off.hpp"
 #include "units.hpp"
 
 namespace lab2road {
@@ -24,6 +25,32 @@ class HeldSignal {
   const std::vector<double>& values_;
   double last_;
 };
+
+// One step of a soak (key off, parked): no fuel, the coolant cools as a parked engine does, and the
+// next start is a new start for start-stop and the gearbox.
+StepOutput soak_step(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s) {
+  StepOutput out;
+  state.coolant_c = soak_coolant_c(params.thermal, state.coolant_c, input.ambient_c, dt_s);
+  state.time_since_start_s = 0.0;
+  state.overrun_s = 0.0;
+  state.gear = {};
+  out.coolant_c = state.coolant_c;
+  out.soc = state.soc;
+  return out;
+}
+
+void add_step(TripResult& result, const StepOutput& out, double distance_km, double h_s, bool cold) {
+  const double co2_g = out.co2_gps * h_s;
+  result.distance_km += distance_km;
+  result.co2_g += co2_g;
+  result.fuel_g += out.fuel_gps * h_s;
+  if (cold) result.cold_co2_g += co2_g;
+  result.wheel_energy_kwh += out.wheel_power_kw * h_s / 3600.0;
+  result.positive_wheel_energy_kwh += std::max(0.0, out.wheel_power_kw) * h_s / 3600.0;
+  result.power_limited_steps += out.power_limited ? 1 : 0;
+  result.power_limited_s += out.power_limited ? h_s : 0.0;
+  ++result.steps;
+}
 
 }  // namespace
 
@@ -96,7 +123,8 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
   static const std::vector<double> kNoSignal;
   HeldSignal ambient(options.ambient_c ? kNoSignal : trip.ambient_temp_c, start_ambient_c(trip, options));
   HeldSignal altitude(trip.altitude_m, 0.0);
-  std::size_t phase_index = 0;
+  std::size_t phase_index = 0, key_off_cursor = 0;
+  const std::vector<KeyOff> key_offs = find_key_offs(trip);
   if (options.record_history) result.history.reserve(trip.size());
 
   for (std::size_t k = 0; k + 1 < trip.size(); ++k) {
@@ -111,6 +139,8 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
     input.grade_pct = grade_pct[k];
     input.accel_mps2 = trace_acceleration_mps2(trip, k, params.trace_acceleration_smoothing);
     input.ambient_c = ambient.at(k);
+    const bool key_off = in_key_off(key_offs, k, key_off_cursor);
+    if (key_off) result.key_off_s += t1 - t0;
     for (long j = 0; j < substeps; ++j) {
       const double f0 = double(j) / double(substeps), f1 = double(j + 1) / double(substeps);
       const double va_mps = v0_mps + f0 * (v1_mps - v0_mps), vb_mps = v0_mps + f1 * (v1_mps - v0_mps);
@@ -118,19 +148,11 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
       input.speed_mps = 0.5 * (va_mps + vb_mps);
       input.altitude_m = altitude0_m + (f0 + f1) / 2.0 * (altitude1_m - altitude0_m);
       const bool cold = state.coolant_c < kColdEngineCoolant_c;
-      const StepOutput out = step(params, state, input, h_s);
+      const StepOutput out = key_off ? soak_step(params, state, input, h_s) : step(params, state, input, h_s);
 
       const double distance_km = input.speed_mps * h_s / 1000.0;
       const double co2_g = out.co2_gps * h_s, fuel_g = out.fuel_gps * h_s;
-      result.distance_km += distance_km;
-      result.co2_g += co2_g;
-      result.fuel_g += fuel_g;
-      if (cold) result.cold_co2_g += co2_g;
-      result.wheel_energy_kwh += out.wheel_power_kw * h_s / 3600.0;
-      result.positive_wheel_energy_kwh += std::max(0.0, out.wheel_power_kw) * h_s / 3600.0;
-      result.power_limited_steps += out.power_limited ? 1 : 0;
-      result.power_limited_s += out.power_limited ? h_s : 0.0;
-      ++result.steps;
+      add_step(result, out, distance_km, h_s, cold);
       while (phase_index < result.phases.size() && time_s >= result.phases[phase_index].end_s) ++phase_index;
       if (phase_index < result.phases.size() && time_s >= result.phases[phase_index].start_s) {
         PhaseResult& phase = result.phases[phase_index];

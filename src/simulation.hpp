@@ -44,11 +44,13 @@ struct TripResult {
   std::size_t steps = 0, power_limited_steps = 0;
   double power_limited_s = 0.0;  // time the demand exceeded the full-load power (the engine at full load)
   double start_coolant_c = 0.0, end_coolant_c = 0.0;
+  double key_off_s = 0.0;  // time in the trip's key-off soaks (key_off.hpp), simulated with the engine off
   std::vector<PhaseResult> phases;
   std::vector<StepRecord> history;
 };
 
-// Advances `state` over the trip (the caller owns the state, so trips can follow one another).
+// Advances `state` over the trip (the caller owns the state, so trips can follow one another). The
+// trip's key-off soaks (key_off.hpp) are simulated with the engine off: no fuel, the coolant cooling.
 TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const Trip& trip,
                          const SimulationOptions& options);
 

@@ -26,6 +26,7 @@ add_executable(model_tests
   src/io/range_test.cpp
   src/vehicle_model_test.cpp
   src/simulation_test.cpp
+  src/key_off_test.cpp
   src/signal_quality_test.cpp
   src/validation_test.cpp
   src/calibration_test.cpp

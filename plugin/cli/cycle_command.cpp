@@ -51,6 +51,13 @@ double power_limited_s(const ProcedureResult& result) {
   return seconds;
 }
 
+// Time simulated with the engine off in the trips' key-off soaks (src/key_off.hpp).
+double key_off_s(const ProcedureResult& result) {
+  double seconds = 0.0;
+  for (const TripResult& segment : result.segments) seconds += segment.key_off_s;
+  return seconds;
+}
+
 nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& result, const LoadedVehicle& vehicle,
                            const std::vector<std::string>& warnings, double step_s) {
   const double density = params.fuel_constants.density_g_per_l;
@@ -80,6 +87,7 @@ nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& r
           {"step_s", step_s},
           {"power_limited_steps", power_limited_steps(result)},
           {"power_limited_s", power_limited_s(result)},
+          {"key_off_s", key_off_s(result)},
           {"phases", phases},
           {"derived", vehicle.derived},
           {"warnings", warnings}};

@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "environment.hpp"
+#include "io/trip_csv.hpp"
+#include "key_off.hpp"
 #include "test_vehicles.hpp"
 #include "units.hpp"
+#include "validation.hpp"
 
 namespace lab2road {
 namespace {
@@ -208,6 +212,76 @@ TEST(Simulation, GradeFromAltitude) {
   const auto grade = trip_grade_pct(trip);
   EXPECT_NEAR(grade[10], 5.0, 0.01);
   EXPECT_NEAR(grade[99], 5.0, 0.01);
+}
+
+// The Camry's test 61811011 (ANL D3): a cold UDDS, the 10-minute key-off soak, a hot UDDS, measured
+// fuel flow throughout. Its calibration (on the warm UDDS 61811012) predicts it.
+struct SoakTrip {
+  VehicleParams params = load_vehicle(test::source_file("calibrations/camry_2018_xle_udds.model.json")).params;
+  Trip trip =
+      read_trip_csv(test::shared_data("real/anl_d3_2018_toyota_camry/61811011_udds_cold_soak_udds_hot.trip.csv"));
+
+  TripResult simulate(const Trip& t, bool history) const {
+    SimulationOptions options;
+    options.record_history = history;
+    VehicleState state = initial_state(params, start_coolant_c(t, options));
+    return simulate_trip(params, state, t, options);
+  }
+  double measured_co2_g() const {
+    const std::vector<double> rate = measured_co2_gps(trip, params.fuel_constants);
+    return integrate_trip(trip, rate, trip.time_s.front(), trip.time_s.back()).co2_g;
+  }
+};
+
+TEST(Simulation, AKeyOffSoakBurnsNothingAndTheCoolantCools) {
+  const SoakTrip soak;
+  const std::vector<KeyOff> key_offs = find_key_offs(soak.trip);
+  ASSERT_EQ(key_offs.size(), 1u);
+  const double from_s = soak.trip.time_s[key_offs[0].first], to_s = soak.trip.time_s[key_offs[0].last];
+  EXPECT_NEAR(to_s - from_s, 600.0, 10.0);  // the laboratory's 10-minute soak
+
+  const TripResult result = soak.simulate(soak.trip, true);
+  EXPECT_DOUBLE_EQ(result.key_off_s, to_s - from_s);
+  double soak_start_c = std::numeric_limits<double>::quiet_NaN(), previous_c = 0.0, soak_end_c = 0.0;
+  for (const StepRecord& record : result.history) {
+    if (record.time_s < from_s || record.time_s >= to_s) continue;
+    EXPECT_EQ(record.output.fuel_gps, 0.0) << record.time_s;
+    EXPECT_FALSE(record.output.engine_on) << record.time_s;
+    if (std::isnan(soak_start_c)) soak_start_c = previous_c = record.output.coolant_c;
+    EXPECT_LE(record.output.coolant_c, previous_c) << record.time_s;
+    previous_c = soak_end_c = record.output.coolant_c;
+  }
+  // Warm after the cold UDDS, cooled over the soak, still well above the 23 °C cell at the restart.
+  EXPECT_GT(soak_start_c, 70.0);
+  EXPECT_LT(soak_end_c, soak_start_c - 3.0);
+  EXPECT_GT(soak_end_c, 40.0);
+}
+
+TEST(Simulation, TheSoakTripIsPredictedCloserThanIdlingThroughIt) {
+  const SoakTrip soak;
+  const double measured_g = soak.measured_co2_g();
+  const TripResult soaked = soak.simulate(soak.trip, false);
+  Trip without_fuel = soak.trip;  // no signal shows the key-off: the model idles through the soak
+  without_fuel.fuel_ccps.clear();
+  const TripResult idled = soak.simulate(without_fuel, false);
+  EXPECT_EQ(idled.key_off_s, 0.0);
+  // What idling through it costs: about the car's measured warm idle, the standstills after the soak.
+  const std::vector<KeyOff> key_offs = find_key_offs(soak.trip);
+  ASSERT_EQ(key_offs.size(), 1u);
+  const std::vector<double> measured_gps = measured_co2_gps(soak.trip, soak.params.fuel_constants);
+  double idle_co2_g = 0.0, idle_s = 0.0;
+  for (std::size_t i = key_offs[0].last + 60; i + 1 < soak.trip.size(); ++i) {
+    if (soak.trip.speed_kmh[i] > 0.0 || soak.trip.speed_kmh[i + 1] > 0.0 || measured_gps[i] <= 0.0) continue;
+    const double dt_s = soak.trip.time_s[i + 1] - soak.trip.time_s[i];
+    idle_co2_g += measured_gps[i] * dt_s;
+    idle_s += dt_s;
+  }
+  ASSERT_GT(idle_s, 100.0);
+  const double idling_soak_g = idle_co2_g / idle_s * soaked.key_off_s;
+  EXPECT_NEAR((idled.co2_g - soaked.co2_g) / idling_soak_g, 1.0, 0.35);
+  // The stated tolerance of a calibrated car on its other city tests (docs/validation.md): ±5 %.
+  EXPECT_NEAR(soaked.co2_g / measured_g - 1.0, 0.0, 0.05);
+  EXPECT_LT(std::abs(soaked.co2_g - measured_g), std::abs(idled.co2_g - measured_g));
 }
 
 }  // namespace
