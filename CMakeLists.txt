@@ -60,6 +60,7 @@ add_library(lab2road_model
   src/fuel.cpp
   src/thermal.cpp
   src/electrics.cpp
+  src/air_conditioning.cpp
   src/effects.cpp
   src/generic_calibration.cpp
   src/vehicle_model.cpp

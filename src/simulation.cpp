@@ -139,6 +139,8 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
     input.grade_pct = grade_pct[k];
     input.accel_mps2 = trace_acceleration_mps2(trip, k, params.trace_acceleration_smoothing);
     input.ambient_c = ambient.at(k);
+    input.relative_humidity = options.relative_humidity.value_or(kDefaultRelativeHumidity);
+    input.air_conditioning = options.air_conditioning.value_or(AcMode::off);
     const bool key_off = in_key_off(key_offs, k, key_off_cursor);
     if (key_off) result.key_off_s += t1 - t0;
     for (long j = 0; j < substeps; ++j) {
@@ -176,7 +178,12 @@ const PhaseResult* find_phase(const std::vector<PhaseResult>& phases, const char
 }  // namespace
 
 ProcedureResult simulate_procedure(const VehicleParams& params, const TestProcedure& procedure,
-                                   const SimulationOptions& options) {
+                                   const SimulationOptions& run_options) {
+  // The procedure's test cell, where the run does not set its own.
+  SimulationOptions options = run_options;
+  if (!options.ambient_c) options.ambient_c = procedure.ambient_c;
+  if (!options.relative_humidity) options.relative_humidity = procedure.relative_humidity;
+  if (!options.air_conditioning) options.air_conditioning = procedure.air_conditioning;
   ProcedureResult result;
   result.name = procedure.name;
   result.weighting = procedure.weighting;

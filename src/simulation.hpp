@@ -17,9 +17,11 @@ inline constexpr double kColdEngineCoolant_c = 70.0;
 inline constexpr double kDefaultAmbient_c = 23.0;
 
 struct SimulationOptions {
-  double step_s = 0.0;                    // 0: one step per trip sample interval
-  std::optional<double> ambient_c;        // overrides the trip's ambient temperature
-  std::optional<double> start_coolant_c;  // overrides the trip's start temperature (default: ambient)
+  double step_s = 0.0;                      // 0: one step per trip sample interval
+  std::optional<double> ambient_c;          // overrides the trip's ambient temperature
+  std::optional<double> start_coolant_c;    // overrides the trip's start temperature (default: ambient)
+  std::optional<double> relative_humidity;  // 0..1; default: the procedure's, else kDefaultRelativeHumidity
+  std::optional<AcMode> air_conditioning;   // default: the procedure's, else off (docs/model.md)
   bool record_history = false;
 };
 

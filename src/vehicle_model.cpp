@@ -30,6 +30,17 @@ double cached_air_density_ratio(VehicleState& state, double altitude_m, double a
   return state.air_density_ratio;
 }
 
+const AcLoad& cached_ac_load(const AirConditioningParams& ac, VehicleState& state, const StepInput& input) {
+  if (input.air_conditioning != state.cached_ac_mode || input.ambient_c != state.cached_ac_ambient_c ||
+      input.relative_humidity != state.cached_ac_humidity) {
+    state.cached_ac_mode = input.air_conditioning;
+    state.cached_ac_ambient_c = input.ambient_c;
+    state.cached_ac_humidity = input.relative_humidity;
+    state.ac_load = ac_load(ac, input.ambient_c, input.relative_humidity, input.air_conditioning);
+  }
+  return state.ac_load;
+}
+
 // The engine's operating point from the wheels' demand, through the gearbox and the coupling.
 struct CrankPoint {
   double engine_speed_rpm;
@@ -128,9 +139,11 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
   const double wheel_power_kw = force_n * speed_mps / 1000.0;
   out.wheel_power_kw = wheel_power_kw;
 
-  const double electric_load_w = params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw;
+  const AcLoad& ac = cached_ac_load(params.air_conditioning, state, input);
+  const double electric_load_w =
+      params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw + ac.electric_w;
   const double auxiliary_kw =
-      engine.auxiliary_power_kw +
+      engine.auxiliary_power_kw + ac.compressor_kw +
       effects.auxiliary_load_ambient_kw_per_k * std::max(0.0, input.ambient_c - kAuxiliaryAmbientThreshold_c);
 
   // Gear and the gearbox input speed.

@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 
+#include "air_conditioning.hpp"
 #include "drivetrain.hpp"
 #include "effects.hpp"
 #include "electrics.hpp"
@@ -34,6 +35,7 @@ struct VehicleParams {
   WillansParams willans;
   ThermalParams thermal;
   ElectricsParams electrics;
+  AirConditioningParams air_conditioning = generic_air_conditioning();
   Effects effects;
   // How a trip's 1 Hz speed trace drives the model (simulate_trip): 0, each interval's own acceleration
   // (exact for a speed linear between samples, as a dyno drives a cycle); 1, the mean of the central
@@ -53,6 +55,11 @@ struct VehicleState {
   double cached_altitude_m = std::numeric_limits<double>::quiet_NaN();
   double cached_ambient_c = std::numeric_limits<double>::quiet_NaN();
   double air_density_ratio = 1.0;
+  // The A/C's load likewise, when ambient, humidity or its mode change.
+  double cached_ac_ambient_c = std::numeric_limits<double>::quiet_NaN();
+  double cached_ac_humidity = std::numeric_limits<double>::quiet_NaN();
+  AcMode cached_ac_mode = AcMode::off;
+  AcLoad ac_load;
 };
 
 VehicleState initial_state(const VehicleParams& params, double start_coolant_c);
@@ -63,6 +70,8 @@ struct StepInput {
   double grade_pct = 0.0;   // rise over run, percent
   double altitude_m = 0.0;
   double ambient_c = 23.0;
+  double relative_humidity = kDefaultRelativeHumidity;  // 0..1, for the A/C's latent load
+  AcMode air_conditioning = AcMode::off;                // off unless the run or procedure says (docs/model.md)
 };
 
 struct StepOutput {

@@ -12,6 +12,7 @@ add_executable(model_tests
   src/gearbox_test.cpp
   src/thermal_test.cpp
   src/electrics_test.cpp
+  src/air_conditioning_test.cpp
   src/effects_test.cpp
   src/generic_calibration_test.cpp
   src/io/vehicle_json_test.cpp

@@ -34,6 +34,7 @@ const std::vector<NamedCycle>& named_cycles() {
       {"udds", "udds.csv", {{"bag1", 0, 505}, {"bag2", 505, 1369}}},
       {"hwfet", "hwfet.csv", {{"hwfet", 0, 765}}},
       {"us06", "us06.csv", {{"us06", 0, 600}}},
+      {"sc03", "sc03.csv", {{"sc03", 0, 600}}},
   };
   return cycles;
 }
@@ -86,7 +87,13 @@ TestProcedure load_procedure(const std::string& name_or_path, const std::filesys
   for (const auto& cycle : named_cycles()) {
     if (name_or_path == cycle.name) {
       procedure.segments.push_back({load_named(cycle), 0.0});
-      procedure.hot_start = name_or_path == "hwfet" || name_or_path == "us06";
+      procedure.hot_start = name_or_path == "hwfet" || name_or_path == "us06" || name_or_path == "sc03";
+      if (name_or_path == "sc03") {
+        // 40 CFR 86.161: 95 °F, 100 grains of water per pound of dry air (40 % at 35 °C), A/C on.
+        procedure.ambient_c = kSc03Ambient_c;
+        procedure.relative_humidity = kSc03RelativeHumidity;
+        procedure.air_conditioning = AcMode::on;
+      }
       return procedure;
     }
   }

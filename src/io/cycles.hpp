@@ -3,9 +3,11 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "air_conditioning.hpp"
 #include "trip.hpp"
 
 namespace lab2road {
@@ -14,6 +16,10 @@ enum class Weighting {
   distance,   // total CO2 / total distance
   epa_ftp75,  // 0.43·(bag1 + bag2)/(d1 + d2) + 0.57·(bag3 + bag2)/(d3 + d2)
 };
+
+// The SC03 (A/C) test cell: 35 °C and 100 grains of water per pound of dry air, about 40 % at 35 °C.
+inline constexpr double kSc03Ambient_c = 35.0;
+inline constexpr double kSc03RelativeHumidity = 0.40;
 
 struct ProcedureSegment {
   Trip trip;
@@ -25,6 +31,11 @@ struct TestProcedure {
   std::vector<ProcedureSegment> segments;
   Weighting weighting = Weighting::distance;
   bool hot_start = false;  // the procedure starts with a warm engine (HWFET, US06 follow a warm-up)
+  // The test cell a procedure prescribes (SC03: 35 °C, 40 % humidity, A/C on at full cooling); none: the
+  // trip's or the run's own. SimulationOptions override them.
+  std::optional<double> ambient_c;
+  std::optional<double> relative_humidity;
+  std::optional<AcMode> air_conditioning;
 };
 
 // The names `load_procedure` knows, for --help and messages.

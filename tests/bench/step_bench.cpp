@@ -48,6 +48,29 @@ void BM_Step(benchmark::State& bench) {
 }
 BENCHMARK(BM_Step)->DenseRange(0, 2);
 
+// The automatic car on a hot day with the A/C running: its load is cached in the state (docs/model.md),
+// so it should cost what BM_Step/2 does.
+void BM_StepAcOn(benchmark::State& bench) {
+  const VehicleParams params = vehicle(2);
+  std::vector<StepInput> inputs = wltc_inputs();
+  for (StepInput& input : inputs) {
+    input.ambient_c = 35.0;
+    input.air_conditioning = AcMode::on;
+  }
+  VehicleState state = initial_state(params, 85.0);
+  std::size_t i = 0;
+  for (auto _ : bench) {
+    benchmark::DoNotOptimize(step(params, state, inputs[i], 1.0));
+    if (++i == inputs.size()) {
+      i = 0;
+      state = initial_state(params, 85.0);
+    }
+  }
+  bench.SetItemsProcessed(bench.iterations());
+  bench.SetLabel(kVehicles[2]);
+}
+BENCHMARK(BM_StepAcOn);
+
 // 1000 vehicles of the three models, each at its own point of the cycle, advanced together.
 void BM_StepBatch(benchmark::State& bench) {
   constexpr std::size_t kFleet = 1000;

@@ -284,5 +284,25 @@ TEST(Simulation, TheSoakTripIsPredictedCloserThanIdlingThroughIt) {
   EXPECT_LT(std::abs(soaked.co2_g - measured_g), std::abs(idled.co2_g - measured_g));
 }
 
+TEST(Simulation, Sc03RunsTheAcAndOtherCyclesDoNot) {
+  const VehicleParams params = calibration("camry_2018_xle.vehicle.json");
+  const double sc03_gkm = co2_gkm(params, "sc03");
+  SimulationOptions ac_off;
+  ac_off.air_conditioning = AcMode::off;
+  const double sc03_off_gkm = co2_gkm(params, "sc03", ac_off);
+  // The compressor's 1–3 kW over 600 s and 5.8 km: 10–40 % more CO2 on a mid-size car.
+  EXPECT_GT(sc03_gkm, 1.10 * sc03_off_gkm);
+  EXPECT_LT(sc03_gkm, 1.40 * sc03_off_gkm);
+  // At the lab's 23 °C the A/C is off unless asked for, and automatic mode leaves it off there too.
+  SimulationOptions automatic;
+  automatic.air_conditioning = AcMode::automatic;
+  EXPECT_DOUBLE_EQ(co2_gkm(params, "ftp75", automatic), co2_gkm(params, "ftp75"));
+  SimulationOptions hot_automatic = automatic;
+  hot_automatic.ambient_c = 35.0;
+  SimulationOptions hot = hot_automatic;
+  hot.air_conditioning = AcMode::off;
+  EXPECT_GT(co2_gkm(params, "hwfet", hot_automatic), co2_gkm(params, "hwfet", hot));
+}
+
 }  // namespace
 }  // namespace lab2road

@@ -176,5 +176,29 @@ TEST(Cycles, MissingCyclesDirectoryIsAnInputErrorSayingWhereToLook) {
   }
 }
 
+TEST(Cycles, Sc03IsTheEpaAcTestInItsHotHumidCell) {
+  // EPA: 596 s, 3.6 mi (5.8 km), top 54.8 mph (88.2 km/h), mean 21.6 mph (34.8 km/h); 40 CFR 86.161's
+  // cell: 95 °F, 100 grains of water per pound of dry air, the A/C on.
+  const TestProcedure sc03 = load_procedure("sc03", kCyclesDir);
+  ASSERT_EQ(sc03.segments.size(), 1u);
+  const Trip& trip = sc03.segments[0].trip;
+  EXPECT_GE(trip.time_s.back(), 596.0);
+  EXPECT_LE(trip.time_s.back(), 600.0);
+  EXPECT_NEAR(distance_km(trip), 5.8, 0.06);
+  EXPECT_NEAR(max_speed_kmh(trip), 88.2, 0.1);
+  EXPECT_NEAR(distance_km(trip) / (596.0 / 3600.0), 34.8, 0.3);
+  EXPECT_TRUE(sc03.hot_start);
+  EXPECT_EQ(sc03.ambient_c, kSc03Ambient_c);
+  EXPECT_EQ(sc03.relative_humidity, kSc03RelativeHumidity);
+  EXPECT_EQ(sc03.air_conditioning, AcMode::on);
+  EXPECT_NE(cycle_names().find("sc03"), std::string::npos);
+  // Every other cycle leaves the test cell to the trip or the run.
+  for (const char* name : {"udds", "hwfet", "us06", "ftp75"}) {
+    const TestProcedure procedure = load_procedure(name, kCyclesDir);
+    EXPECT_FALSE(procedure.ambient_c.has_value()) << name;
+    EXPECT_FALSE(procedure.air_conditioning.has_value()) << name;
+  }
+}
+
 }  // namespace
 }  // namespace lab2road
