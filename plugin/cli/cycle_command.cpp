@@ -133,6 +133,29 @@ std::vector<std::string> run_warnings(const LoadedVehicle& vehicle, const TestPr
   return warnings;
 }
 
+// --humidity-pct: dry to saturated air.
+constexpr Range kHumidityOption{0, 100, "%"};
+
+AcMode ac_mode(const std::string& name) {
+  if (name == "off") return AcMode::off;
+  if (name == "automatic") return AcMode::automatic;
+  if (name == "on") return AcMode::on;
+  throw std::invalid_argument("--ac: unknown mode '" + name + "'; expected one of: off, automatic, on");
+}
+
+// The run's options from the command line; the test cell it names (ambient, humidity, A/C) overrides
+// the procedure's (SC03's 35 °C, 40 %, A/C on).
+SimulationOptions simulation_options(const po::variables_map& vm, double step_s, bool history) {
+  SimulationOptions sim;
+  sim.step_s = step_s;
+  sim.ambient_c = checked_option(vm, "ambient-c", kAmbientOption);
+  sim.start_coolant_c = checked_option(vm, "start-coolant-c", kStartCoolantOption);
+  if (const auto pct = checked_option(vm, "humidity-pct", kHumidityOption)) sim.relative_humidity = *pct / 100.0;
+  if (vm.count("ac")) sim.air_conditioning = ac_mode(vm["ac"].as<std::string>());
+  sim.record_history = history;
+  return sim;
+}
+
 }  // namespace
 
 int cycle_command(int argc, const char* const* argv) {
@@ -147,6 +170,8 @@ int cycle_command(int argc, const char* const* argv) {
                                                     "vehicle spec (*.vehicle.json) or calibrated model (*.model.json)")(
       "cycle", po::value(&cycle)->required(), ("cycle name (" + cycle_names() + ") or a trip CSV path").c_str())(
       "ambient-c", po::value<double>(), "ambient temperature, °C (default: the trip's, else 23)")(
+      "humidity-pct", po::value<double>(), "relative humidity, % (default: the cycle's, else 40), for the A/C")(
+      "ac", po::value<std::string>(), "A/C: off, automatic (on from 25 °C) or on (default: the cycle's, else off)")(
       "start-coolant-c", po::value<double>(),
       "coolant temperature at the start, °C (default: the trip's first row, else ambient: a cold start)")(
       "step-s", po::value(&step_s)->default_value(0.0), "step length, s (0: one step per sample of the cycle)")(
@@ -177,11 +202,7 @@ int cycle_command(int argc, const char* const* argv) {
   const TestProcedure procedure =
       load_procedure(cycle, cycles_dir.empty() ? cli::cycles_dir() : std::filesystem::path(cycles_dir));
 
-  SimulationOptions sim;
-  sim.step_s = step_s;
-  sim.ambient_c = checked_option(vm, "ambient-c", kAmbientOption);
-  sim.start_coolant_c = checked_option(vm, "start-coolant-c", kStartCoolantOption);
-  sim.record_history = !timeseries_path.empty();
+  const SimulationOptions sim = simulation_options(vm, step_s, !timeseries_path.empty());
   const ProcedureResult result = simulate_procedure(vehicle.params, procedure, sim);
 
   const std::vector<std::string> warnings = run_warnings(vehicle, procedure, result);

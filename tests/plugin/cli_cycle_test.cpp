@@ -77,6 +77,32 @@ TEST(CliCycle, OptionsChangeTheResultTheExpectedWay) {
   EXPECT_NEAR(gkm("--step-s 0.1") / base, 1.0, 0.01);
 }
 
+TEST(CliCycle, TheAcAndHumidityOptionsSetTheTestCell) {
+  const auto run_json = [](const std::string& extra) {
+    const CliRun r = run("cycle --vehicle " + kVehicle + " --json " + extra, false);
+    EXPECT_EQ(r.status, 0) << r.out;
+    return nlohmann::json::parse(r.out);
+  };
+  // SC03 runs its own cell (35 °C, A/C on); --ac off takes the compressor away, humidity adds to it.
+  const double sc03 = run_json("--cycle sc03")["co2_gkm"].get<double>();
+  EXPECT_EQ(run_json("--cycle sc03")["ambient_c"].get<double>(), 35.0);
+  EXPECT_LT(run_json("--cycle sc03 --ac off")["co2_gkm"].get<double>(), sc03);
+  EXPECT_GT(run_json("--cycle sc03 --humidity-pct 80")["co2_gkm"].get<double>(), sc03);
+  // Any cycle: off by default, automatic turns it on in the heat only.
+  const double hot = run_json("--cycle udds --ambient-c 35")["co2_gkm"].get<double>();
+  EXPECT_GT(run_json("--cycle udds --ambient-c 35 --ac automatic")["co2_gkm"].get<double>(), hot);
+  EXPECT_EQ(run_json("--cycle udds --ac automatic")["co2_gkm"].get<double>(),
+            run_json("--cycle udds")["co2_gkm"].get<double>());
+  // Bad values name the option and what was expected.
+  const CliRun bad_mode = run("cycle --vehicle " + kVehicle + " --cycle udds --ac max");
+  EXPECT_EQ(bad_mode.status, 2);
+  EXPECT_NE(bad_mode.out.find("--ac: unknown mode 'max'; expected one of: off, automatic, on"), std::string::npos)
+      << bad_mode.out;
+  const CliRun bad_humidity = run("cycle --vehicle " + kVehicle + " --cycle udds --humidity-pct 140");
+  EXPECT_EQ(bad_humidity.status, 2);
+  EXPECT_NE(bad_humidity.out.find("--humidity-pct"), std::string::npos) << bad_humidity.out;
+}
+
 TEST(CliCycle, HelpListsTheOptions) {
   const CliRun r = run("cycle --help");
   EXPECT_EQ(r.status, 0);
