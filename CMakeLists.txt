@@ -60,10 +60,12 @@ add_library(lab2road_model
   src/fuel.cpp
   src/thermal.cpp
   src/electrics.cpp
+  src/air_conditioning.cpp
   src/effects.cpp
   src/generic_calibration.cpp
   src/vehicle_model.cpp
   src/simulation.cpp
+  src/key_off.cpp
   src/signal_quality.cpp
   src/validation.cpp
   src/calibration.cpp

@@ -17,9 +17,11 @@ inline constexpr double kColdEngineCoolant_c = 70.0;
 inline constexpr double kDefaultAmbient_c = 23.0;
 
 struct SimulationOptions {
-  double step_s = 0.0;                    // 0: one step per trip sample interval
-  std::optional<double> ambient_c;        // overrides the trip's ambient temperature
-  std::optional<double> start_coolant_c;  // overrides the trip's start temperature (default: ambient)
+  double step_s = 0.0;                      // 0: one step per trip sample interval
+  std::optional<double> ambient_c;          // overrides the trip's ambient temperature
+  std::optional<double> start_coolant_c;    // overrides the trip's start temperature (default: ambient)
+  std::optional<double> relative_humidity;  // 0..1; default: the procedure's, else kDefaultRelativeHumidity
+  std::optional<AcMode> air_conditioning;   // default: the procedure's, else off (docs/model.md)
   bool record_history = false;
 };
 
@@ -44,11 +46,13 @@ struct TripResult {
   std::size_t steps = 0, power_limited_steps = 0;
   double power_limited_s = 0.0;  // time the demand exceeded the full-load power (the engine at full load)
   double start_coolant_c = 0.0, end_coolant_c = 0.0;
+  double key_off_s = 0.0;  // time in the trip's key-off soaks (key_off.hpp), simulated with the engine off
   std::vector<PhaseResult> phases;
   std::vector<StepRecord> history;
 };
 
-// Advances `state` over the trip (the caller owns the state, so trips can follow one another).
+// Advances `state` over the trip (the caller owns the state, so trips can follow one another). The
+// trip's key-off soaks (key_off.hpp) are simulated with the engine off: no fuel, the coolant cooling.
 TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const Trip& trip,
                          const SimulationOptions& options);
 
