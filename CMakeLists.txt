@@ -60,6 +60,10 @@ add_library(lab2road_model
   src/fuel.cpp
   src/thermal.cpp
   src/electrics.cpp
+  src/battery.cpp
+  src/electric_machine.cpp
+  src/power_electronics.cpp
+  src/charger.cpp
   src/effects.cpp
   src/generic_calibration.cpp
   src/vehicle_model.cpp

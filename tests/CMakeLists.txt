@@ -12,6 +12,10 @@ add_executable(model_tests
   src/gearbox_test.cpp
   src/thermal_test.cpp
   src/electrics_test.cpp
+  src/battery_test.cpp
+  src/electric_machine_test.cpp
+  src/power_electronics_test.cpp
+  src/charger_test.cpp
   src/effects_test.cpp
   src/generic_calibration_test.cpp
   src/io/vehicle_json_test.cpp
