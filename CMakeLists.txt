@@ -64,8 +64,10 @@ add_library(lab2road_model
   src/electric_machine.cpp
   src/power_electronics.cpp
   src/charger.cpp
+  src/electric_drive.cpp
   src/effects.cpp
   src/generic_calibration.cpp
+  src/generic_electric.cpp
   src/vehicle_model.cpp
   src/simulation.cpp
   src/signal_quality.cpp

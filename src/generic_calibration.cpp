@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "environment.hpp"
+#include "generic_electric.hpp"
 #include "io/text_format.hpp"
 #include "units.hpp"
 #include "wheels.hpp"
@@ -312,12 +313,17 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   set_masses(spec.vehicle, p, result.derived);
   set_road_load(spec.vehicle, p, result.derived);
   set_wheels(spec.vehicle, p, result.derived);
-  const bool turbo = set_engine(spec, p, result.derived);
+  // An electric car's stand-in engine and gearbox are not its own: what their defaults supplied is
+  // not said.
+  Derived stand_in_derived;
+  Derived& engine_derived = spec.powertrain == Powertrain::electric ? stand_in_derived : result.derived;
+  const bool turbo = set_engine(spec, p, engine_derived);
   set_willans_and_thermal(spec, turbo, p);
   set_drivetrain(spec, p);
-  set_gear_ratios(spec, p, result.derived);
+  set_gear_ratios(spec, p, engine_derived);
   set_shift_strategy(spec, p);
   set_electrics(spec, p);
+  if (spec.powertrain == Powertrain::electric) set_electric_drive(spec, p, result.derived);
   return result;
 }
 

@@ -92,6 +92,7 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
   TripResult result;
   for (const Phase& phase : trip.phases) result.phases.push_back({phase.name, phase.start_s, phase.end_s});
   result.start_coolant_c = state.coolant_c;
+  result.start_soc = state.soc;
   const std::vector<double> grade_pct = trip_grade_pct(trip);
   static const std::vector<double> kNoSignal;
   HeldSignal ambient(options.ambient_c ? kNoSignal : trip.ambient_temp_c, start_ambient_c(trip, options));
@@ -122,7 +123,10 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
 
       const double distance_km = input.speed_mps * h_s / 1000.0;
       const double co2_g = out.co2_gps * h_s, fuel_g = out.fuel_gps * h_s;
+      const double battery_wh = out.battery_kw * h_s / 3.6, wall_wh = out.wall_kw * h_s / 3.6;
       result.distance_km += distance_km;
+      result.battery_wh += battery_wh;
+      result.wall_wh += wall_wh;
       result.co2_g += co2_g;
       result.fuel_g += fuel_g;
       if (cold) result.cold_co2_g += co2_g;
@@ -137,12 +141,15 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
         phase.distance_km += distance_km;
         phase.co2_g += co2_g;
         phase.fuel_g += fuel_g;
+        phase.battery_wh += battery_wh;
+        phase.wall_wh += wall_wh;
       }
       if (options.record_history) result.history.push_back({time_s, input, out});
     }
   }
   result.duration_s = trip.time_s.back() - trip.time_s.front();
   result.end_coolant_c = state.coolant_c;
+  result.end_soc = state.soc;
   return result;
 }
 
@@ -163,6 +170,7 @@ ProcedureResult simulate_procedure(const VehicleParams& params, const TestProced
   result.start_coolant_c =
       procedure.hot_start && !options.start_coolant_c ? params.thermal.thermostat_c : start_coolant_c(first, options);
   VehicleState state = initial_state(params, result.start_coolant_c);
+  result.start_soc = state.soc;
   for (const ProcedureSegment& segment : procedure.segments) {
     if (segment.soak_before_s > 0.0) {
       // Key off, parked: the engine cools; the next start is a new start for start-stop and gears.
@@ -176,6 +184,8 @@ ProcedureResult simulate_procedure(const VehicleParams& params, const TestProced
     result.co2_g += trip.co2_g;
     result.fuel_g += trip.fuel_g;
     result.cold_co2_g += trip.cold_co2_g;
+    result.battery_wh += trip.battery_wh;
+    result.wall_wh += trip.wall_wh;
     result.phases.insert(result.phases.end(), trip.phases.begin(), trip.phases.end());
     result.segments.push_back(std::move(trip));
   }
@@ -194,10 +204,18 @@ ProcedureResult simulate_procedure(const VehicleParams& params, const TestProced
     };
     result.co2_gkm = weighted(&PhaseResult::co2_g);
     result.fuel_l_per_100km = weighted(&PhaseResult::fuel_g) / density_g_per_l * 100.0;
+    result.battery_wh_per_km = weighted(&PhaseResult::battery_wh);
+    result.wall_wh_per_km = weighted(&PhaseResult::wall_wh);
   } else {
-    result.co2_gkm = result.distance_km > 0.0 ? result.co2_g / result.distance_km : 0.0;
+    const auto per_km = [&result](double amount) {
+      return result.distance_km > 0.0 ? amount / result.distance_km : 0.0;
+    };
+    result.co2_gkm = per_km(result.co2_g);
     result.fuel_l_per_100km = litres_per_100km(result.fuel_g, result.distance_km);
+    result.battery_wh_per_km = per_km(result.battery_wh);
+    result.wall_wh_per_km = per_km(result.wall_wh);
   }
+  result.end_soc = state.soc;
   return result;
 }
 

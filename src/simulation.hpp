@@ -27,7 +27,9 @@ struct PhaseResult {
   std::string name;
   double start_s = 0.0, end_s = 0.0;
   double distance_km = 0.0, co2_g = 0.0, fuel_g = 0.0;
+  double battery_wh = 0.0, wall_wh = 0.0;  // electric: out of the drive battery's cells; from the wall
   double co2_gkm() const { return distance_km > 0.0 ? co2_g / distance_km : 0.0; }
+  double wall_wh_per_km() const { return distance_km > 0.0 ? wall_wh / distance_km : 0.0; }
 };
 
 struct StepRecord {
@@ -44,6 +46,10 @@ struct TripResult {
   std::size_t steps = 0, power_limited_steps = 0;
   double power_limited_s = 0.0;  // time the demand exceeded the full-load power (the engine at full load)
   double start_coolant_c = 0.0, end_coolant_c = 0.0;
+  // Electric: the energy out of the drive battery's cells (net of recuperation; what its state of
+  // charge says) and what the wall gives to put it back; the state of charge at both ends.
+  double battery_wh = 0.0, wall_wh = 0.0;
+  double start_soc = 0.0, end_soc = 0.0;
   std::vector<PhaseResult> phases;
   std::vector<StepRecord> history;
 };
@@ -57,6 +63,10 @@ struct ProcedureResult {
   double co2_gkm = 0.0, fuel_l_per_100km = 0.0;  // weighted as the procedure prescribes
   double distance_km = 0.0, duration_s = 0.0, co2_g = 0.0, fuel_g = 0.0, cold_co2_g = 0.0;
   double ambient_c = 0.0, start_coolant_c = 0.0;
+  // Electric: totals, and per km weighted as the CO2 is (the FTP-75's bags); the drive battery's
+  // state of charge at the start and the end.
+  double battery_wh = 0.0, wall_wh = 0.0, battery_wh_per_km = 0.0, wall_wh_per_km = 0.0;
+  double start_soc = 0.0, end_soc = 0.0;
   Weighting weighting = Weighting::distance;
   std::vector<PhaseResult> phases;
   std::vector<TripResult> segments;

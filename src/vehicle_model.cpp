@@ -12,7 +12,8 @@ namespace lab2road {
 VehicleState initial_state(const VehicleParams& params, double start_coolant_c) {
   VehicleState state;
   state.coolant_c = start_coolant_c;
-  state.soc = params.electrics.balance_soc;
+  state.soc =
+      params.powertrain == Powertrain::electric ? params.electric_drive.initial_soc : params.electrics.balance_soc;
   return state;
 }
 
@@ -114,9 +115,41 @@ inline double run_engine(const VehicleParams& params, VehicleState& state, const
   return alternator_w;
 }
 
+// A battery-electric car's step: the wheels' demand through electric_drive to the drive battery.
+StepOutput step_electric(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s) {
+  const Effects& effects = params.effects;
+  const ElectricDriveParams& drive = params.electric_drive;
+  const double speed_mps = std::max(0.0, input.speed_mps);
+  StepOutput out;
+  const double density_ratio = cached_air_density_ratio(state, input.altitude_m, input.ambient_c);
+  const double force_n =
+      wheel_force_n(params.road_load, effects, speed_mps, input.accel_mps2, input.grade_pct, density_ratio);
+  out.wheel_power_kw = force_n * speed_mps / 1000.0;
+  // The 12 V consumers and the A/C (the effects' loads) are the battery's too: no engine carries them.
+  const double low_voltage_w = params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw;
+  const double high_voltage_w =
+      drive.high_voltage_auxiliary_w +
+      1000.0 * effects.auxiliary_load_ambient_kw_per_k * std::max(0.0, input.ambient_c - kAuxiliaryAmbientThreshold_c);
+  const ElectricDriveFlow flow = electric_drive_flow(drive, state.soc, force_n, speed_mps, params.dynamic_radius_m,
+                                                     low_voltage_w, high_voltage_w, dt_s);
+  out.power_limited = flow.power_limited;
+  out.motor_kw = flow.shaft_w / 1000.0;
+  out.motor_speed_rpm = flow.machine_speed_rpm;
+  out.battery_kw = flow.battery.chemical_w / 1000.0;
+  out.wall_kw = out.battery_kw * wall_energy_per_cell_energy(drive.charger, drive.battery, state.soc);
+  state.soc = next_battery_soc(drive.battery, state.soc, flow.battery.chemical_w, dt_s);
+  // No engine heat: the stand-in coolant only follows the ambient, as the state's other users expect.
+  state.coolant_c = next_coolant_c(params.thermal, state.coolant_c, 0.0, input.ambient_c, speed_mps, dt_s);
+  state.time_since_start_s += dt_s;
+  out.coolant_c = state.coolant_c;
+  out.soc = state.soc;
+  return out;
+}
+
 }  // namespace
 
 StepOutput step(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s) {
+  if (params.powertrain == Powertrain::electric) return step_electric(params, state, input, dt_s);
   const EngineParams& engine = params.engine;
   const Effects& effects = params.effects;
   const double speed_mps = std::max(0.0, input.speed_mps);
@@ -155,9 +188,6 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
     state.overrun_s = 0.0;
   }
   out.engine_on = engine_on;
-  // An electric drive burns nothing: no tailpipe CO2, no fuel, and no engine heat (the stand-in
-  // engine only keeps the state the batch steps).
-  if (params.powertrain == Powertrain::electric) out.fuel_gps = 0.0;
   out.co2_gps = out.fuel_gps * params.fuel_constants.co2_g_per_fuel_g;
 
   const double fuel_power_w = out.fuel_gps * params.fuel_constants.lower_heating_value_kj_per_kg;

@@ -9,6 +9,7 @@
 
 #include "drivetrain.hpp"
 #include "effects.hpp"
+#include "electric_drive.hpp"
 #include "electrics.hpp"
 #include "engine.hpp"
 #include "fuel.hpp"
@@ -22,7 +23,7 @@ namespace lab2road {
 struct VehicleParams {
   std::string id;
   VehicleCategory category = VehicleCategory::passenger;  // the class of vehicle (its spec's)
-  Powertrain powertrain = Powertrain::conventional;       // electric: step() burns no fuel
+  Powertrain powertrain = Powertrain::conventional;       // electric: step() drives electric_drive, burns no fuel
   FuelType fuel = FuelType::gasoline;
   FuelProperties fuel_constants = fuel_properties(FuelType::gasoline);
   RoadLoadParams road_load;
@@ -33,7 +34,10 @@ struct VehicleParams {
   EngineParams engine;
   WillansParams willans;
   ThermalParams thermal;
-  ElectricsParams electrics;
+  ElectricsParams electrics;  // electric: only the 12 V consumers' load (fed by the DC/DC)
+  // A battery-electric car's powertrain (used when powertrain is electric; the engine, gearbox and
+  // fuel above are then a stand-in that step() does not use).
+  ElectricDriveParams electric_drive;
   Effects effects;
   // How a trip's 1 Hz speed trace drives the model (simulate_trip): 0, each interval's own acceleration
   // (exact for a speed linear between samples, as a dyno drives a cycle); 1, the mean of the central
@@ -45,7 +49,7 @@ struct VehicleParams {
 
 struct VehicleState {
   double coolant_c = 23.0;
-  double soc = 0.8;
+  double soc = 0.8;  // the 12 V battery's; an electric car's drive battery's (its 12 V one is kept by the DC/DC)
   GearState gear;
   double time_since_start_s = 0.0;
   double overrun_s = 0.0;  // how long the engine has been on overrun (driven by the wheels), for the cut delay
@@ -72,11 +76,17 @@ struct StepOutput {
   double engine_power_kw = 0.0;  // at the crankshaft, including auxiliaries and alternator
   double wheel_power_kw = 0.0;
   double coolant_c = 0.0;  // at the end of the step
-  double soc = 0.0;        // battery state of charge, 0..1, at the end of the step
+  double soc = 0.0;        // battery state of charge, 0..1, at the end of the step (electric: the drive battery's)
   int gear = 0;
   bool engine_on = false;
   bool fuel_cut = false;
   bool power_limited = false;  // the demand exceeded the full-load power and was capped
+  // Electric powertrain (zero otherwise): the drive battery's cells (what its state of charge counts;
+  // negative charging), the same energy as the wall will give it back, and the motor's shaft.
+  double battery_kw = 0.0;
+  double wall_kw = 0.0;
+  double motor_kw = 0.0;
+  double motor_speed_rpm = 0.0;
 };
 
 // Advances one vehicle by dt_s (0.1 s … 1 s and beyond: every rate is integrated over the step).

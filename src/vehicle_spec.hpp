@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "battery.hpp"
 #include "fuel.hpp"
 #include "gearbox.hpp"
 
@@ -100,6 +101,29 @@ struct BodySpec {
   std::optional<double> electric_load_w;
 };
 
+// An electric car's drive battery, traction motor and charger, as its maker or the EPA list gives
+// them; every key optional (docs/formats.md: the generic value when missing).
+struct BatterySpec {
+  std::optional<double> capacity_kwh;  // usable
+  std::optional<BatteryChemistry> chemistry;
+  std::optional<double> voltage_v;  // nominal
+  std::optional<double> resistance_ohm;
+  std::optional<double> max_discharge_kw;
+  std::optional<double> max_charge_kw;
+};
+
+struct MotorSpec {
+  std::optional<double> rated_power_kw;  // peak
+  std::optional<double> peak_torque_nm;
+  std::optional<double> max_speed_rpm;
+  std::optional<double> reduction_ratio;  // motor over wheel speed (the EPA list's axle ratio)
+};
+
+struct ChargerSpec {
+  std::optional<double> efficiency;  // fraction, socket to battery terminals
+  std::optional<double> power_kw;
+};
+
 struct VehicleSpec {
   std::string id;
   VehicleCategory category = VehicleCategory::passenger;
@@ -108,6 +132,9 @@ struct VehicleSpec {
   EngineSpec engine;                   // electric: the class's generic stand-in, never burning fuel
   TransmissionSpec transmission;
   BodySpec vehicle;
+  BatterySpec battery;  // electric only
+  MotorSpec motor;
+  ChargerSpec charger;
 };
 
 }  // namespace lab2road

@@ -16,6 +16,8 @@ add_executable(model_tests
   src/electric_machine_test.cpp
   src/power_electronics_test.cpp
   src/charger_test.cpp
+  src/electric_drive_test.cpp
+  src/generic_electric_test.cpp
   src/effects_test.cpp
   src/generic_calibration_test.cpp
   src/io/vehicle_json_test.cpp

@@ -295,19 +295,87 @@ Powertrain read_powertrain(SpecReader& reader, const json& root) {
 }
 
 // An electric spec burns no fuel: a combustion engine, gearbox or fuel in it could not take effect,
-// so each is an error. The batch still steps a state for it, that of its class's generic model.
+// so each is an error (its motor, battery and charger have their own sections). The parameters keep
+// its class's generic engine as a stand-in that the electric step does not use.
 void use_electric_stand_in(const SpecReader& reader, const json& root, VehicleSpec& spec) {
   for (const char* key : {"fuel", "engine", "transmission"}) {
     if (root.contains(key)) {
       reader.fail(key,
-                  "not expected with \"powertrain\": \"electric\" (an electric drive burns no fuel, and "
-                  "its energy use is not modelled yet); remove it");
+                  "not expected with \"powertrain\": \"electric\" (an electric drive has no engine, "
+                  "gearbox or fuel: its sections are \"motor\", \"battery\" and \"charger\"); remove it");
     }
   }
   const VehicleSpec stand_in = generic_class_spec(spec.category);
   spec.fuel = stand_in.fuel;
   spec.engine = stand_in.engine;
   spec.transmission = stand_in.transmission;
+}
+
+// The ranges of the electric sections: from a city car's 15 kWh to a truck's 1000 kWh; 48 V to
+// 1000 V packs; a moped's 1 kW motor to a truck's 1000 kW; single reductions of 3 to 20 (the EPA
+// 2022 electric cars: 4.35 to 12.6).
+const KeyRange kBatteryKwh{{1, 1500, "kWh"}, "give kWh (a value above 1500 looks like Wh)"};
+const KeyRange kPackVoltage{{24, 1200, "V"}, ""};
+const KeyRange kPackResistance{{0.001, 2, "Ω"}, "give ohms (a value above 2 looks like milliohms)"};
+const KeyRange kBatteryPower{{1, 2000, "kW"}, ""};
+const KeyRange kMotorPower{{1, 1500, "kW"}, "give kW (1 hp = 0.7457 kW)"};
+const KeyRange kMotorTorque{{5, 20000, "N·m"}, ""};
+const KeyRange kMotorSpeed{{1000, 30000, "rpm"}, ""};
+const KeyRange kReduction{{1, 25, "-"}, ""};
+const KeyRange kChargerEfficiency{{0.5, 1.0, "fraction"}, "a value above 1 looks like percent: give 0.88"};
+const KeyRange kChargerPower{{1, 400, "kW"}, ""};
+
+void parse_battery(SpecReader& reader, const json& root, BatterySpec& battery) {
+  const json& section = reader.section(root, "battery", false);
+  const std::string b = "battery.";
+  battery.capacity_kwh = reader.number(section, b, "capacity_kwh", kBatteryKwh);
+  if (const std::string name = reader.choice(section, b, "chemistry", kBatteryChemistryNames, false); !name.empty())
+    battery.chemistry = *chemistry_from_name(name);
+  battery.voltage_v = reader.number(section, b, "voltage_v", kPackVoltage);
+  battery.resistance_ohm = reader.number(section, b, "resistance_ohm", kPackResistance);
+  battery.max_discharge_kw = reader.number(section, b, "max_discharge_kw", kBatteryPower);
+  battery.max_charge_kw = reader.number(section, b, "max_charge_kw", kBatteryPower);
+  reader.note_unknown_keys(
+      section, b, {"capacity_kwh", "chemistry", "voltage_v", "resistance_ohm", "max_discharge_kw", "max_charge_kw"});
+}
+
+void parse_motor_and_charger(SpecReader& reader, const json& root, VehicleSpec& spec) {
+  const json& motor = reader.section(root, "motor", false);
+  const std::string m = "motor.";
+  spec.motor.rated_power_kw = reader.number(motor, m, "rated_power_kw", kMotorPower);
+  spec.motor.peak_torque_nm = reader.number(motor, m, "peak_torque_nm", kMotorTorque);
+  spec.motor.max_speed_rpm = reader.number(motor, m, "max_speed_rpm", kMotorSpeed);
+  spec.motor.reduction_ratio = reader.number(motor, m, "reduction_ratio", kReduction);
+  reader.note_unknown_keys(motor, m, {"rated_power_kw", "peak_torque_nm", "max_speed_rpm", "reduction_ratio"});
+  const json& charger = reader.section(root, "charger", false);
+  const std::string c = "charger.";
+  spec.charger.efficiency = reader.number(charger, c, "efficiency", kChargerEfficiency);
+  spec.charger.power_kw = reader.number(charger, c, "power_kw", kChargerPower);
+  reader.note_unknown_keys(charger, c, {"efficiency", "power_kw"});
+}
+
+// The electric sections: only in an electric spec (elsewhere they could not take effect); the
+// vehicle keys of a 12 V system charged by an alternator could not take effect in one.
+void parse_electric_sections(SpecReader& reader, const json& root, VehicleSpec& spec) {
+  if (spec.powertrain != Powertrain::electric) {
+    for (const char* key : {"battery", "motor", "charger"}) {
+      if (root.contains(key))
+        reader.fail(key,
+                    "expected only with \"powertrain\": \"electric\" (a combustion car has no drive battery, "
+                    "traction motor or charger); remove it");
+    }
+    return;
+  }
+  if (root.contains("vehicle") && root.at("vehicle").is_object()) {
+    for (const char* key : {"alternator_nominal_power_kw", "battery_capacity_ah", "battery_voltage_v", "start_stop"}) {
+      if (root.at("vehicle").contains(key))
+        reader.fail(std::string("vehicle.") + key,
+                    "not expected with \"powertrain\": \"electric\" (no alternator or engine start-stop: "
+                    "the drive battery is the section \"battery\"); remove it");
+    }
+  }
+  parse_battery(reader, root, spec.battery);
+  parse_motor_and_charger(reader, root, spec);
 }
 
 // F0, F1 and F2 together or none; together, a resistance at every speed.
@@ -401,8 +469,8 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
   if (!category.empty()) spec.category = *category_from_name(category);
   const CategoryRanges& ranges = ranges_for(spec.category);
   reader.note_unknown_keys(root, "",
-                           {"id", "category", "powertrain", "fuel", "engine", "transmission", "vehicle", "provenance",
-                            "reference", "notes", "$schema"});
+                           {"id", "category", "powertrain", "fuel", "engine", "transmission", "vehicle", "battery",
+                            "motor", "charger", "provenance", "reference", "notes", "$schema"});
   spec.powertrain = read_powertrain(reader, root);
   if (spec.powertrain == Powertrain::electric) {
     use_electric_stand_in(reader, root, spec);
@@ -413,6 +481,7 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
     parse_engine(reader, root, ranges, spec.engine);
     parse_transmission(reader, root, ranges, spec);
   }
+  parse_electric_sections(reader, root, spec);
   parse_body(reader, root, ranges, spec);
   file.warnings = std::move(reader.warnings);
   return file;

@@ -1,10 +1,12 @@
 // The model's per-step cost: one vehicle-step through the single call and through the batch form,
-// over the inputs of a real cycle (WLTC 3b at 1 s), for a manual, a DCT and an automatic car.
+// over the inputs of a real cycle (WLTC 3b at 1 s), for a manual, a DCT and an automatic car, and
+// for a battery-electric car.
 #include <benchmark/benchmark.h>
 
 #include <string>
 #include <vector>
 
+#include "generic_calibration.hpp"
 #include "io/cycles.hpp"
 #include "io/vehicle_json.hpp"
 #include "simulation.hpp"
@@ -47,6 +49,34 @@ void BM_Step(benchmark::State& bench) {
   bench.SetLabel(kVehicles[bench.range(0)]);
 }
 BENCHMARK(BM_Step)->DenseRange(0, 2);
+
+// A battery-electric compact (the EPA list's 2022 Bolt: road load, test mass, motor and reduction).
+VehicleParams electric_vehicle() {
+  VehicleSpec spec;
+  spec.id = "bolt";
+  spec.powertrain = Powertrain::electric;
+  spec.vehicle.test_mass_kg = 1757.7;
+  spec.vehicle.road_load = RoadLoadSpec{135.7, 0.042, 0.0369};
+  spec.motor.rated_power_kw = 149.0;
+  spec.motor.reduction_ratio = 7.05;
+  return generic_calibration(spec).params;
+}
+
+void BM_StepElectric(benchmark::State& bench) {
+  const VehicleParams params = electric_vehicle();
+  const std::vector<StepInput> inputs = wltc_inputs();
+  VehicleState state = initial_state(params, 23.0);
+  std::size_t i = 0;
+  for (auto _ : bench) {
+    benchmark::DoNotOptimize(step(params, state, inputs[i], 1.0));
+    if (++i == inputs.size()) {
+      i = 0;
+      state = initial_state(params, 23.0);
+    }
+  }
+  bench.SetItemsProcessed(bench.iterations());
+}
+BENCHMARK(BM_StepElectric);
 
 // 1000 vehicles of the three models, each at its own point of the cycle, advanced together.
 void BM_StepBatch(benchmark::State& bench) {

@@ -210,5 +210,61 @@ TEST(Simulation, GradeFromAltitude) {
   EXPECT_NEAR(grade[99], 5.0, 0.01);
 }
 
+// A compact electric car as a user gives it (the EPA list's 2022 Bolt: road load, test mass, motor).
+VehicleParams electric_compact() {
+  VehicleSpec spec;
+  spec.id = "bolt";
+  spec.powertrain = Powertrain::electric;
+  spec.vehicle.test_mass_kg = 1757.7;
+  spec.vehicle.road_load = RoadLoadSpec{135.7, 0.042, 0.0369};
+  spec.motor.rated_power_kw = 149.0;
+  spec.motor.reduction_ratio = 7.05;
+  return generic_calibration(spec).params;
+}
+
+TEST(SimulationElectric, AnElectricCarCountsItsEnergyAtTheBatteryAndTheWall) {
+  const VehicleParams params = electric_compact();
+  for (const char* name : {"udds", "hwfet", "wltc3b"}) {
+    const ProcedureResult result = simulate_procedure(params, cycle(name), {});
+    EXPECT_EQ(result.co2_g, 0.0);
+    // Compact electric cars use 100–250 Wh/km from the wall on these cycles (EPA 2022 list).
+    EXPECT_GT(result.wall_wh_per_km, 100.0) << name;
+    EXPECT_LT(result.wall_wh_per_km, 250.0) << name;
+    // The wall gives more than the cells gave (charger and charging losses); the cells give less than
+    // the wheels' positive work over 0.8 (recuperation returns part of the braking).
+    EXPECT_GT(result.wall_wh, result.battery_wh / params.electric_drive.charger.efficiency) << name;
+    const TripResult& trip = result.segments.front();
+    EXPECT_LT(result.battery_wh, 1000.0 * trip.positive_wheel_energy_kwh / 0.8) << name;
+    // The state of charge fell by the cells' energy over the capacity.
+    EXPECT_NEAR(result.start_soc - result.end_soc,
+                result.battery_wh / (1000.0 * params.electric_drive.battery.capacity_kwh), 1e-9)
+        << name;
+    double phases_wh = 0.0;
+    for (const PhaseResult& phase : result.phases) phases_wh += phase.wall_wh;
+    EXPECT_FALSE(result.phases.empty()) << name;
+    EXPECT_NEAR(phases_wh, result.wall_wh, 1e-9 * result.wall_wh) << name;
+  }
+}
+
+TEST(SimulationElectric, TheEnergyDoesNotDependOnTheStepLength) {
+  const VehicleParams params = electric_compact();
+  SimulationOptions fine;
+  fine.step_s = 0.1;
+  for (const char* name : {"udds", "wltc3b"}) {
+    const double coarse_wh = simulate_procedure(params, cycle(name), {}).wall_wh_per_km;
+    EXPECT_NEAR(simulate_procedure(params, cycle(name), fine).wall_wh_per_km, coarse_wh, 0.01 * coarse_wh) << name;
+  }
+}
+
+TEST(SimulationElectric, HeavierAndDraggierCarsUseMore) {
+  const VehicleParams base = electric_compact();
+  VehicleParams heavy = base, draggy = base;
+  heavy.road_load.mass_kg += 400.0;
+  draggy.road_load.f2_n_per_kmh2 *= 1.3;
+  const double base_wh = simulate_procedure(base, cycle("udds"), {}).wall_wh_per_km;
+  EXPECT_GT(simulate_procedure(heavy, cycle("udds"), {}).wall_wh_per_km, base_wh);
+  EXPECT_GT(simulate_procedure(draggy, cycle("udds"), {}).wall_wh_per_km, base_wh);
+}
+
 }  // namespace
 }  // namespace lab2road

@@ -262,6 +262,64 @@ TEST(VehicleJsonPowertrain, CombustionKeysInAnElectricSpecAreErrors) {
   EXPECT_TRUE(contains(error_of(no_vehicle), "vehicle")) << "the vehicle section stays required";
 }
 
+TEST(VehicleJsonPowertrain, AnElectricSpecsBatteryMotorAndChargerAreRead) {
+  json spec = electric_json();
+  spec["battery"] = {{"capacity_kwh", 65.0},   {"chemistry", "lfp"},        {"voltage_v", 350.0},
+                     {"resistance_ohm", 0.09}, {"max_discharge_kw", 160.0}, {"max_charge_kw", 70.0}};
+  spec["motor"] = {
+      {"rated_power_kw", 150.0}, {"peak_torque_nm", 360.0}, {"max_speed_rpm", 8800.0}, {"reduction_ratio", 7.05}};
+  spec["charger"] = {{"efficiency", 0.9}, {"power_kw", 11.0}};
+  const VehicleSpecFile file = parse_vehicle_spec(spec.dump(), kSource);
+  EXPECT_TRUE(file.warnings.empty()) << file.warnings.front();
+  EXPECT_EQ(*file.spec.battery.capacity_kwh, 65.0);
+  EXPECT_EQ(*file.spec.battery.chemistry, BatteryChemistry::lfp);
+  EXPECT_EQ(*file.spec.battery.resistance_ohm, 0.09);
+  EXPECT_EQ(*file.spec.motor.reduction_ratio, 7.05);
+  EXPECT_EQ(*file.spec.charger.power_kw, 11.0);
+  // And they reach the model.
+  const VehicleParams params = generic_calibration(file.spec).params;
+  EXPECT_EQ(params.electric_drive.battery.capacity_kwh, 65.0);
+  EXPECT_EQ(params.electric_drive.battery.max_charge_kw, 70.0);
+  EXPECT_EQ(params.electric_drive.machine.peak_torque_nm, 360.0);
+  EXPECT_EQ(params.electric_drive.charger.efficiency, 0.9);
+}
+
+TEST(VehicleJsonPowertrain, ElectricKeysOutOfRangeNameTheKeyAndTheUnit) {
+  const std::pair<const char*, const char*> cases[] = {{"battery", "capacity_kwh"},
+                                                       {"battery", "voltage_v"},
+                                                       {"motor", "rated_power_kw"},
+                                                       {"motor", "reduction_ratio"},
+                                                       {"charger", "efficiency"}};
+  for (const auto& [section, key] : cases) {
+    json spec = electric_json();
+    spec[section] = {{key, 60000.0}};  // Wh for kWh, W for kW, percent for a fraction: all out of range
+    const std::string message = error_of(spec);
+    EXPECT_TRUE(contains(message, std::string(section) + "." + key)) << message;
+    EXPECT_TRUE(contains(message, "expected")) << message;
+  }
+  json chemistry = electric_json();
+  chemistry["battery"] = {{"chemistry", "lead_acid"}};
+  EXPECT_TRUE(contains(error_of(chemistry), "nmc, nca, lfp")) << error_of(chemistry);
+}
+
+TEST(VehicleJsonPowertrain, ElectricSectionsInACombustionSpecAreErrors) {
+  for (const char* key : {"battery", "motor", "charger"}) {
+    json spec = minimal_json();
+    spec[key] = json::object();
+    const std::string message = error_of(spec);
+    EXPECT_TRUE(contains(message, std::string("key '") + key + "'")) << message;
+    EXPECT_TRUE(contains(message, "electric")) << message;
+  }
+  // And an alternator or start-stop in an electric one could not take effect either.
+  for (const char* key : {"alternator_nominal_power_kw", "start_stop", "battery_capacity_ah"}) {
+    json spec = electric_json();
+    const std::string name = key;
+    spec["vehicle"][key] = name == "start_stop" ? json(true) : json(name == "battery_capacity_ah" ? 60.0 : 2.0);
+    const std::string message = error_of(spec);
+    EXPECT_TRUE(contains(message, std::string("vehicle.") + key)) << message;
+  }
+}
+
 TEST(VehicleJson, UnknownGearboxTypeListsTheAllowedValues) {
   json spec = minimal_json();
   spec["transmission"]["type"] = "sequential";
