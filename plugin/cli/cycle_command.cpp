@@ -26,14 +26,16 @@ namespace {
 std::string timeseries_csv(const ProcedureResult& result) {
   std::ostringstream csv;
   csv << "segment,time_s,speed_kmh,accel_mps2,grade_pct,ambient_c,gear,engine_speed_rpm,engine_power_kw,"
-         "wheel_power_kw,fuel_gps,co2_gps,coolant_c,soc_pct,engine_on,fuel_cut,power_limited\n";
+         "wheel_power_kw,fuel_gps,co2_gps,coolant_c,soc_pct,engine_on,fuel_cut,power_limited,motor_speed_rpm,"
+         "motor_kw,battery_kw,wall_kw\n";
   for (std::size_t s = 0; s < result.segments.size(); ++s) {
     for (const StepRecord& r : result.segments[s].history) {
-      csv << format("%zu,%.2f,%.3f,%.4f,%.3f,%.1f,%d,%.1f,%.3f,%.3f,%.5f,%.5f,%.2f,%.2f,%d,%d,%d\n", s, r.time_s,
-                    mps_to_kmh(r.input.speed_mps), r.input.accel_mps2, r.input.grade_pct, r.input.ambient_c,
-                    r.output.gear, r.output.engine_speed_rpm, r.output.engine_power_kw, r.output.wheel_power_kw,
-                    r.output.fuel_gps, r.output.co2_gps, r.output.coolant_c, 100.0 * r.output.soc, r.output.engine_on,
-                    r.output.fuel_cut, r.output.power_limited);
+      csv << format("%zu,%.2f,%.3f,%.4f,%.3f,%.1f,%d,%.1f,%.3f,%.3f,%.5f,%.5f,%.2f,%.4f,%d,%d,%d,%.1f,%.3f,%.4f,%.4f\n",
+                    s, r.time_s, mps_to_kmh(r.input.speed_mps), r.input.accel_mps2, r.input.grade_pct,
+                    r.input.ambient_c, r.output.gear, r.output.engine_speed_rpm, r.output.engine_power_kw,
+                    r.output.wheel_power_kw, r.output.fuel_gps, r.output.co2_gps, r.output.coolant_c,
+                    100.0 * r.output.soc, r.output.engine_on, r.output.fuel_cut, r.output.power_limited,
+                    r.output.motor_speed_rpm, r.output.motor_kw, r.output.battery_kw, r.output.wall_kw);
     }
   }
   return csv.str();
@@ -51,20 +53,10 @@ double power_limited_s(const ProcedureResult& result) {
   return seconds;
 }
 
-nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& result, const LoadedVehicle& vehicle,
-                           const std::vector<std::string>& warnings, double step_s) {
-  const double density = params.fuel_constants.density_g_per_l;
-  nlohmann::json phases = nlohmann::json::array();
-  for (const PhaseResult& phase : result.phases) {
-    phases.push_back(
-        {{"name", phase.name},
-         {"start_s", phase.start_s},
-         {"end_s", phase.end_s},
-         {"distance_km", phase.distance_km},
-         {"co2_g", phase.co2_g},
-         {"co2_gkm", phase.co2_gkm()},
-         {"fuel_l_per_100km", phase.distance_km > 0 ? phase.fuel_g / density / phase.distance_km * 100 : 0.0}});
-  }
+// The totals and the run's conditions, for any powertrain.
+nlohmann::json result_summary_json(const VehicleParams& params, const ProcedureResult& result,
+                                   const LoadedVehicle& vehicle, const std::vector<std::string>& warnings,
+                                   double step_s) {
   return {{"vehicle_id", params.id},
           {"cycle", result.name},
           {"weighting", result.weighting == Weighting::epa_ftp75 ? "epa_ftp75" : "distance"},
@@ -80,17 +72,67 @@ nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& r
           {"step_s", step_s},
           {"power_limited_steps", power_limited_steps(result)},
           {"power_limited_s", power_limited_s(result)},
-          {"phases", phases},
           {"derived", vehicle.derived},
           {"warnings", warnings}};
+}
+
+// An electric car's energy: at the drive battery's cells and at the wall, per km, and its state of
+// charge at both ends (fractions).
+void add_electricity(nlohmann::json& json, const ProcedureResult& result) {
+  json["battery_wh"] = result.battery_wh;
+  json["wall_wh"] = result.wall_wh;
+  json["battery_wh_per_km"] = result.battery_wh_per_km;
+  json["wall_wh_per_km"] = result.wall_wh_per_km;
+  json["start_soc"] = result.start_soc;
+  json["end_soc"] = result.end_soc;
+}
+
+nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& result, const LoadedVehicle& vehicle,
+                           const std::vector<std::string>& warnings, double step_s) {
+  const double density = params.fuel_constants.density_g_per_l;
+  const bool electric = params.powertrain == Powertrain::electric;
+  nlohmann::json phases = nlohmann::json::array();
+  for (const PhaseResult& phase : result.phases) {
+    phases.push_back(
+        {{"name", phase.name},
+         {"start_s", phase.start_s},
+         {"end_s", phase.end_s},
+         {"distance_km", phase.distance_km},
+         {"co2_g", phase.co2_g},
+         {"co2_gkm", phase.co2_gkm()},
+         {"fuel_l_per_100km", phase.distance_km > 0 ? phase.fuel_g / density / phase.distance_km * 100 : 0.0}});
+    if (electric) {
+      phases.back()["battery_wh"] = phase.battery_wh;
+      phases.back()["wall_wh"] = phase.wall_wh;
+      phases.back()["wall_wh_per_km"] = phase.wall_wh_per_km();
+    }
+  }
+  nlohmann::json json = result_summary_json(params, result, vehicle, warnings, step_s);
+  json["phases"] = phases;
+  if (electric) add_electricity(json, result);
+  return json;
+}
+
+// An electric car's table: energy per phase at the battery and at the wall, and the state of charge.
+void print_electric_text(const ProcedureResult& result) {
+  std::printf("\n%-12s %12s %12s %10s %14s\n", "phase", "distance_km", "battery_wh", "wall_wh", "wall_wh_per_km");
+  for (const PhaseResult& phase : result.phases) {
+    std::printf("%-12s %12.3f %12.1f %10.1f %14.1f\n", phase.name.c_str(), phase.distance_km, phase.battery_wh,
+                phase.wall_wh, phase.wall_wh_per_km());
+  }
+  std::printf("%-12s %12.3f %12.1f %10.1f %14.1f%s\n", "total", result.distance_km, result.battery_wh, result.wall_wh,
+              result.wall_wh_per_km, result.weighting == Weighting::epa_ftp75 ? "   (EPA FTP-75 weighted)" : "");
+  std::printf("state of charge %.1f %% to %.1f %%; battery %.1f Wh/km; no tailpipe CO2\n", 100.0 * result.start_soc,
+              100.0 * result.end_soc, result.battery_wh_per_km);
 }
 
 void print_text(const ProcedureResult& result, const VehicleParams& params, double step_s) {
   const double density = params.fuel_constants.density_g_per_l;
   if (params.powertrain == Powertrain::electric) {
     // Its stand-in engine and gearbox are not the car's: only what the spec says.
-    std::printf("vehicle  %s (electric: no tailpipe CO2, no fuel; test mass %.0f kg)\n", params.id.c_str(),
-                params.road_load.mass_kg);
+    std::printf("vehicle  %s (electric: %.0f kW motor, %.0f kWh %s battery; test mass %.0f kg)\n", params.id.c_str(),
+                params.electric_drive.machine.rated_power_kw, params.electric_drive.battery.capacity_kwh,
+                std::string(to_string(params.electric_drive.battery.chemistry)).c_str(), params.road_load.mass_kg);
   } else {
     std::printf("vehicle  %s (%s, %s %d, test mass %.0f kg)\n", params.id.c_str(),
                 std::string(to_string(params.fuel)).c_str(), std::string(to_string(params.gearbox.type)).c_str(),
@@ -99,6 +141,12 @@ void print_text(const ProcedureResult& result, const VehicleParams& params, doub
   std::printf("cycle    %s, %.0f s, %.2f km, ambient %.1f °C, start coolant %.1f °C, step %s\n", result.name.c_str(),
               result.duration_s, result.distance_km, result.ambient_c, result.start_coolant_c,
               step_s > 0 ? (std::to_string(step_s) + " s").c_str() : "as sampled");
+  if (params.powertrain == Powertrain::electric) {
+    print_electric_text(result);
+    if (const double limited_s = power_limited_s(result); limited_s > 0.0)
+      std::printf("power-limited %.1f s (the motor or the battery at its limit, short of the demand)\n", limited_s);
+    return;
+  }
   std::printf("\n%-12s %12s %10s %10s %18s\n", "phase", "distance_km", "co2_g", "co2_gkm", "fuel_l_per_100km");
   for (const PhaseResult& phase : result.phases) {
     std::printf("%-12s %12.3f %10.1f %10.1f %18.2f\n", phase.name.c_str(), phase.distance_km, phase.co2_g,
@@ -111,7 +159,7 @@ void print_text(const ProcedureResult& result, const VehicleParams& params, doub
   }
 }
 
-// The vehicle file's warnings, the cycle's, and the steps the engine could not deliver.
+// The vehicle file's warnings, the cycle's, and the steps the engine (or motor) could not deliver.
 std::vector<std::string> run_warnings(const LoadedVehicle& vehicle, const TestProcedure& procedure,
                                       const ProcedureResult& result) {
   std::vector<std::string> warnings = vehicle.warnings;
@@ -119,8 +167,10 @@ std::vector<std::string> run_warnings(const LoadedVehicle& vehicle, const TestPr
     warnings.insert(warnings.end(), segment.trip.warnings.begin(), segment.trip.warnings.end());
   if (const std::size_t limited = power_limited_steps(result); limited > 0) {
     const std::string seconds = format("%.1f", power_limited_s(result));
-    warnings.push_back(std::to_string(limited) + " steps (" + seconds +
-                       " s) asked for more than the engine's full-load power; the engine ran at full load");
+    const bool electric = vehicle.params.powertrain == Powertrain::electric;
+    warnings.push_back(std::to_string(limited) + " steps (" + seconds + " s) asked for more than " +
+                       (electric ? "the motor's or the battery's power; the motor ran at its limit"
+                                 : "the engine's full-load power; the engine ran at full load"));
   }
   return warnings;
 }

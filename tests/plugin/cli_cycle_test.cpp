@@ -3,9 +3,11 @@
 
 #include "cli_support.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -133,6 +135,55 @@ TEST(CliCycle, AnElectricSpecDrivesTheCycleWithoutTailpipeCo2) {
   EXPECT_EQ(json["fuel_l_per_100km"].get<double>(), 0.0);
   const CliRun text = run("cycle --vehicle " + spec.string() + " --cycle wltc3b", false);
   EXPECT_NE(text.out.find("electric"), std::string::npos) << "not the stand-in's gasoline engine: " << text.out;
+  EXPECT_NE(text.out.find("wall_wh_per_km"), std::string::npos) << text.out;
+}
+
+TEST(CliCycle, AnElectricCarReportsItsEnergyAndStateOfCharge) {
+  const auto spec = temp_file("cycle_ev_energy.vehicle.json",
+                              R"({"id": "ev", "powertrain": "electric", "vehicle": {"test_mass_kg": 1800},
+                                  "battery": {"capacity_kwh": 60}, "motor": {"rated_power_kw": 150}})");
+  const auto series = std::filesystem::temp_directory_path() / "cycle_ev_energy.csv";
+  const CliRun r =
+      run("cycle --vehicle " + spec.string() + " --cycle ftp75 --json --timeseries " + series.string(), false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto json = nlohmann::json::parse(r.out);
+  const double battery_wh = json["battery_wh"].get<double>(), wall_wh = json["wall_wh"].get<double>();
+  EXPECT_GT(battery_wh, 0.0);
+  EXPECT_GT(wall_wh, battery_wh) << "the wall gives the charger's and the charging's losses too";
+  // The state of charge falls by the cells' energy over the capacity.
+  EXPECT_NEAR(json["start_soc"].get<double>() - json["end_soc"].get<double>(), battery_wh / 60000.0, 1e-9);
+  EXPECT_GT(json["wall_wh_per_km"].get<double>(), 80.0);
+  EXPECT_LT(json["wall_wh_per_km"].get<double>(), 300.0);
+  ASSERT_EQ(json["phases"].size(), 3u);
+  for (const auto& phase : json["phases"]) EXPECT_GT(phase["wall_wh_per_km"].get<double>(), 0.0);
+  // The time series' state of charge: the drive battery's, falling over the test, recuperation
+  // raising it now and then.
+  std::ifstream csv(series);
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find("soc_pct"), std::string::npos);
+  EXPECT_NE(header.find("battery_kw"), std::string::npos);
+  EXPECT_NE(header.find("wall_kw"), std::string::npos);
+  // The column of soc_pct: commas before it in the header.
+  const std::size_t soc_column =
+      static_cast<std::size_t>(std::count(header.begin(), header.begin() + header.find("soc_pct"), ','));
+  std::size_t rows = 0, rises = 0;
+  double first_soc = -1.0, last_soc = -1.0;
+  for (std::string line; std::getline(csv, line);) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (std::size_t c = 0; c <= soc_column; ++c) std::getline(cells, cell, ',');
+    const double soc = std::stod(cell);
+    if (first_soc < 0.0) first_soc = soc;
+    if (last_soc >= 0.0 && soc > last_soc) ++rises;
+    last_soc = soc;
+    ++rows;
+  }
+  EXPECT_LT(last_soc, first_soc);
+  EXPECT_GT(rises, 50u) << "braking recuperates";
+  // One row per 1 s step: as many as the test's seconds (its three bags, the soak not driven).
+  EXPECT_EQ(rows, static_cast<std::size_t>(json["duration_s"].get<double>()));
+  std::filesystem::remove(series);
 }
 
 }  // namespace
