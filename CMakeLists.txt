@@ -61,8 +61,14 @@ add_library(lab2road_model
   src/thermal.cpp
   src/electrics.cpp
   src/air_conditioning.cpp
+  src/battery.cpp
+  src/electric_machine.cpp
+  src/power_electronics.cpp
+  src/charger.cpp
+  src/electric_drive.cpp
   src/effects.cpp
   src/generic_calibration.cpp
+  src/generic_electric.cpp
   src/vehicle_model.cpp
   src/simulation.cpp
   src/key_off.cpp
