@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "environment.hpp"
+
 namespace lab2road {
 
 void set_generic_gearbox_losses(DrivetrainParams& drivetrain, double max_torque_nm, bool torque_converter) {
@@ -27,7 +29,8 @@ double gearbox_input_torque_nm(const DrivetrainParams& drivetrain, double output
   const double constant_nm = blend(drivetrain.cold.constant_nm, drivetrain.hot.constant_nm);
   const double per_rpm_nm = blend(drivetrain.cold.per_rpm_nm, drivetrain.hot.per_rpm_nm);
   const double efficiency = blend(drivetrain.cold.efficiency, drivetrain.hot.efficiency);
-  const double loss_nm = constant_nm + per_rpm_nm * input_speed_rpm;
+  const double winter = 1.0 + drivetrain.winter_loss_per_k * std::max(0.0, kLabTemp_c - oil_temp_c);
+  const double loss_nm = (constant_nm + per_rpm_nm * input_speed_rpm) * winter;
   if (output_torque_nm >= 0.0) return (output_torque_nm + loss_nm) / efficiency;
   return output_torque_nm * efficiency + loss_nm;
 }

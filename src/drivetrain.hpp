@@ -20,6 +20,9 @@ struct DrivetrainParams {
   GearboxLoss cold;                     // at the cold reference
   double cold_reference_c = 40.0;
   double hot_reference_c = 80.0;
+  // Winter: below the lab's 23 °C the oil is thicker still than at the cold reference; its loss torque
+  // rises by this fraction per K (CO2MPAS's own sets rise about 1 %/K from 80 to 40 °C; docs/model.md).
+  double winter_loss_per_k = 0.01;
   bool torque_converter = false;
   double converter_stall_speed_rpm = 2200.0;  // engine speed at stall with maximum torque
   double converter_stall_torque_ratio = 1.9;
@@ -34,7 +37,8 @@ struct DrivetrainParams {
 void set_generic_gearbox_losses(DrivetrainParams& drivetrain, double max_torque_nm, bool torque_converter);
 
 // Gearbox input torque (at the gearbox input speed) for an output torque; oil temperature picks
-// between the cold and the hot loss sets, linearly between the references.
+// between the cold and the hot loss sets, linearly between the references; below the lab's 23 °C the
+// loss torque rises by winter_loss_per_k per K.
 double gearbox_input_torque_nm(const DrivetrainParams& drivetrain, double output_torque_nm, double input_speed_rpm,
                                double oil_temp_c);
 

@@ -5,6 +5,10 @@ namespace lab2road {
 
 inline constexpr double kSeaLevelPressure_kpa = 101.325;
 inline constexpr double kReferenceTemp_c = 20.0;  // road loads are stated at 20 °C, 101.325 kPa
+// The test cell's temperature (EPA FTP 20–30 °C, WLTP 23 ± 5 °C): a lab cold start begins here, so the
+// calibrated cold penalty and the lab's gearbox losses are those of a 23 °C start; winter adds to them
+// below it (docs/model.md, *Winter*).
+inline constexpr double kLabTemp_c = 23.0;
 
 // International standard atmosphere (troposphere): pressure from altitude.
 double air_pressure_kpa(double altitude_m);

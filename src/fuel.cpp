@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "environment.hpp"
 #include "units.hpp"
 
 namespace lab2road {
@@ -55,6 +56,17 @@ double normalised_coolant(double coolant_c, double target_coolant_c) {
 
 double cold_friction_multiplier(const WillansParams& willans, double coolant_c, double cold_start_factor) {
   return cold_friction_multiplier(willans.cold_exponent, willans.cold_scale,
+                                  normalised_coolant(coolant_c, willans.target_coolant_c), cold_start_factor);
+}
+
+double winter_cold_scale(const WillansParams& willans, double start_coolant_c) {
+  return 1.0 + willans.winter_friction_per_k * std::max(0.0, kLabTemp_c - start_coolant_c);
+}
+
+double cold_friction_multiplier(const WillansParams& willans, double coolant_c, double cold_start_factor,
+                                double start_coolant_c) {
+  return cold_friction_multiplier(willans.cold_exponent,
+                                  willans.cold_scale * winter_cold_scale(willans, start_coolant_c),
                                   normalised_coolant(coolant_c, willans.target_coolant_c), cold_start_factor);
 }
 

@@ -27,6 +27,10 @@ struct WillansParams {
   double cold_exponent = 3.5;      // t
   double target_coolant_c = 85.0;  // the warm engine's coolant temperature
   double cold_scale = 1.0;         // k: the cold penalty's size apart from its shape t
+  // Winter: the cold extra's rise per K the engine starts below the lab's 23 °C (fraction per K). The
+  // oil of a colder start is more viscous throughout the warm-up than the coolant's ratio to its target
+  // says; chosen on the EPA 20 °F FTP rows (docs/validation.md), not fitted per car.
+  double winter_friction_per_k = 0.03;
 };
 
 // CO2MPAS's initial guesses by engine type, with gasoline factors fitted on the EPA test cars. The
@@ -53,6 +57,12 @@ T cold_friction_multiplier(const T& cold_exponent, const T& cold_scale, double t
 }
 // The same from a coolant temperature, the cold part scaled by the cold_start effect.
 double cold_friction_multiplier(const WillansParams& willans, double coolant_c, double cold_start_factor);
+// The same for an engine started at start_coolant_c: the cold part also scaled by winter_cold_scale.
+double cold_friction_multiplier(const WillansParams& willans, double coolant_c, double cold_start_factor,
+                                double start_coolant_c);
+
+// 1 + winter_friction_per_k·max(0, 23 °C − start): 1 for a start at or above the lab's temperature.
+double winter_cold_scale(const WillansParams& willans, double start_coolant_c);
 
 // Solves the Willans quadratic a2·x² + (a + b·Cm + c·Cm²)·x + (l + l2·Cm²)·cold − BMEP = 0 for x ≥ 0
 // (bar). Above the curve's maximum, x is held at the vertex. |a2| below 1e-12 is the linear line: the

@@ -1,5 +1,6 @@
 #include "road_load.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "environment.hpp"
@@ -7,8 +8,12 @@
 
 namespace lab2road {
 
+double tyre_rolling_ratio(const RoadLoadParams& params, double ambient_c) {
+  return 1.0 + params.tyre_rolling_per_k * std::max(0.0, kReferenceTemp_c - ambient_c);
+}
+
 double wheel_force_n(const RoadLoadParams& params, const Effects& effects, double speed_mps, double accel_mps2,
-                     double grade_pct, double air_density_ratio) {
+                     double grade_pct, double air_density_ratio, double rolling_ratio) {
   const double mass_kg = params.mass_kg + effects.payload_mass_kg;
   const double inertia_n = mass_kg * accel_mps2 * (1.0 + params.rotating_mass_factor);
   if (speed_mps < kStandstillSpeed_mps) return accel_mps2 > 0.0 ? inertia_n : 0.0;
@@ -20,7 +25,7 @@ double wheel_force_n(const RoadLoadParams& params, const Effects& effects, doubl
   const double speed_kmh = mps_to_kmh(speed_mps);
   // Rolling resistance is proportional to the load: payload scales F0.
   const double load_factor = params.mass_kg > 0.0 ? mass_kg / params.mass_kg : 1.0;
-  const double f0_n = params.f0_n * (1.0 + effects.rolling_resistance_factor) * load_factor;
+  const double f0_n = params.f0_n * (1.0 + effects.rolling_resistance_factor) * load_factor * rolling_ratio;
   const double f2_n_per_kmh2 = params.f2_n_per_kmh2 * (1.0 + effects.aero_drag_factor) * air_density_ratio;
   return f0_n * cos_grade + params.f1_n_per_kmh * speed_kmh + f2_n_per_kmh2 * speed_kmh * speed_kmh + inertia_n +
          mass_kg * kGravity_mps2 * sin_grade;

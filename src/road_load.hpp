@@ -20,7 +20,13 @@ struct RoadLoadParams {
   double f2_n_per_kmh2 = 0.0;
   double mass_kg = 0.0;                // the simulated mass (test mass by default)
   double rotating_mass_factor = 0.03;  // f_rot: 3 % on a one-axis dyno, 6 % on the road
+  // Winter: cold tyres roll harder. F0 rises by this fraction per K of ambient below the road load's
+  // 20 °C (ISO 28580's temperature correction, K_t = 0.008 /K for passenger-car tyres).
+  double tyre_rolling_per_k = 0.008;
 };
+
+// The factor on F0 at an ambient temperature: 1 at and above 20 °C.
+double tyre_rolling_ratio(const RoadLoadParams& params, double ambient_c);
 
 struct RoadLoadCoefficients {
   double f0_n, f1_n_per_kmh, f2_n_per_kmh2;
@@ -41,8 +47,9 @@ inline constexpr double kStandstillSpeed_mps = 0.01;
 
 // Wheel force for the mean speed and acceleration over a step. Effects: payload adds mass (F0 scales
 // with it, as rolling resistance is proportional to load), rolling_resistance scales F0, aero_drag F2.
+// rolling_ratio is tyre_rolling_ratio at the step's ambient.
 double wheel_force_n(const RoadLoadParams& params, const Effects& effects, double speed_mps, double accel_mps2,
-                     double grade_pct, double air_density_ratio);
+                     double grade_pct, double air_density_ratio, double rolling_ratio = 1.0);
 
 // Generic F0/F1/F2 (CO2MPAS): F0 = m·g·RRC, F2 = Cd·A·ρ0/2/3.6², F1 = 1.38045 − 35.8675·F2,
 // A = 0.84·(0.4041·ln m − 0.338) when the frontal area is unknown.

@@ -166,9 +166,8 @@ ProcedureResult simulate_procedure(const VehicleParams& params, const TestProced
   for (const ProcedureSegment& segment : procedure.segments) {
     if (segment.soak_before_s > 0.0) {
       // Key off, parked: the engine cools; the next start is a new start for start-stop and gears.
-      state.coolant_c = soak_coolant_c(params.thermal, state.coolant_c, result.ambient_c, segment.soak_before_s);
-      state.time_since_start_s = 0.0;
-      state.gear = {};
+      restart_after_soak(state,
+                         soak_coolant_c(params.thermal, state.coolant_c, result.ambient_c, segment.soak_before_s));
     }
     TripResult trip = simulate_trip(params, state, segment.trip, options);
     result.distance_km += trip.distance_km;

@@ -12,8 +12,16 @@ namespace lab2road {
 VehicleState initial_state(const VehicleParams& params, double start_coolant_c) {
   VehicleState state;
   state.coolant_c = start_coolant_c;
+  state.start_coolant_c = start_coolant_c;
   state.soc = params.electrics.balance_soc;
   return state;
+}
+
+void restart_after_soak(VehicleState& state, double coolant_c) {
+  state.coolant_c = coolant_c;
+  state.start_coolant_c = coolant_c;
+  state.time_since_start_s = 0.0;
+  state.gear = {};
 }
 
 namespace {
@@ -21,13 +29,14 @@ namespace {
 constexpr double kDemandDrivetrainEfficiency = 0.93;
 constexpr double kInertiaMinSpeed_mps = 1.0;
 
-double cached_air_density_ratio(VehicleState& state, double altitude_m, double ambient_c) {
+// The air density ratio and the tyres' rolling factor, recomputed only when altitude or ambient change.
+void update_ambient_factors(const VehicleParams& params, VehicleState& state, double altitude_m, double ambient_c) {
   if (altitude_m != state.cached_altitude_m || ambient_c != state.cached_ambient_c) {
     state.cached_altitude_m = altitude_m;
     state.cached_ambient_c = ambient_c;
     state.air_density_ratio = air_density_ratio(altitude_m, ambient_c);
+    state.tyre_rolling_ratio = tyre_rolling_ratio(params.road_load, ambient_c);
   }
-  return state.air_density_ratio;
 }
 
 // The engine's operating point from the wheels' demand, through the gearbox and the coupling.
@@ -79,7 +88,8 @@ inline void fuel_at_load(const VehicleParams& params, const VehicleState& state,
     out.power_limited = true;
   }
   const double bmep = bmep_bar(std::max(0.0, engine_kw), point.engine_speed_rpm, engine.capacity_cc);
-  const double cold = cold_friction_multiplier(params.willans, state.coolant_c, params.effects.cold_start_factor);
+  const double cold = cold_friction_multiplier(params.willans, state.coolant_c, params.effects.cold_start_factor,
+                                               state.start_coolant_c);
   const double x_bar =
       fuel_mep_bar(params.willans, bmep, mean_piston_speed_mps(engine.stroke_mm, point.engine_speed_rpm), cold);
   out.fuel_gps = fuel_rate_gps(x_bar, point.engine_speed_rpm, engine.capacity_cc,
@@ -122,13 +132,17 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
   const double speed_mps = std::max(0.0, input.speed_mps);
   StepOutput out;
 
-  const double density_ratio = cached_air_density_ratio(state, input.altitude_m, input.ambient_c);
-  const double force_n =
-      wheel_force_n(params.road_load, effects, speed_mps, input.accel_mps2, input.grade_pct, density_ratio);
+  update_ambient_factors(params, state, input.altitude_m, input.ambient_c);
+  const double force_n = wheel_force_n(params.road_load, effects, speed_mps, input.accel_mps2, input.grade_pct,
+                                       state.air_density_ratio, state.tyre_rolling_ratio);
   const double wheel_power_kw = force_n * speed_mps / 1000.0;
   out.wheel_power_kw = wheel_power_kw;
 
-  const double electric_load_w = params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw;
+  // The heater's blower runs in proportion to the heat the cabin asks (0 in mild weather).
+  const double blower_w =
+      params.thermal.heater_blower_w_per_kw * heater_demand_w(params.thermal, input.ambient_c) / 1000.0;
+  const double electric_load_w =
+      params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw + blower_w;
   const double auxiliary_kw =
       engine.auxiliary_power_kw +
       effects.auxiliary_load_ambient_kw_per_k * std::max(0.0, input.ambient_c - kAuxiliaryAmbientThreshold_c);

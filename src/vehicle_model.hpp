@@ -45,6 +45,7 @@ struct VehicleParams {
 
 struct VehicleState {
   double coolant_c = 23.0;
+  double start_coolant_c = 23.0;  // at the engine's start: how cold its oil began (the winter friction)
   double soc = 0.8;
   GearState gear;
   double time_since_start_s = 0.0;
@@ -53,9 +54,14 @@ struct VehicleState {
   double cached_altitude_m = std::numeric_limits<double>::quiet_NaN();
   double cached_ambient_c = std::numeric_limits<double>::quiet_NaN();
   double air_density_ratio = 1.0;
+  double tyre_rolling_ratio = 1.0;  // F0's factor for cold tyres, with the air density
 };
 
 VehicleState initial_state(const VehicleParams& params, double start_coolant_c);
+
+// A new start of the engine after a key-off soak: the coolant it reached, and a new start for
+// start-stop, gears and the winter friction.
+void restart_after_soak(VehicleState& state, double coolant_c);
 
 struct StepInput {
   double speed_mps = 0.0;   // mean speed over the step

@@ -28,7 +28,8 @@ struct FuelSample {
   double bmep_bar, cm_mps, tn, speed_rpm, duration_s;
   double coolant_c;
   double measured_fuel_gps = std::numeric_limits<double>::quiet_NaN();  // NaN where not measured per second
-  int bag = -1;  // index of the bag the step falls in, −1 for none
+  int bag = -1;               // index of the bag the step falls in, −1 for none
+  double winter_scale = 1.0;  // winter_cold_scale of the trip's start (1 from the lab's 23 °C up)
 };
 
 // The fuel rate of a sample for the blocks: the model's Willans equation, x·n·V/(LHV·1200).
@@ -36,7 +37,8 @@ template <typename T>
 T willans_fuel_gps(const T* line, const T* shape, const T* cold, const FuelSample& s, double capacity_cc,
                    double lhv_kj_per_kg) {
   const WillansLine<T> w{line[0], shape[0], shape[1], shape[2], line[1], shape[3]};
-  const T x = fuel_mep_bar(w, s.bmep_bar, s.cm_mps, cold_friction_multiplier(cold[0], cold[1], s.tn, 0.0));
+  const T x =
+      fuel_mep_bar(w, s.bmep_bar, s.cm_mps, cold_friction_multiplier(cold[0], cold[1] * s.winter_scale, s.tn, 0.0));
   return x * (s.speed_rpm * capacity_cc / (lhv_kj_per_kg * 1200.0));
 }
 

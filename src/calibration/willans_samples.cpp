@@ -51,6 +51,8 @@ FuelSteps fuel_steps(const Context& ctx, const PreparedTrip& p, const TripResult
     f.cm_mps = mean_piston_speed_mps(ctx.params.engine.stroke_mm, f.speed_rpm);
     f.coolant_c = coolant_c;
     f.tn = normalised_coolant(coolant_c, ctx.params.willans.target_coolant_c);
+    // The step's winter scale, as the model applies it: a trip started below 23 °C fits the same k.
+    f.winter_scale = winter_cold_scale(ctx.params.willans, sim.start_coolant_c);
     f.duration_s = next_s - r.time_s;
     f.measured_fuel_gps = p.co2_usable ? p.co2_gps[k] / co2_per_fuel : kNaN;
     for (std::size_t b = 0; b < p.source->bags.size(); ++b) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "environment.hpp"
+
 namespace lab2road {
 namespace {
 
@@ -69,7 +71,8 @@ TEST(Drivetrain, ColdGearboxLosesMoreThanHot) {
 
 TEST(Drivetrain, OilTemperatureOutsideTheReferencesUsesTheirSets) {
   const DrivetrainParams drivetrain = manual_drivetrain();
-  EXPECT_DOUBLE_EQ(gearbox_input_torque_nm(drivetrain, 80.0, 2000.0, -10.0),
+  // Below the cold reference down to the lab's 23 °C: the cold set; colder, winter adds (next test).
+  EXPECT_DOUBLE_EQ(gearbox_input_torque_nm(drivetrain, 80.0, 2000.0, kLabTemp_c),
                    gearbox_input_torque_nm(drivetrain, 80.0, 2000.0, drivetrain.cold_reference_c));
   EXPECT_DOUBLE_EQ(gearbox_input_torque_nm(drivetrain, 80.0, 2000.0, 120.0),
                    gearbox_input_torque_nm(drivetrain, 80.0, 2000.0, drivetrain.hot_reference_c));
@@ -199,6 +202,23 @@ TEST(Drivetrain, ConverterOnOverrunPassesTorqueWithoutMultiplication) {
   const CouplingPoint point = couple_engine(drivetrain, 1500.0, -40.0, 8.0, kIdle_rpm, kMaxTorque_nm, 1);
   EXPECT_DOUBLE_EQ(point.engine_speed_rpm, 1500.0);
   EXPECT_DOUBLE_EQ(point.engine_torque_nm, -40.0);
+}
+
+// Winter: below the lab's 23 °C the losses rise further, monotonically, driving and on overrun.
+TEST(Drivetrain, WinterOilRaisesTheLossesBelowTheLabTemperature) {
+  const DrivetrainParams drivetrain = manual_drivetrain();
+  for (double output_nm : {-60.0, 0.0, 80.0}) {
+    double previous_nm = gearbox_input_torque_nm(drivetrain, output_nm, 2000.0, kLabTemp_c);
+    for (double oil_c = 18.0; oil_c >= -20.0; oil_c -= 5.0) {
+      const double input_nm = gearbox_input_torque_nm(drivetrain, output_nm, 2000.0, oil_c);
+      EXPECT_GT(input_nm, previous_nm) << output_nm << " N·m at " << oil_c << " °C";
+      previous_nm = input_nm;
+    }
+  }
+  // At −7 °C by winter_loss_per_k per K of the loss torque, no more (30 K · 1 %/K = 30 %).
+  const double loss_lab_nm = gearbox_input_torque_nm(drivetrain, 0.0, 2000.0, kLabTemp_c);
+  EXPECT_NEAR(gearbox_input_torque_nm(drivetrain, 0.0, 2000.0, -7.0),
+              loss_lab_nm * (1.0 + drivetrain.winter_loss_per_k * 30.0), 1e-9);
 }
 
 }  // namespace

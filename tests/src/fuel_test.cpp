@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine.hpp"
+#include "environment.hpp"
 
 namespace lab2road {
 namespace {
@@ -241,6 +242,29 @@ TEST(Fuel, FuelRateCarriesTheFuelEnergy) {
   const double x = 12.0, n = 2500.0, v = 1400.0;
   const double fuel_power_w = 0.1 * x * v * n / 120.0;
   EXPECT_NEAR(fuel_rate_gps(x, n, v, gasoline_lhv()) * gasoline_lhv(), fuel_power_w, 1e-9);
+}
+
+// Winter: a start below the lab's 23 °C raises the cold extra all through the warm-up; the warm
+// engine and starts from 23 °C up are unchanged.
+TEST(Fuel, WinterStartRaisesTheColdExtraMonotonically) {
+  const WillansParams w = default_willans(FuelType::gasoline, false);
+  EXPECT_EQ(winter_cold_scale(w, kLabTemp_c), 1.0);
+  EXPECT_EQ(winter_cold_scale(w, 35.0), 1.0);
+  double previous = 1.0;
+  for (double start_c = 20.0; start_c >= -20.0; start_c -= 5.0) {
+    EXPECT_GT(winter_cold_scale(w, start_c), previous) << start_c << " °C";
+    previous = winter_cold_scale(w, start_c);
+  }
+  for (double coolant_c : {-7.0, 20.0, 50.0, 80.0}) {
+    EXPECT_GT(cold_friction_multiplier(w, coolant_c, 0.0, -7.0), cold_friction_multiplier(w, coolant_c, 0.0, 23.0))
+        << coolant_c << " °C";
+    EXPECT_DOUBLE_EQ(cold_friction_multiplier(w, coolant_c, 0.0, 23.0), cold_friction_multiplier(w, coolant_c, 0.0));
+  }
+  // Warm is warm, whatever the start.
+  EXPECT_EQ(cold_friction_multiplier(w, w.target_coolant_c, 0.0, -20.0), 1.0);
+  // cold_start scales the winter extra too: it is a factor on all of the model's cold extra.
+  const double extra = cold_friction_multiplier(w, 20.0, 0.0, -7.0) - 1.0;
+  EXPECT_NEAR(cold_friction_multiplier(w, 20.0, 1.0, -7.0) - 1.0, 2.0 * extra, 1e-12);
 }
 
 }  // namespace

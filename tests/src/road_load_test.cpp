@@ -203,5 +203,23 @@ TEST(RoadLoad, DragCoefficientsArePlausibleAndSuvsAreDraggier) {
   EXPECT_DOUBLE_EQ(generic_drag_coefficient(""), 0.30);
 }
 
+// Winter: cold tyres roll harder (ISO 28580's 0.8 %/K), nothing changes from the road load's 20 °C up.
+TEST(RoadLoad, ColdTyresRaiseF0Only) {
+  RoadLoadParams car;
+  car.f0_n = 150.0, car.f1_n_per_kmh = 0.3, car.f2_n_per_kmh2 = 0.03, car.mass_kg = 1500.0;
+  EXPECT_EQ(tyre_rolling_ratio(car, 20.0), 1.0);
+  EXPECT_EQ(tyre_rolling_ratio(car, 30.0), 1.0);
+  EXPECT_NEAR(tyre_rolling_ratio(car, -7.0), 1.0 + 0.008 * 27.0, 1e-12);
+  double previous = 1.0;
+  for (double ambient_c = 15.0; ambient_c >= -20.0; ambient_c -= 5.0) {
+    EXPECT_GT(tyre_rolling_ratio(car, ambient_c), previous);
+    previous = tyre_rolling_ratio(car, ambient_c);
+  }
+  const double v_mps = 15.0, ratio = tyre_rolling_ratio(car, -7.0);
+  EXPECT_NEAR(wheel_force_n(car, {}, v_mps, 0.0, kFlat, 1.0, ratio) - wheel_force_n(car, {}, v_mps, 0.0, kFlat, 1.0),
+              car.f0_n * (ratio - 1.0), 1e-9);
+  EXPECT_EQ(wheel_force_n(car, {}, 0.0, 0.0, kFlat, 1.0, ratio), 0.0);  // at rest, nothing rolls
+}
+
 }  // namespace
 }  // namespace lab2road

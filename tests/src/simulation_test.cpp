@@ -210,5 +210,61 @@ TEST(Simulation, GradeFromAltitude) {
   EXPECT_NEAR(grade[99], 5.0, 0.01);
 }
 
+// Winter (docs/model.md, *Winter*): a colder day costs more, monotonically; the engine warms more
+// slowly with the heater; a warm engine on a mild day is what it was.
+TEST(Simulation, WinterCostsMoreTheColderTheDay) {
+  const VehicleParams params = small_gasoline();
+  double previous_gkm = 0.0;
+  for (double ambient_c : {23.0, 15.0, 5.0, -7.0, -15.0}) {
+    SimulationOptions options;
+    options.ambient_c = ambient_c;
+    const double gkm = co2_gkm(params, "ftp75", options);
+    EXPECT_GT(gkm, previous_gkm) << ambient_c << " °C";
+    previous_gkm = gkm;
+  }
+  // The 20 °F FTP of the EPA cars costs 17 % more than the 75 °F one on average (docs/validation.md).
+  SimulationOptions lab, winter;
+  lab.ambient_c = 23.0;
+  winter.ambient_c = -6.7;
+  const double ratio = co2_gkm(params, "ftp75", winter) / co2_gkm(params, "ftp75", lab);
+  EXPECT_GT(ratio, 1.08);
+  EXPECT_LT(ratio, 1.30);
+}
+
+TEST(Simulation, WinterLeavesTheLabAndTheWarmEngineUnchanged) {
+  // The winter parameters set to nothing: at 23 °C the cold start is the same, and a hot HWFET at
+  // 20 °C too (the tyres' and the gearbox's winter terms start below 20 and 23 °C).
+  const VehicleParams params = small_gasoline();
+  VehicleParams no_winter = params;
+  no_winter.willans.winter_friction_per_k = 0.0;
+  no_winter.drivetrain.winter_loss_per_k = 0.0;
+  no_winter.road_load.tyre_rolling_per_k = 0.0;
+  no_winter.thermal.heater_core_w_per_k = 0.0;
+  no_winter.thermal.heater_blower_w_per_kw = 0.0;
+  SimulationOptions lab;
+  lab.ambient_c = 23.0;
+  EXPECT_DOUBLE_EQ(co2_gkm(params, "ftp75", lab), co2_gkm(no_winter, "ftp75", lab));
+  SimulationOptions mild;
+  mild.ambient_c = 20.0;
+  EXPECT_DOUBLE_EQ(co2_gkm(params, "hwfet", mild), co2_gkm(no_winter, "hwfet", mild));
+}
+
+TEST(Simulation, HeaterLengthensTheWinterWarmUp) {
+  const VehicleParams params = small_gasoline();
+  VehicleParams no_heater = params;
+  no_heater.thermal.heater_core_w_per_k = 0.0;
+  SimulationOptions winter;
+  winter.ambient_c = -7.0;
+  winter.record_history = true;
+  const auto seconds_below_70c = [&winter](const VehicleParams& p) {
+    const ProcedureResult r = simulate_procedure(p, cycle("udds"), winter);
+    double seconds = 0.0;
+    for (const StepRecord& step : r.segments.front().history) seconds += step.output.coolant_c < 70.0 ? 1.0 : 0.0;
+    return seconds;
+  };
+  EXPECT_GT(seconds_below_70c(params), 1.1 * seconds_below_70c(no_heater));
+  EXPECT_GT(co2_gkm(params, "udds", winter), co2_gkm(no_heater, "udds", winter));
+}
+
 }  // namespace
 }  // namespace lab2road

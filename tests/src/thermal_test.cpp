@@ -163,5 +163,63 @@ TEST(Thermal, SoakIsAnExponentialDecay) {
   EXPECT_GT(soak_coolant_c(thermal, 20.0, 35.0, 3600.0), 20.0);
 }
 
+// Winter: the cabin heater takes heat from the coolant in the cold, none in mild weather.
+TEST(Thermal, HeaterAsksMoreTheColderItIsAndNothingWhenMild) {
+  const ThermalParams thermal = engine_thermal();
+  EXPECT_EQ(heater_demand_w(thermal, 23.0), 0.0);
+  EXPECT_EQ(heater_demand_w(thermal, 15.0), 0.0);  // the heat gains cover a mild day
+  double previous_w = 0.0;
+  for (double ambient_c = 12.0; ambient_c >= -20.0; ambient_c -= 4.0) {
+    const double demand_w = heater_demand_w(thermal, ambient_c);
+    EXPECT_GT(demand_w, previous_w) << ambient_c << " °C";
+    previous_w = demand_w;
+  }
+  // −7 °C: a few kW, as cabin heaters at full heat give (3–6 kW).
+  EXPECT_GT(heater_demand_w(thermal, -7.0), 2000.0);
+  EXPECT_LT(heater_demand_w(thermal, -7.0), 6000.0);
+}
+
+TEST(Thermal, HeaterLengthensTheWinterWarmUp) {
+  // Time to the thermostat at 10 kW of fuel power and 10 m/s from −7 °C, with and without the heater.
+  const auto minutes_to_thermostat = [](const ThermalParams& thermal) {
+    double coolant_c = -7.0;
+    for (int s = 1; s < 4 * 3600; ++s) {
+      coolant_c = next_coolant_c(thermal, coolant_c, 30000.0, -7.0, 10.0, 1.0);
+      if (coolant_c >= thermal.thermostat_c - 0.5) return s / 60.0;
+    }
+    return 240.0;
+  };
+  const ThermalParams with_heater = engine_thermal();
+  ThermalParams without = with_heater;
+  without.heater_core_w_per_k = 0.0;
+  EXPECT_GT(minutes_to_thermostat(with_heater), 1.15 * minutes_to_thermostat(without));
+  EXPECT_LT(minutes_to_thermostat(with_heater), 60.0);  // 10.5 kW into the coolant still warms it
+}
+
+TEST(Thermal, HeaterChangesNothingInTheLab) {
+  // At the lab's 23 °C (and any mild day) the heater is off: the calibrated warm-up is the model's.
+  ThermalParams without = engine_thermal();
+  without.heater_core_w_per_k = 0.0;
+  for (double ambient_c : {14.5, 23.0, 35.0}) {
+    EXPECT_DOUBLE_EQ(run(engine_thermal(), ambient_c, 20000.0, ambient_c, 10.0, 900.0, 1.0),
+                     run(without, ambient_c, 20000.0, ambient_c, 10.0, 900.0, 1.0));
+  }
+}
+
+TEST(Thermal, HeaterDrawNeverExceedsTheCabinDemandNorCoolsBelowAmbient) {
+  const ThermalParams thermal = engine_thermal();
+  // Engine off in the heat balance (no fuel), parked: the coolant falls toward the ambient, never below.
+  double coolant_c = 80.0;
+  for (int s = 0; s < 7200; ++s) {
+    const double next_c = next_coolant_c(thermal, coolant_c, 0.0, -7.0, 0.0, 10.0);
+    // The loss over the step is at most the block's plus the cabin's demand.
+    const double block_j = thermal.block_loss_w_per_k * (coolant_c + 7.0) * 10.0;
+    EXPECT_LE((coolant_c - next_c) * thermal.heat_capacity_j_per_k,
+              block_j + heater_demand_w(thermal, -7.0) * 10.0 + 1e-6);
+    EXPECT_GE(next_c, -7.0 - 1e-9);
+    coolant_c = next_c;
+  }
+}
+
 }  // namespace
 }  // namespace lab2road
