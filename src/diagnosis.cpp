@@ -172,6 +172,9 @@ class Diagnoser {
   Simulated simulate(const VehicleParams& params, const PreparedRoadTrip& p) const {
     SimulationOptions sim = options_.simulation;
     sim.record_history = true;
+    // A measured coolant drives the cold penalty: a factor on the cold extra (cold_start) then follows
+    // the warm-up the trip had, not the model's, which a winter cold start outlasts (docs/diagnosis.md).
+    sim.coolant_from_trip = true;
     VehicleState state = initial_state(params, start_coolant_c(*p.trip, sim));
     Simulated out;
     out.result = simulate_trip(params, state, *p.trip, sim);

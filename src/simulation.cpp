@@ -96,6 +96,8 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
   static const std::vector<double> kNoSignal;
   HeldSignal ambient(options.ambient_c ? kNoSignal : trip.ambient_temp_c, start_ambient_c(trip, options));
   HeldSignal altitude(trip.altitude_m, 0.0);
+  // NaN until the first measured coolant (and with none): the model's own until then.
+  HeldSignal coolant(options.coolant_from_trip ? trip.coolant_temp_c : kNoSignal, std::nan(""));
   std::size_t phase_index = 0;
   if (options.record_history) result.history.reserve(trip.size());
 
@@ -111,6 +113,7 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
     input.grade_pct = grade_pct[k];
     input.accel_mps2 = trace_acceleration_mps2(trip, k, params.trace_acceleration_smoothing);
     input.ambient_c = ambient.at(k);
+    if (const double measured_c = coolant.at(k); std::isfinite(measured_c)) state.coolant_c = measured_c;
     for (long j = 0; j < substeps; ++j) {
       const double f0 = double(j) / double(substeps), f1 = double(j + 1) / double(substeps);
       const double va_mps = v0_mps + f0 * (v1_mps - v0_mps), vb_mps = v0_mps + f1 * (v1_mps - v0_mps);

@@ -21,6 +21,9 @@ struct SimulationOptions {
   std::optional<double> ambient_c;        // overrides the trip's ambient temperature
   std::optional<double> start_coolant_c;  // overrides the trip's start temperature (default: ambient)
   bool record_history = false;
+  // The trip's measured coolant (where it has one) replaces the model's at each sample: the cold
+  // penalty follows the warm-up as it happened (the diagnosis; docs/diagnosis.md).
+  bool coolant_from_trip = false;
 };
 
 struct PhaseResult {

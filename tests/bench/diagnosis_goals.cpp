@@ -3,7 +3,7 @@
 // of the truth, does the mean absolute trip error shrink by at least 70 %; and `none` without a hidden
 // effect on three cars. Prints a Markdown table (docs/validation.md): `build/diagnosis_goals`.
 // `build/diagnosis_goals --seed N` draws other measurement noise and hills (lab seed N, road seed N + 6;
-// the tests' cases are N = 1).
+// the tests' cases are N = 1). `build/diagnosis_goals --winter` runs only the winter rows (issue 15).
 // Beside each case, the trip MAE of the base model with the hidden effect added at its TRUE strength,
 // and how much of the gap that closes: what a diagnosis that finds the truth exactly achieves. The base
 // model's own error on the trips stays; a fitted strength closes more only by absorbing some of it.
@@ -12,18 +12,56 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <string>
 
 #include "diagnosis_cases.hpp"
 
 using namespace lab2road;
 namespace truth = lab2road::test::truth;
 
+namespace {
+
+// Winter (issue 15): cold starts at −10 to 0 °C with the heater on and a warm winter trip. The hidden
+// cold_start (truth::hidden_strengths().at("cold_start")) is to be named with the gap at least halved (its strength is
+// not the truth's: model and generator formulate winter differently, the effect absorbs it); without
+// a hidden effect the row shows what the base model's own winter error is named (not a goal).
+void winter_rows(std::uint32_t lab_seed, std::uint32_t road_seed, int& met, int& cases) {
+  for (const auto& car : {truth::gasoline_manual(), truth::diesel_automatic(), truth::gasoline_automatic()}) {
+    const VehicleParams base = test::calibrated_on_lab(car, lab_seed);
+    for (const auto& [effect, strength] :
+         std::map<std::string, double>{{"cold_start", truth::hidden_strengths().at("cold_start")}, {"none", 0.0}}) {
+      const DiagnosisResult r = diagnose(base, test::measured_winter_trips(car, {effect, strength}, road_seed), {});
+      const bool hidden = effect != "none", named = r.effect == effect;
+      const double shrink = 1.0 - r.after_mae_pct / r.before_mae_pct;
+      const bool goals = named && shrink >= 0.5;
+      if (hidden) met += goals, ++cases;
+      std::size_t rank = 1;
+      while (rank <= r.candidates.size() && r.candidates[rank - 1].effect != "cold_start") ++rank;
+      std::printf(
+          "| %s | %s, winter | %s (%.0f %%) | %zu (cold_start) | %s | %s | %.1f %% → %.1f %% | %.0f %% | %s | – |\n",
+          car.name.c_str(), effect.c_str(), r.candidates.front().effect.c_str(),
+          100.0 * r.candidates.front().explained_share, rank, r.effect.c_str(),
+          named && hidden ? std::to_string(r.strength / strength).substr(0, 4).c_str() : "–", r.before_mae_pct,
+          r.after_mae_pct, 100.0 * shrink,
+          !hidden ? "(base error)"
+          : goals ? "yes"
+                  : "**no**");
+      std::fflush(stdout);
+    }
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::uint32_t lab_seed = truth::kLabSeed;
+  bool winter_only = false;
   if (argc == 3 && std::strcmp(argv[1], "--seed") == 0) {
     lab_seed = static_cast<std::uint32_t>(std::strtoul(argv[2], nullptr, 10));
+  } else if (argc == 2 && std::strcmp(argv[1], "--winter") == 0) {
+    winter_only = true;
   } else if (argc != 1) {
-    std::fprintf(stderr, "usage: diagnosis_goals [--seed N]\n");
+    std::fprintf(stderr, "usage: diagnosis_goals [--seed N | --winter]\n");
     return 2;
   }
   const std::uint32_t road_seed = lab_seed + (truth::kRoadSeed - truth::kLabSeed);
@@ -32,6 +70,11 @@ int main(int argc, char** argv) {
       "| car | hidden | best candidate (held-out share) | rank of the hidden | named | strength / truth | trip MAE "
       "before → after | gap shrinks | all three goals | trip MAE with the true strength (gap shrinks) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  if (winter_only) {
+    winter_rows(lab_seed, road_seed, met, cases);
+    std::printf("\n%d of %d winter cases meet every goal.\n", met, cases);
+    return 0;
+  }
   for (const auto& car : {truth::gasoline_manual(), truth::diesel_automatic()}) {
     const VehicleParams base = test::calibrated_on_lab(car, lab_seed);
     for (const auto& [effect, strength] : truth::hidden_strengths()) {
@@ -65,6 +108,7 @@ int main(int argc, char** argv) {
                 r.candidates.front().effect.c_str(), 100.0 * r.candidates.front().explained_share, r.effect.c_str(),
                 r.before_mae_pct, goals ? "yes" : "**no**", seconds);
   }
+  winter_rows(lab_seed, road_seed, met, cases);
   std::printf("\n%d of %d cases meet every goal.\n", met, cases);
   return 0;
 }

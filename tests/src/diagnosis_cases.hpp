@@ -51,6 +51,14 @@ inline std::vector<MeasuredTrip> measured_road_trips(const truth::TrueCar& car, 
   return road;
 }
 
+// The winter trips (cold starts at −10 to 0 °C, the heater on) as measured trips.
+inline std::vector<MeasuredTrip> measured_winter_trips(const truth::TrueCar& car, const truth::HiddenEffect& hidden,
+                                                       std::uint32_t seed = truth::kRoadSeed) {
+  std::vector<MeasuredTrip> road;
+  for (Trip& trip : truth::winter_trips(car, hidden, seed)) road.push_back({std::move(trip), {}});
+  return road;
+}
+
 // One case: the base model calibrated on the lab test, asked about the road trips with `hidden` in them.
 inline DiagnosisResult diagnose_hidden(const truth::TrueCar& car, const truth::HiddenEffect& hidden,
                                        std::uint32_t lab_seed = truth::kLabSeed,

@@ -58,7 +58,9 @@ struct TrueEngine {
   bool enrich_at_full_load = true;  // gasoline: component protection richens above ~85 % load
   double k_cold = 1.4;              // friction raise at 20 °C coolant (fraction): oil ~5x as viscous as at 90 °C
   double warm_c = 90.0;             // no friction raise from here on
-  double co2_per_fuel = 3.17;       // kg CO2 / kg fuel
+  // Winter: a start below 20 °C has thicker oil all through its warm-up: the cold raise × (1 + this·K).
+  double k_winter_per_k = 0.025;
+  double co2_per_fuel = 3.17;  // kg CO2 / kg fuel
 };
 
 // Shift rule on engine speed: upshift above up + up_load·L, downshift below down + down_load·L (L = load).
@@ -78,6 +80,12 @@ struct TrueThermal {
   double ua_base_w_per_k = 6, ua_per_kmh_w_per_k = 0.3;  // block and hoses, closed thermostat
   double ua_radiator_w_per_k = 400;                      // fully open, at 80 km/h of ram air
   double thermostat_open_c = 89, thermostat_full_c = 93;
+  // The cabin heater (drive(..., heater = true), the road and winter trips): an air-side exchanger fed
+  // by the coolant: heat = effectiveness × air flow × cp × (coolant − outside air), up to the air mix's
+  // share of the core's limit, full at −10 °C, none above 16 °C; the blower in the same share.
+  double heater_air_flow_kg_per_s = 0.085, heater_effectiveness = 0.7, heater_max_w = 4000;
+  double heater_full_below_c = -10, heater_off_above_c = 16;  // the air mix: full heat at −10 °C, none above 16
+  double heater_blower_w = 250;                               // electric, through the alternator
 };
 
 struct TrueCar {
@@ -89,6 +97,7 @@ struct TrueCar {
   double tyre_radius_m = 0.3;         // dynamic, from the tyre size
   double rotating_mass_share = 0.04;  // wheels, shafts, engine: m·a·(1 + 0.04)
   double aux_electric_kw = 0.35, alternator_efficiency = 0.65, aux_mechanical_kw = 0.3;
+  double tyre_rr_per_k = 0.0075;  // cold tyres: F0 × (1 + this·K) below 20 °C (warm tyres at that ambient)
 };
 
 // The noiseless truth per sample, for tests.
@@ -213,7 +222,8 @@ inline void check_effect(const HiddenEffect& effect) {
 
 // Drives a route (time_s, speed_kmh, altitude_m, grade_pct, ambient_temp_c, start_coolant_c) and returns the
 // noiseless truth per sample. grade_pct is the route's exact grade (the written trips carry altitude only).
-inline TrueSignals drive(const TrueCar& car, const Trip& route, const HiddenEffect& effect) {
+// heater: the cabin heater in use (it heats below 16 °C, at full heat from −10 °C).
+inline TrueSignals drive(const TrueCar& car, const Trip& route, const HiddenEffect& effect, bool heater = false) {
   using namespace detail;
   check_effect(effect);
   if (route.size() < 2) throw std::invalid_argument("drive: a route needs at least two samples");
@@ -231,6 +241,7 @@ inline TrueSignals drive(const TrueCar& car, const Trip& route, const HiddenEffe
   const std::size_t n = route.size();
   TrueSignals out;
   double coolant_c = route.start_coolant_c.value_or(route.ambient_temp_c.front());
+  const double winter_oil = 1.0 + e.k_winter_per_k * std::max(0.0, 20.0 - coolant_c);
   int gear = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double dt_s = k + 1 < n ? route.time_s[k + 1] - route.time_s[k] : route.time_s[k] - route.time_s[k - 1];
@@ -241,21 +252,30 @@ inline TrueSignals drive(const TrueCar& car, const Trip& route, const HiddenEffe
     const double rho_ratio = air_density_kg_per_m3(route.altitude_m[k], ambient_c) / kRho0_kg_per_m3;
 
     // Road load at the wheels (coast-down form; F0..F2 in km/h), inertia with rotating parts, grade.
-    double force_n = f0_n * std::cos(phi) + rl.f1_n_per_kmh * v_kmh + f2_n_per_kmh2 * v_kmh * v_kmh * rho_ratio +
+    const double tyre_cold = 1.0 + car.tyre_rr_per_k * std::max(0.0, 20.0 - ambient_c);
+    double force_n = f0_n * tyre_cold * std::cos(phi) + rl.f1_n_per_kmh * v_kmh +
+                     f2_n_per_kmh2 * v_kmh * v_kmh * rho_ratio +
                      mass_kg * accel_mps2 * (1.0 + car.rotating_mass_share) + mass_kg * kGravity_mps2 * std::sin(phi);
     if (v_kmh < 0.5 && accel_mps2 <= 0) force_n = 0;  // standing: brakes hold the car
     const double wheel_torque_nm = force_n * car.tyre_radius_m;
 
-    const double aux_kw =
-        car.aux_mechanical_kw + effect_strength(effect, "auxiliary_load_ambient") * std::max(0.0, ambient_c - 20.0) +
-        (car.aux_electric_kw + effect_strength(effect, "auxiliary_load_constant")) / car.alternator_efficiency;
+    // The heater's share of full heat at this ambient (0 when off or mild), blower and air mix alike.
+    const double heating =
+        heater ? std::clamp((th.heater_off_above_c - ambient_c) / (th.heater_off_above_c - th.heater_full_below_c), 0.0,
+                            1.0)
+               : 0.0;
+    const double aux_kw = car.aux_mechanical_kw +
+                          effect_strength(effect, "auxiliary_load_ambient") * std::max(0.0, ambient_c - 20.0) +
+                          (car.aux_electric_kw + effect_strength(effect, "auxiliary_load_constant") +
+                           heating * th.heater_blower_w / 1000.0) /
+                              car.alternator_efficiency;
     gear = choose_gear(car, gear, v_kmh, wheel_torque_nm, aux_kw);
     OperatingPoint op = operating_point(car, gear, v_mps, wheel_torque_nm, aux_kw);
 
     // Friction, raised while cold (viscous oil); the cold extra is what cold_start scales.
     const double krpm = op.rpm / 1000.0;
     const double fmep_warm_bar = e.fmep_c0_bar + e.fmep_c1_bar * krpm + e.fmep_c2_bar * krpm * krpm;
-    const double coldness = std::max(0.0, (e.warm_c - coolant_c) / (e.warm_c - 20.0));
+    const double coldness = std::max(0.0, (e.warm_c - coolant_c) / (e.warm_c - 20.0)) * winter_oil;
     const double fmep_bar = fmep_warm_bar * (1.0 + e.k_cold * coldness * cold_factor);
 
     double fuel_kw = 0.0;
@@ -287,9 +307,14 @@ inline TrueSignals drive(const TrueCar& car, const Trip& route, const HiddenEffe
         std::clamp((coolant_c - th.thermostat_open_c) / (th.thermostat_full_c - th.thermostat_open_c), 0.0, 1.0);
     const double ua_w_per_k =
         th.ua_base_w_per_k + th.ua_per_kmh_w_per_k * v_kmh + opening * th.ua_radiator_w_per_k * (0.3 + v_kmh / 80.0);
-    coolant_c =
-        (th.heat_capacity_j_per_k * coolant_c + dt_s * (th.heat_share * fuel_kw * 1000.0 + ua_w_per_k * ambient_c)) /
-        (th.heat_capacity_j_per_k + dt_s * ua_w_per_k);
+    // The heater's draw at the step's start (explicit: its conductance is small against the mass).
+    const double heater_w =
+        heater ? std::min(heating * th.heater_max_w, th.heater_effectiveness * th.heater_air_flow_kg_per_s * 1005.0 *
+                                                         std::max(0.0, coolant_c - ambient_c))
+               : 0.0;
+    coolant_c = (th.heat_capacity_j_per_k * coolant_c +
+                 dt_s * (th.heat_share * fuel_kw * 1000.0 - heater_w + ua_w_per_k * ambient_c)) /
+                (th.heat_capacity_j_per_k + dt_s * ua_w_per_k);
   }
   return out;
 }
@@ -506,6 +531,24 @@ inline std::vector<RoutePlan> road_plans() {
 }
 // clang-format on
 
+// Winter (issue 15): cold starts at −10, −5 and 0 °C and a warm restart at −5 °C, the heater on in all:
+// a winter week of commutes. Cold start and warm-up dominate three of them; the warm one separates the
+// cold engine from what winter does to a warm car.
+// clang-format off
+inline std::vector<RoutePlan> winter_plans() {
+  return {
+      {"city_cold_m10c", -10.0, true, {40, 0, 20, 4000, 6, 1500},
+       {{"udds", 0, 1369, "udds"}, {"wltc3b", 0, 589, "wltc3b_low"}}},
+      {"mixed_cold_m5c", -5.0, true, {60, 0, 25, 5000, 6, 1500},
+       {{"udds", 0, 505, "udds_bag1"}, {"hwfet", 0, 765, "hwfet"}, {"wltc3b", 589, 1022, "wltc3b_medium"}}},
+      {"city_cold_0c", 0.0, true, {30, 0, 15, 3000, 5, 1200},
+       {{"wltc3b", 0, 589, "wltc3b_low"}, {"wltc3b", 589, 1022, "wltc3b_medium"}, {"udds", 505, 1369, "udds_bag2"}}},
+      {"highway_warm_m5c", -5.0, false, {80, 0, 30, 6000, 8, 2000},
+       {{"hwfet", 0, 765, "hwfet"}, {"wltc3b", 1022, 1477, "wltc3b_high"}}},
+  };
+}
+// clang-format on
+
 // The route of the lab test: WLTC class 3b, 23 °C, sea level, flat, cold start at 23 °C.
 // The lab test: a cold WLTC 3b and, straight after it, a second one hot (as a lab runs a
 // preconditioning cycle): the cold start and the warm engine at every load, so that a calibration can
@@ -542,16 +585,32 @@ inline Trip lab_test(const TrueCar& car, std::uint32_t seed) {
   return trip;
 }
 
-inline std::vector<Trip> road_trips(const TrueCar& car, const HiddenEffect& effect, std::uint32_t seed) {
-  const std::vector<RoutePlan> plans = road_plans();
-  std::vector<Trip> routes = road_routes(seed), trips;
-  for (std::size_t i = 0; i < routes.size(); ++i) {
+namespace detail {
+
+// The plans' routes driven and measured; the hills from `seed`, each trip its own noise stream.
+inline std::vector<Trip> measured_trips(const TrueCar& car, const std::vector<RoutePlan>& plans,
+                                        const HiddenEffect& effect, std::uint32_t seed, bool heater) {
+  std::mt19937 hills(seed);
+  std::vector<Trip> trips;
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const Trip route = build_route(plans[i], hills);
     std::mt19937 rng(seed * 7919u + 101u * static_cast<std::uint32_t>(i + 1));  // own noise stream per trip
-    Trip trip = measure(routes[i], drive(car, routes[i], effect), rng);
+    Trip trip = measure(route, drive(car, route, effect, heater), rng);
     trip.source = "truth_" + car.name + "_" + plans[i].name + ".csv";
     trips.push_back(std::move(trip));
   }
   return trips;
+}
+
+}  // namespace detail
+
+inline std::vector<Trip> road_trips(const TrueCar& car, const HiddenEffect& effect, std::uint32_t seed) {
+  return detail::measured_trips(car, road_plans(), effect, seed, true);
+}
+
+// The winter trips (winter_plans), the heater in use as on the road trips.
+inline std::vector<Trip> winter_trips(const TrueCar& car, const HiddenEffect& effect, std::uint32_t seed) {
+  return detail::measured_trips(car, winter_plans(), effect, seed, true);
 }
 
 }  // namespace lab2road::test::truth

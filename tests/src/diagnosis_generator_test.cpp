@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -252,6 +253,57 @@ TEST(TruthCar, GearChoiceIsNotPlainHighestGear) {
 
 TEST(TruthCar, RejectsAnUnknownEffect) {
   EXPECT_THROW(road_trips(gasoline_manual(), {"payload", 100}, 1), std::invalid_argument);
+}
+
+// Winter trips (issue 15): −10 to 0 °C, three cold starts and a warm one, the heater on.
+TEST(TruthCar, WinterTripsAreColdStartsWithTheHeaterOn) {
+  const std::vector<RoutePlan> plans = winter_plans();
+  for (const TrueCar& car : all_cars()) {
+    const std::vector<Trip> trips = winter_trips(car, {}, 7);
+    ASSERT_EQ(trips.size(), plans.size());
+    int cold_starts = 0;
+    for (std::size_t i = 0; i < trips.size(); ++i) {
+      EXPECT_GE(plans[i].ambient_c, -10.0);
+      EXPECT_LE(plans[i].ambient_c, 0.0);
+      EXPECT_EQ(trips[i].ambient_temp_c.front(), plans[i].ambient_c);
+      cold_starts += plans[i].cold_start;
+      if (plans[i].cold_start) {
+        EXPECT_NEAR(trips[i].start_coolant_c.value(), plans[i].ambient_c, 1.0) << trips[i].source;
+      }
+    }
+    EXPECT_GE(cold_starts, 2);
+  }
+}
+
+TEST(TruthCar, HeaterLengthensTheWinterWarmUpAndCostsFuel) {
+  const RoutePlan plan = winter_plans().front();  // −10 °C, cold start
+  std::mt19937 rng(7);
+  const Trip route = detail::build_route(plan, rng);
+  for (const TrueCar& car : all_cars()) {
+    const TrueSignals heated = drive(car, route, {}, true), unheated = drive(car, route, {}, false);
+    const auto seconds_below = [](const std::vector<double>& coolant_c, double limit_c) {
+      return static_cast<double>(
+          std::count_if(coolant_c.begin(), coolant_c.end(), [&](double c) { return c < limit_c; }));
+    };
+    EXPECT_GT(seconds_below(heated.coolant_c, 70.0), 1.1 * seconds_below(unheated.coolant_c, 70.0)) << car.name;
+    EXPECT_GT(total_g(heated.co2_gps), total_g(unheated.co2_gps)) << car.name;
+  }
+}
+
+TEST(TruthCar, ColdStartEffectActsOnWinterColdStarts) {
+  const std::vector<RoutePlan> plans = winter_plans();
+  for (const TrueCar& car : all_cars()) {
+    const std::vector<Trip> base = winter_trips(car, {}, 7), with = winter_trips(car, {"cold_start", 1.0}, 7);
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+      const double increase = total_g(with[i].co2_gps) / total_g(base[i].co2_gps) - 1.0;
+      if (plans[i].cold_start) {
+        EXPECT_GT(increase, 0.03) << car.name << " " << plans[i].name;  // a winter cold start: several %
+      } else {
+        // Warm: little (the heater holds a warm engine a few degrees below its warm 90 °C).
+        EXPECT_LT(increase, 0.015) << car.name << " " << plans[i].name;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -68,6 +68,25 @@ TEST_P(NoHiddenEffectTest, AnswersNone) {
 INSTANTIATE_TEST_SUITE_P(Diagnosis, NoHiddenEffectTest,
                          ::testing::Values("gasoline_manual", "diesel_automatic", "gasoline_automatic"));
 
+// Winter (issue 15): cold starts at −10 to 0 °C with the heater on, and a warm winter trip; the cold
+// extra hidden at the strength of the other cases (1.0: the truth's cold extra doubled). cold_start is
+// named and closes most of the gap.
+class WinterColdStartTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(WinterColdStartTest, IsNamed) {
+  const truth::TrueCar car = car_named(GetParam());
+  const DiagnosisResult result =
+      diagnose(test::calibrated_on_lab(car),
+               test::measured_winter_trips(car, {"cold_start", truth::hidden_strengths().at("cold_start")}), {});
+  ASSERT_EQ(result.trips.size(), truth::winter_plans().size());
+  EXPECT_EQ(result.candidates.front().effect, "cold_start") << result.evidence;
+  ASSERT_EQ(result.effect, "cold_start") << result.evidence;
+  EXPECT_GT(result.strength, 0.0) << "the sign of the effect";
+  EXPECT_LE(result.after_mae_pct, 0.5 * result.before_mae_pct) << result.evidence;
+}
+
+INSTANTIATE_TEST_SUITE_P(Diagnosis, WinterColdStartTest, ::testing::Values("gasoline_manual", "diesel_automatic"));
+
 TEST(Diagnosis, LocatesTheGapWhereTheEffectActs) {
   // A hot-weather A/C load: the residual follows the ambient temperature, and the largest
   // cumulative-error windows lie on the hot trips.

@@ -266,5 +266,25 @@ TEST(Simulation, HeaterLengthensTheWinterWarmUp) {
   EXPECT_GT(co2_gkm(params, "udds", winter), co2_gkm(no_heater, "udds", winter));
 }
 
+// The diagnosis's option: the trip's measured coolant drives the cold penalty; without one, nothing
+// changes.
+TEST(Simulation, MeasuredCoolantDrivesTheColdPenaltyWhenAsked) {
+  const VehicleParams params = small_gasoline();
+  Trip trip = cycle("udds").segments[0].trip;
+  SimulationOptions own, measured;
+  measured.coolant_from_trip = true;
+  const auto co2_g = [&](const Trip& t, const SimulationOptions& options) {
+    VehicleState state = initial_state(params, 20.0);
+    return simulate_trip(params, state, t, options).co2_g;
+  };
+  EXPECT_DOUBLE_EQ(co2_g(trip, measured), co2_g(trip, own));  // no coolant column
+  // An engine measured cold all the way (a winter warm-up that never ends) burns more than the model's
+  // own warm-up; one measured warm from the start burns less.
+  trip.coolant_temp_c.assign(trip.size(), 20.0);
+  EXPECT_GT(co2_g(trip, measured), 1.03 * co2_g(trip, own));
+  trip.coolant_temp_c.assign(trip.size(), params.thermal.thermostat_c);
+  EXPECT_LT(co2_g(trip, measured), co2_g(trip, own));
+}
+
 }  // namespace
 }  // namespace lab2road

@@ -49,14 +49,15 @@ TEST(Calibration, TellsTheColdPenaltysShapeFromTheWarmUp) {
       EXPECT_LE(fitted.cold_exponent, 1.0);
     }
     // The penalty at 40 and 60 °C within 6 % of the truth's (the two shapes differ by 6 and 12 % there),
-    // and an 8 °C start within 0.5 %.
+    // and an 8 °C start within 0.6 %: the winter scale (×1.45 from 8 °C, docs/model.md) enlarges the
+    // cold extra of both, and with it the fitted shape's small error (0.5 % before it).
     for (const double coolant_c : {40.0, 60.0}) {
       EXPECT_NEAR((cold_friction_multiplier(fitted, coolant_c, 0.0) - 1.0) /
                       (cold_friction_multiplier(truth.willans, coolant_c, 0.0) - 1.0),
                   1.0, 0.06)
           << coolant_c << " °C, k " << truth.willans.cold_scale;
     }
-    EXPECT_NEAR(cold_cycle_gkm(result.params, "wltc3b", 8.0) / cold_cycle_gkm(truth, "wltc3b", 8.0), 1.0, 0.005)
+    EXPECT_NEAR(cold_cycle_gkm(result.params, "wltc3b", 8.0) / cold_cycle_gkm(truth, "wltc3b", 8.0), 1.0, 0.006)
         << "k " << truth.willans.cold_scale;
   }
 }
