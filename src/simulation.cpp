@@ -27,10 +27,11 @@ class HeldSignal {
 };
 
 // One step of a soak (key off, parked): no fuel, the coolant cools as a parked engine does, and the
-// next start is a new start for start-stop and the gearbox.
+// next start is a new start for start-stop, the gearbox and the winter friction (restart_after_soak).
 StepOutput soak_step(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s) {
   StepOutput out;
   state.coolant_c = soak_coolant_c(params.thermal, state.coolant_c, input.ambient_c, dt_s);
+  state.start_coolant_c = state.coolant_c;  // the restart's oil is as cold as the engine became (winter friction)
   state.time_since_start_s = 0.0;
   state.overrun_s = 0.0;
   state.gear = {};
@@ -126,6 +127,8 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
   static const std::vector<double> kNoSignal;
   HeldSignal ambient(options.ambient_c ? kNoSignal : trip.ambient_temp_c, start_ambient_c(trip, options));
   HeldSignal altitude(trip.altitude_m, 0.0);
+  // NaN until the first measured coolant (and with none): the model's own until then.
+  HeldSignal coolant(options.coolant_from_trip ? trip.coolant_temp_c : kNoSignal, std::nan(""));
   std::size_t phase_index = 0, key_off_cursor = 0;
   const std::vector<KeyOff> key_offs = find_key_offs(trip);
   if (options.record_history) result.history.reserve(trip.size());
@@ -146,6 +149,7 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
     input.air_conditioning = options.air_conditioning.value_or(AcMode::off);
     const bool key_off = in_key_off(key_offs, k, key_off_cursor);
     if (key_off) result.key_off_s += t1 - t0;
+    if (const double measured_c = coolant.at(k); std::isfinite(measured_c)) state.coolant_c = measured_c;
     for (long j = 0; j < substeps; ++j) {
       const double f0 = double(j) / double(substeps), f1 = double(j + 1) / double(substeps);
       const double va_mps = v0_mps + f0 * (v1_mps - v0_mps), vb_mps = v0_mps + f1 * (v1_mps - v0_mps);
@@ -203,9 +207,8 @@ ProcedureResult simulate_procedure(const VehicleParams& params, const TestProced
   for (const ProcedureSegment& segment : procedure.segments) {
     if (segment.soak_before_s > 0.0) {
       // Key off, parked: the engine cools; the next start is a new start for start-stop and gears.
-      state.coolant_c = soak_coolant_c(params.thermal, state.coolant_c, result.ambient_c, segment.soak_before_s);
-      state.time_since_start_s = 0.0;
-      state.gear = {};
+      restart_after_soak(state,
+                         soak_coolant_c(params.thermal, state.coolant_c, result.ambient_c, segment.soak_before_s));
     }
     TripResult trip = simulate_trip(params, state, segment.trip, options);
     result.distance_km += trip.distance_km;

@@ -23,6 +23,9 @@ struct SimulationOptions {
   std::optional<double> relative_humidity;  // 0..1; default: the procedure's, else kDefaultRelativeHumidity
   std::optional<AcMode> air_conditioning;   // default: the procedure's, else off (docs/model.md)
   bool record_history = false;
+  // The trip's measured coolant (where it has one) replaces the model's at each sample: the cold
+  // penalty follows the warm-up as it happened (the diagnosis; docs/diagnosis.md).
+  bool coolant_from_trip = false;
 };
 
 struct PhaseResult {
