@@ -13,6 +13,7 @@
 #include "engine.hpp"
 #include "fuel.hpp"
 #include "gearbox.hpp"
+#include "high_load.hpp"
 #include "road_load.hpp"
 #include "thermal.hpp"
 #include "vehicle_spec.hpp"
@@ -32,6 +33,7 @@ struct VehicleParams {
   GearboxParams gearbox;
   EngineParams engine;
   WillansParams willans;
+  HighLoadParams high_load;  // zero extras unless set (generic_calibration sets them by engine type)
   ThermalParams thermal;
   ElectricsParams electrics;
   Effects effects;
@@ -48,6 +50,7 @@ struct VehicleState {
   double soc = 0.8;
   GearState gear;
   double time_since_start_s = 0.0;
+  double lagged_load_fraction = 0.0;  // the load the engine has reached, for the transient extra (high_load)
   double overrun_s = 0.0;  // how long the engine has been on overrun (driven by the wheels), for the cut delay
   // The air density ratio is recomputed only when altitude or ambient temperature change.
   double cached_altitude_m = std::numeric_limits<double>::quiet_NaN();
@@ -76,7 +79,8 @@ struct StepOutput {
   int gear = 0;
   bool engine_on = false;
   bool fuel_cut = false;
-  bool power_limited = false;  // the demand exceeded the full-load power and was capped
+  bool power_limited = false;         // the demand exceeded the full-load power and was capped
+  double high_load_multiplier = 1.0;  // the high-load extra's factor on the Willans fuel (high_load.hpp)
 };
 
 // Advances one vehicle by dt_s (0.1 s … 1 s and beyond: every rate is integrated over the step).
