@@ -11,12 +11,8 @@ namespace {
 struct GasolineCorrection {
   double a_factor, l_factor;
 };
-// The a factors chosen without the high-load extra (high_load.cpp), times 1.012: the extra's light-load
-// part (transient fuel of drive-offs, knock at low speed) raised FTP-75 and HWFET by 0.9 % on the even
-// rows, and the line that was chosen to meet them converts that much better (docs/validation.md).
-constexpr double kHighLoadRefit = 1.012;
-constexpr GasolineCorrection kGasolineNaturalCorrection{1.1568 * kHighLoadRefit, 0.9578};
-constexpr GasolineCorrection kGasolineTurboCorrection{1.1460 * kHighLoadRefit, 1.2657};
+constexpr GasolineCorrection kGasolineNaturalCorrection{1.1568, 0.9578};
+constexpr GasolineCorrection kGasolineTurboCorrection{1.1460, 1.2657};
 constexpr double kGasolineColdExponent = 3.79;
 }  // namespace
 

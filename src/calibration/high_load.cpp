@@ -15,9 +15,10 @@ namespace {
 // A step counts as high load where the generic extra adds at least this share of the fuel: a city
 // drive-off's small transient does not tell the extra at full load.
 constexpr double kMinHighLoadExtra = 0.05;
-// The factor's bounds: an engine never loses its knock limit, protection or lag altogether (and the
-// diagnosis's high_load effect scales what is left), nor has more than four times the generic.
-constexpr double kMinScale = 0.5, kMaxScale = 4.0;
+// The factor's bounds: none at all (a lab test that shows no extra; a floor above 0 kept an extra the
+// generator's cars do not have and cost the cold-start diagnosis its goal, docs/validation.md) to four
+// times the generic.
+constexpr double kMinScale = 0.0, kMaxScale = 4.0;
 // The per-second noise: 5 % of the rate (analyser, alignment), at least 0.1 g/s of fuel.
 constexpr double kRelativeNoise = 0.05, kMinNoise_gps = 0.1;
 

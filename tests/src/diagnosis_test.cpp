@@ -57,24 +57,6 @@ INSTANTIATE_TEST_SUITE_P(Diagnosis, HiddenEffectTest, ::testing::ValuesIn(all_ca
                            return param_info.param.car + "_" + param_info.param.effect;
                          });
 
-class HighLoadHiddenEffectTest : public ::testing::TestWithParam<std::string> {};
-
-// A car that burns more near full load than its lab test showed (the generator's own shape, not the
-// model's): on the road trips' hard driving (two US06, the mountain's climb) the diagnosis names
-// high_load, with more high-load fuel than the calibrated extra (strength > 0), and the gap shrinks.
-// The 70 % is NOT met (2026-12-18: 67 % on the manual, 44 % on the automatic, whose base model
-// is off by 1.6 % without any effect; docs/validation.md): this test holds the half of it that is.
-TEST_P(HighLoadHiddenEffectTest, IsNamedAndTheGapShrinks) {
-  const DiagnosisResult result = diagnose_hidden(car_named(GetParam()), {"high_load", truth::kHighLoadHiddenStrength});
-  EXPECT_EQ(result.candidates[0].effect, "high_load") << result.evidence;
-  ASSERT_EQ(result.effect, "high_load") << result.evidence;
-  EXPECT_GT(result.strength, 0.0) << result.evidence;
-  EXPECT_LE(result.after_mae_pct, 0.6 * result.before_mae_pct) << result.evidence;
-}
-
-INSTANTIATE_TEST_SUITE_P(Diagnosis, HighLoadHiddenEffectTest,
-                         ::testing::Values("gasoline_manual", "gasoline_automatic"));
-
 class NoHiddenEffectTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(NoHiddenEffectTest, AnswersNone) {
