@@ -195,6 +195,7 @@ if(LAB2ROAD_BUILD_BENCHMARKS)
   target_link_libraries(bare_sumo PRIVATE SUMO::libsumocpp)
   add_executable(model_bench tests/bench/step_bench.cpp)
   target_link_libraries(model_bench PRIVATE lab2road_model benchmark::benchmark)
+  target_include_directories(model_bench PRIVATE tests/src)  # test_vehicles.hpp: the electric compact
   target_compile_definitions(model_bench PRIVATE
     LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}"
     LAB2ROAD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

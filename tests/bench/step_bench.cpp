@@ -10,6 +10,7 @@
 #include "io/cycles.hpp"
 #include "io/vehicle_json.hpp"
 #include "simulation.hpp"
+#include "test_vehicles.hpp"
 
 namespace lab2road {
 namespace {
@@ -33,19 +34,24 @@ std::vector<StepInput> wltc_inputs() {
   return inputs;
 }
 
-void BM_Step(benchmark::State& bench) {
-  const VehicleParams params = vehicle(static_cast<int>(bench.range(0)));
-  const std::vector<StepInput> inputs = wltc_inputs();
-  VehicleState state = initial_state(params, 23.0);
+// Steps `params` through `inputs` as long as the benchmark asks, from `start_coolant_c` again at the
+// end of each lap of the cycle.
+void step_through(benchmark::State& bench, const VehicleParams& params, const std::vector<StepInput>& inputs,
+                  double start_coolant_c) {
+  VehicleState state = initial_state(params, start_coolant_c);
   std::size_t i = 0;
   for (auto _ : bench) {
     benchmark::DoNotOptimize(step(params, state, inputs[i], 1.0));
     if (++i == inputs.size()) {
       i = 0;
-      state = initial_state(params, 23.0);
+      state = initial_state(params, start_coolant_c);
     }
   }
   bench.SetItemsProcessed(bench.iterations());
+}
+
+void BM_Step(benchmark::State& bench) {
+  step_through(bench, vehicle(static_cast<int>(bench.range(0))), wltc_inputs(), 23.0);
   bench.SetLabel(kVehicles[bench.range(0)]);
 }
 BENCHMARK(BM_Step)->DenseRange(0, 2);
@@ -53,51 +59,20 @@ BENCHMARK(BM_Step)->DenseRange(0, 2);
 // The automatic car on a hot day with the A/C running: its load is cached in the state (docs/model.md),
 // so it should cost what BM_Step/2 does.
 void BM_StepAcOn(benchmark::State& bench) {
-  const VehicleParams params = vehicle(2);
   std::vector<StepInput> inputs = wltc_inputs();
   for (StepInput& input : inputs) {
     input.ambient_c = 35.0;
     input.air_conditioning = AcMode::on;
   }
-  VehicleState state = initial_state(params, 85.0);
-  std::size_t i = 0;
-  for (auto _ : bench) {
-    benchmark::DoNotOptimize(step(params, state, inputs[i], 1.0));
-    if (++i == inputs.size()) {
-      i = 0;
-      state = initial_state(params, 85.0);
-    }
-  }
-  bench.SetItemsProcessed(bench.iterations());
+  step_through(bench, vehicle(2), inputs, 85.0);
   bench.SetLabel(kVehicles[2]);
 }
 BENCHMARK(BM_StepAcOn);
 
 // A battery-electric compact (the EPA list's 2022 Bolt: road load, test mass, motor and reduction).
-VehicleParams electric_vehicle() {
-  VehicleSpec spec;
-  spec.id = "bolt";
-  spec.powertrain = Powertrain::electric;
-  spec.vehicle.test_mass_kg = 1757.7;
-  spec.vehicle.road_load = RoadLoadSpec{135.7, 0.042, 0.0369};
-  spec.motor.rated_power_kw = 149.0;
-  spec.motor.reduction_ratio = 7.05;
-  return generic_calibration(spec).params;
-}
-
 void BM_StepElectric(benchmark::State& bench) {
-  const VehicleParams params = electric_vehicle();
-  const std::vector<StepInput> inputs = wltc_inputs();
-  VehicleState state = initial_state(params, 23.0);
-  std::size_t i = 0;
-  for (auto _ : bench) {
-    benchmark::DoNotOptimize(step(params, state, inputs[i], 1.0));
-    if (++i == inputs.size()) {
-      i = 0;
-      state = initial_state(params, 23.0);
-    }
-  }
-  bench.SetItemsProcessed(bench.iterations());
+  step_through(bench, generic_calibration(test::electric_compact_spec()).params, wltc_inputs(), 23.0);
+  bench.SetLabel("electric_compact (2022 Bolt)");
 }
 BENCHMARK(BM_StepElectric);
 

@@ -305,17 +305,7 @@ TEST(Simulation, Sc03RunsTheAcAndOtherCyclesDoNot) {
   EXPECT_GT(co2_gkm(params, "hwfet", hot_automatic), co2_gkm(params, "hwfet", hot));
 }
 
-// A compact electric car as a user gives it (the EPA list's 2022 Bolt: road load, test mass, motor).
-VehicleParams electric_compact() {
-  VehicleSpec spec;
-  spec.id = "bolt";
-  spec.powertrain = Powertrain::electric;
-  spec.vehicle.test_mass_kg = 1757.7;
-  spec.vehicle.road_load = RoadLoadSpec{135.7, 0.042, 0.0369};
-  spec.motor.rated_power_kw = 149.0;
-  spec.motor.reduction_ratio = 7.05;
-  return generic_calibration(spec).params;
-}
+VehicleParams electric_compact() { return generic_calibration(test::electric_compact_spec()).params; }
 
 TEST(SimulationElectric, AnElectricCarCountsItsEnergyAtTheBatteryAndTheWall) {
   const VehicleParams params = electric_compact();

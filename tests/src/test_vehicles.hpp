@@ -31,6 +31,19 @@ inline std::vector<std::filesystem::path> calibration_files() {
   return files;
 }
 
+// A compact electric car as a user gives it (the EPA list's 2022 Bolt: road load, test mass, motor
+// and reduction; the rest generic).
+inline VehicleSpec electric_compact_spec() {
+  VehicleSpec spec;
+  spec.id = "bolt";
+  spec.powertrain = Powertrain::electric;
+  spec.vehicle.test_mass_kg = 1757.7;
+  spec.vehicle.road_load = RoadLoadSpec{135.7, 0.042, 0.0369};
+  spec.motor.rated_power_kw = 149.0;
+  spec.motor.reduction_ratio = 7.05;
+  return spec;
+}
+
 inline TestProcedure cycle(const std::string& name) { return load_procedure(name, shared_data("cycles")); }
 
 inline VehicleParams calibration(const std::string& file) {
