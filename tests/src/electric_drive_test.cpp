@@ -26,7 +26,8 @@ struct Energies {
 
 // Drives the flows over a cycle, summing every power over its step.
 Energies drive_cycle(const ElectricDriveParams& drive, const char* name) {
-  const Trip& trip = test::cycle(name).segments.front().trip;
+  const TestProcedure procedure = test::cycle(name);  // held: the trip below refers into it
+  const Trip& trip = procedure.segments.front().trip;
   const RoadLoadParams road = bolt_road_load();
   Energies e;
   e.soc = drive.initial_soc;
