@@ -30,11 +30,9 @@ class HeldSignal {
 // next start is a new start for start-stop, the gearbox and the winter friction (restart_after_soak).
 StepOutput soak_step(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s) {
   StepOutput out;
-  state.coolant_c = soak_coolant_c(params.thermal, state.coolant_c, input.ambient_c, dt_s);
-  state.start_coolant_c = state.coolant_c;  // the restart's oil is as cold as the engine became (winter friction)
-  state.time_since_start_s = 0.0;
+  // Each second of the soak leaves the engine ready to restart at the coolant it has cooled to.
+  restart_after_soak(state, soak_coolant_c(params.thermal, state.coolant_c, input.ambient_c, dt_s));
   state.overrun_s = 0.0;
-  state.gear = {};
   out.coolant_c = state.coolant_c;
   out.soc = state.soc;
   return out;
