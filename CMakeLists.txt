@@ -66,6 +66,8 @@ add_library(lab2road_model
   src/power_electronics.cpp
   src/charger.cpp
   src/electric_drive.cpp
+  src/battery_thermal.cpp
+  src/cabin_climate.cpp
   src/effects.cpp
   src/generic_calibration.cpp
   src/generic_electric.cpp

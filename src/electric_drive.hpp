@@ -6,6 +6,8 @@
 #pragma once
 
 #include "battery.hpp"
+#include "battery_thermal.hpp"
+#include "cabin_climate.hpp"
 #include "charger.hpp"
 #include "electric_machine.hpp"
 #include "power_electronics.hpp"
@@ -17,6 +19,8 @@ struct ElectricDriveParams {
   ElectricMachineParams machine;
   PowerElectronicsParams electronics;
   ChargerParams charger;
+  BatteryThermalParams battery_thermal;   // the cells' temperature in the cold (battery_thermal.hpp)
+  CabinClimateParams cabin_climate;       // heating and cooling from the drive battery
   double reduction_ratio = 9.0;           // motor speed over wheel speed
   double reduction_efficiency = 0.97;     // fraction, the gear and differential, each way
   double regen_share = 1.0;               // fraction of the braking the motor is asked to take

@@ -80,6 +80,8 @@ void set_electric_drive(const VehicleSpec& spec, VehicleParams& p, std::vector<s
   ElectricDriveParams& drive = p.electric_drive;
   set_motor(spec, p, drive, derived);
   set_battery(spec, p, drive.battery, drive.machine.rated_power_kw, derived);
+  drive.battery_thermal = generic_battery_thermal(drive.battery.capacity_kwh);
+  drive.cabin_climate.heating = spec.climate.heating.value_or(CabinHeating::resistive);
   drive.charger.efficiency = spec.charger.efficiency.value_or(kChargerEfficiency);
   if (spec.charger.power_kw) drive.charger.power_kw = *spec.charger.power_kw;
   drive.high_voltage_auxiliary_w = 1000.0 * spec.vehicle.auxiliary_power_kw.value_or(0.0);

@@ -45,12 +45,31 @@ void add_step(TripResult& result, const StepOutput& out, double distance_km, dou
   result.fuel_g += out.fuel_gps * h_s;
   result.battery_wh += out.battery_kw * h_s / 3.6;
   result.wall_wh += out.wall_kw * h_s / 3.6;
+  result.cabin_climate_wh += out.cabin_climate_kw * h_s / 3.6;
+  result.battery_heating_wh += out.battery_heater_kw * h_s / 3.6;
+  result.end_battery_c = out.battery_c;
   if (cold) result.cold_co2_g += co2_g;
   result.wheel_energy_kwh += out.wheel_power_kw * h_s / 3600.0;
   result.positive_wheel_energy_kwh += std::max(0.0, out.wheel_power_kw) * h_s / 3600.0;
   result.power_limited_steps += out.power_limited ? 1 : 0;
   result.power_limited_s += out.power_limited ? h_s : 0.0;
   ++result.steps;
+}
+
+// A procedure's segment added to its totals.
+void add_segment(ProcedureResult& result, TripResult trip) {
+  result.distance_km += trip.distance_km;
+  result.duration_s += trip.duration_s;
+  result.co2_g += trip.co2_g;
+  result.fuel_g += trip.fuel_g;
+  result.cold_co2_g += trip.cold_co2_g;
+  result.battery_wh += trip.battery_wh;
+  result.wall_wh += trip.wall_wh;
+  result.cabin_climate_wh += trip.cabin_climate_wh;
+  result.battery_heating_wh += trip.battery_heating_wh;
+  result.end_battery_c = trip.end_battery_c;
+  result.phases.insert(result.phases.end(), trip.phases.begin(), trip.phases.end());
+  result.segments.push_back(std::move(trip));
 }
 
 }  // namespace
@@ -208,16 +227,7 @@ ProcedureResult simulate_procedure(const VehicleParams& params, const TestProced
       restart_after_soak(state,
                          soak_coolant_c(params.thermal, state.coolant_c, result.ambient_c, segment.soak_before_s));
     }
-    TripResult trip = simulate_trip(params, state, segment.trip, options);
-    result.distance_km += trip.distance_km;
-    result.duration_s += trip.duration_s;
-    result.co2_g += trip.co2_g;
-    result.fuel_g += trip.fuel_g;
-    result.cold_co2_g += trip.cold_co2_g;
-    result.battery_wh += trip.battery_wh;
-    result.wall_wh += trip.wall_wh;
-    result.phases.insert(result.phases.end(), trip.phases.begin(), trip.phases.end());
-    result.segments.push_back(std::move(trip));
+    add_segment(result, simulate_trip(params, state, segment.trip, options));
   }
 
   const double density_g_per_l = params.fuel_constants.density_g_per_l;

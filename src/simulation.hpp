@@ -56,6 +56,9 @@ struct TripResult {
   // charge says) and what the wall gives to put it back; the state of charge at both ends.
   double battery_wh = 0.0, wall_wh = 0.0;
   double start_soc = 0.0, end_soc = 0.0;
+  // Electric: of battery_wh, what the cabin's heating and cooling and the pack's heater drew.
+  double cabin_climate_wh = 0.0, battery_heating_wh = 0.0;
+  double end_battery_c = 0.0;  // the cells' temperature at the end
   std::vector<PhaseResult> phases;
   std::vector<StepRecord> history;
 };
@@ -74,6 +77,7 @@ struct ProcedureResult {
   // state of charge at the start and the end.
   double battery_wh = 0.0, wall_wh = 0.0, battery_wh_per_km = 0.0, wall_wh_per_km = 0.0;
   double start_soc = 0.0, end_soc = 0.0;
+  double cabin_climate_wh = 0.0, battery_heating_wh = 0.0, end_battery_c = 0.0;  // as in TripResult
   Weighting weighting = Weighting::distance;
   std::vector<PhaseResult> phases;
   std::vector<TripResult> segments;

@@ -136,34 +136,63 @@ inline double run_engine(const VehicleParams& params, VehicleState& state, const
   return alternator_w;
 }
 
-// A battery-electric car's step: the wheels' demand through electric_drive to the drive battery.
-StepOutput step_electric(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s) {
+// An electric car's consumers on the drive battery (W): the effects' loads, the cabin's heating and
+// cooling, and the pack's heater in the cold.
+struct ElectricConsumers {
+  double low_voltage_w = 0.0;   // through the DC/DC
+  double high_voltage_w = 0.0;  // on the pack itself
+  CabinClimateLoad climate;
+  double battery_heater_w = 0.0;
+};
+
+ElectricConsumers electric_consumers(const VehicleParams& params, VehicleState& state, const StepInput& input) {
   const Effects& effects = params.effects;
   const ElectricDriveParams& drive = params.electric_drive;
+  ElectricConsumers consumers;
+  // The 12 V consumers and the effects' loads are the battery's too: no engine carries them.
+  consumers.low_voltage_w = params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw;
+  consumers.climate = cabin_climate_load(drive.cabin_climate, params.thermal,
+                                         cached_ac_load(params.air_conditioning, state, input), input.ambient_c);
+  consumers.battery_heater_w = battery_heater_w(drive.battery_thermal, state.battery_c);
+  consumers.high_voltage_w =
+      drive.high_voltage_auxiliary_w + consumers.climate.total_w() + consumers.battery_heater_w +
+      1000.0 * effects.auxiliary_load_ambient_kw_per_k * std::max(0.0, input.ambient_c - kAuxiliaryAmbientThreshold_c);
+  return consumers;
+}
+
+// A battery-electric car's step: the wheels' demand through electric_drive to the drive battery, its
+// cells at their temperature (battery_thermal.hpp).
+StepOutput step_electric(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s) {
+  const ElectricDriveParams& rated = params.electric_drive;
   const double speed_mps = std::max(0.0, input.speed_mps);
   StepOutput out;
   update_ambient_factors(params, state, input.altitude_m, input.ambient_c);  // cold tyres roll harder here too
-  const double force_n = wheel_force_n(params.road_load, effects, speed_mps, input.accel_mps2, input.grade_pct,
+  const double force_n = wheel_force_n(params.road_load, params.effects, speed_mps, input.accel_mps2, input.grade_pct,
                                        state.air_density_ratio, state.tyre_rolling_ratio);
   out.wheel_power_kw = force_n * speed_mps / 1000.0;
-  // The 12 V consumers and the A/C (the effects' loads) are the battery's too: no engine carries them.
-  const double low_voltage_w = params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw;
-  const double high_voltage_w =
-      drive.high_voltage_auxiliary_w +
-      1000.0 * effects.auxiliary_load_ambient_kw_per_k * std::max(0.0, input.ambient_c - kAuxiliaryAmbientThreshold_c);
+  if (std::isnan(state.battery_c)) state.battery_c = input.ambient_c;
+  const ElectricConsumers consumers = electric_consumers(params, state, input);
+  ElectricDriveParams drive = rated;
+  drive.battery = battery_at_temperature(rated.battery, rated.battery_thermal, state.battery_c);
   const ElectricDriveFlow flow = electric_drive_flow(drive, state.soc, force_n, speed_mps, params.dynamic_radius_m,
-                                                     low_voltage_w, high_voltage_w, dt_s);
+                                                     consumers.low_voltage_w, consumers.high_voltage_w, dt_s);
   out.power_limited = flow.power_limited;
   out.motor_kw = flow.shaft_w / 1000.0;
   out.motor_speed_rpm = flow.machine_speed_rpm;
   out.battery_kw = flow.battery.chemical_w / 1000.0;
-  out.wall_kw = out.battery_kw * wall_energy_per_cell_energy(drive.charger, drive.battery, state.soc);
-  state.soc = next_battery_soc(drive.battery, state.soc, flow.battery.chemical_w, dt_s);
+  out.cabin_climate_kw = consumers.climate.total_w() / 1000.0;
+  out.battery_heater_kw = consumers.battery_heater_w / 1000.0;
+  // The car is charged afterwards, its pack warm again: the wall's losses are the rated pack's.
+  out.wall_kw = out.battery_kw * wall_energy_per_cell_energy(rated.charger, rated.battery, state.soc);
+  state.soc = next_battery_soc(rated.battery, state.soc, flow.battery.chemical_w, dt_s);
+  state.battery_c = next_battery_c(rated.battery_thermal, state.battery_c,
+                                   flow.battery.loss_w + consumers.battery_heater_w, input.ambient_c, dt_s);
   // No engine heat: the stand-in coolant only follows the ambient, as the state's other users expect.
   state.coolant_c = next_coolant_c(params.thermal, state.coolant_c, 0.0, input.ambient_c, speed_mps, dt_s);
   state.time_since_start_s += dt_s;
   out.coolant_c = state.coolant_c;
   out.soc = state.soc;
+  out.battery_c = state.battery_c;
   return out;
 }
 

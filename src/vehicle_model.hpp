@@ -54,6 +54,9 @@ struct VehicleState {
   double start_coolant_c = 23.0;  // at the engine's start: how cold its oil began (the winter friction)
   double soc = 0.8;  // the 12 V battery's; an electric car's drive battery's (its 12 V one is kept by the DC/DC)
   GearState gear;
+  // An electric car's drive battery cells (°C); NaN until the first step, which starts them at the
+  // ambient (a pack soaked where the car stood).
+  double battery_c = std::numeric_limits<double>::quiet_NaN();
   double time_since_start_s = 0.0;
   double overrun_s = 0.0;  // how long the engine has been on overrun (driven by the wheels), for the cut delay
   // The air density ratio is recomputed only when altitude or ambient temperature change.
@@ -102,6 +105,11 @@ struct StepOutput {
   double wall_kw = 0.0;
   double motor_kw = 0.0;
   double motor_speed_rpm = 0.0;
+  // Electric: the cabin's heating and cooling and the battery's heater (electric, from the drive
+  // battery; both within battery_kw), and the cells' temperature at the end of the step.
+  double cabin_climate_kw = 0.0;
+  double battery_heater_kw = 0.0;
+  double battery_c = 0.0;
 };
 
 // Advances one vehicle by dt_s (0.1 s … 1 s and beyond: every rate is integrated over the step).

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "battery.hpp"
+#include "cabin_climate.hpp"
 #include "fuel.hpp"
 #include "gearbox.hpp"
 
@@ -124,6 +125,11 @@ struct ChargerSpec {
   std::optional<double> power_kw;
 };
 
+// An electric car's cabin climate (the section "climate").
+struct ClimateSpec {
+  std::optional<CabinHeating> heating;  // resistive (PTC) or heat_pump
+};
+
 struct VehicleSpec {
   std::string id;
   VehicleCategory category = VehicleCategory::passenger;
@@ -135,6 +141,7 @@ struct VehicleSpec {
   BatterySpec battery;  // electric only
   MotorSpec motor;
   ChargerSpec charger;
+  ClimateSpec climate;  // electric only
 };
 
 }  // namespace lab2road

@@ -18,6 +18,8 @@ add_executable(model_tests
   src/power_electronics_test.cpp
   src/charger_test.cpp
   src/electric_drive_test.cpp
+  src/battery_thermal_test.cpp
+  src/cabin_climate_test.cpp
   src/generic_electric_test.cpp
   src/effects_test.cpp
   src/generic_calibration_test.cpp

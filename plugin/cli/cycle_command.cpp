@@ -93,6 +93,10 @@ void add_electricity(nlohmann::json& json, const ProcedureResult& result) {
   json["wall_wh_per_km"] = result.wall_wh_per_km;
   json["start_soc"] = result.start_soc;
   json["end_soc"] = result.end_soc;
+  // Of battery_wh, what the cabin's heating or cooling and the pack's heater drew (0 in the lab).
+  json["cabin_climate_wh"] = result.cabin_climate_wh;
+  json["battery_heating_wh"] = result.battery_heating_wh;
+  json["end_battery_c"] = result.end_battery_c;
 }
 
 nlohmann::json result_json(const VehicleParams& params, const ProcedureResult& result, const LoadedVehicle& vehicle,
@@ -132,6 +136,10 @@ void print_electric_text(const ProcedureResult& result) {
               result.wall_wh_per_km, result.weighting == Weighting::epa_ftp75 ? "   (EPA FTP-75 weighted)" : "");
   std::printf("state of charge %.1f %% to %.1f %%; battery %.1f Wh/km; no tailpipe CO2\n", 100.0 * result.start_soc,
               100.0 * result.end_soc, result.battery_wh_per_km);
+  if (result.cabin_climate_wh > 0.0 || result.battery_heating_wh > 0.0) {
+    std::printf("of the battery's energy: cabin heating/cooling %.1f Wh, battery heater %.1f Wh; cells at %.1f °C\n",
+                result.cabin_climate_wh, result.battery_heating_wh, result.end_battery_c);
+  }
 }
 
 void print_text(const ProcedureResult& result, const VehicleParams& params, double step_s) {

@@ -352,17 +352,21 @@ void parse_motor_and_charger(SpecReader& reader, const json& root, VehicleSpec& 
   spec.charger.efficiency = reader.number(charger, c, "efficiency", kChargerEfficiency);
   spec.charger.power_kw = reader.number(charger, c, "power_kw", kChargerPower);
   reader.note_unknown_keys(charger, c, {"efficiency", "power_kw"});
+  const json& climate = reader.section(root, "climate", false);
+  if (const std::string name = reader.choice(climate, "climate.", "heating", kCabinHeatingNames, false); !name.empty())
+    spec.climate.heating = *cabin_heating_from_name(name);
+  reader.note_unknown_keys(climate, "climate.", {"heating"});
 }
 
 // The electric sections: only in an electric spec (elsewhere they could not take effect); the
 // vehicle keys of a 12 V system charged by an alternator could not take effect in one.
 void parse_electric_sections(SpecReader& reader, const json& root, VehicleSpec& spec) {
   if (spec.powertrain != Powertrain::electric) {
-    for (const char* key : {"battery", "motor", "charger"}) {
+    for (const char* key : {"battery", "motor", "charger", "climate"}) {
       if (root.contains(key))
         reader.fail(key,
                     "expected only with \"powertrain\": \"electric\" (a combustion car has no drive battery, "
-                    "traction motor or charger); remove it");
+                    "traction motor or charger, and its cabin heat comes from the engine); remove it");
     }
     return;
   }
@@ -470,7 +474,7 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
   const CategoryRanges& ranges = ranges_for(spec.category);
   reader.note_unknown_keys(root, "",
                            {"id", "category", "powertrain", "fuel", "engine", "transmission", "vehicle", "battery",
-                            "motor", "charger", "provenance", "reference", "notes", "$schema"});
+                            "motor", "charger", "climate", "provenance", "reference", "notes", "$schema"});
   spec.powertrain = read_powertrain(reader, root);
   if (spec.powertrain == Powertrain::electric) {
     use_electric_stand_in(reader, root, spec);

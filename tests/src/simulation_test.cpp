@@ -350,6 +350,66 @@ TEST(SimulationElectric, HeavierAndDraggierCarsUseMore) {
   EXPECT_GT(simulate_procedure(draggy, cycle("udds"), {}).wall_wh_per_km, base_wh);
 }
 
+// Battery and cabin temperature (docs/model.md): nothing in the lab; in the cold the cabin's heater
+// and the cold cells cost energy, what they drew is reported, and the books still close.
+TEST(SimulationElectric, TheLabHasNoClimateOrBatteryHeating) {
+  const VehicleParams params = electric_compact();
+  for (const char* name : {"udds", "hwfet"}) {
+    const ProcedureResult result = simulate_procedure(params, cycle(name), {});
+    EXPECT_EQ(result.cabin_climate_wh, 0.0) << name;
+    EXPECT_EQ(result.battery_heating_wh, 0.0) << name;
+    // The cells warm only by their own I²R: a fraction of a kelvin.
+    EXPECT_GE(result.end_battery_c, 23.0) << name;
+    EXPECT_LT(result.end_battery_c, 24.0) << name;
+  }
+}
+
+TEST(SimulationElectric, ColdDaysCostMoreTheColderAndAHeatPumpLess) {
+  VehicleParams resistive = electric_compact();
+  VehicleParams pump = resistive;
+  pump.electric_drive.cabin_climate.heating = CabinHeating::heat_pump;
+  const double lab_wh = simulate_procedure(resistive, cycle("udds"), {}).wall_wh_per_km;
+  double previous_wh = lab_wh;
+  for (double ambient_c : {10.0, 0.0, -7.0, -20.0}) {
+    SimulationOptions options;
+    options.ambient_c = ambient_c;
+    const ProcedureResult cold = simulate_procedure(resistive, cycle("udds"), options);
+    const ProcedureResult pumped = simulate_procedure(pump, cycle("udds"), options);
+    EXPECT_GT(cold.wall_wh_per_km, previous_wh) << ambient_c;
+    EXPECT_LT(pumped.wall_wh_per_km, cold.wall_wh_per_km) << ambient_c;
+    EXPECT_GT(cold.cabin_climate_wh, 0.0) << ambient_c;
+    // What the cabin and the pack's heater drew is part of what the cells gave; the rest is at least
+    // the drive's energy in the lab's warmth (cold cells lose more, cold tyres roll harder).
+    const double lab_battery_wh = simulate_procedure(resistive, cycle("udds"), {}).battery_wh;
+    EXPECT_GT(cold.battery_wh - cold.cabin_climate_wh - cold.battery_heating_wh, lab_battery_wh) << ambient_c;
+    EXPECT_NEAR(cold.start_soc - cold.end_soc,
+                cold.battery_wh / (1000.0 * resistive.electric_drive.battery.capacity_kwh), 1e-9)
+        << ambient_c;
+    // The pack's heater runs only below its threshold.
+    EXPECT_EQ(cold.battery_heating_wh > 0.0, ambient_c < resistive.electric_drive.battery_thermal.heater_on_below_c)
+        << ambient_c;
+    previous_wh = cold.wall_wh_per_km;
+  }
+  // At −7 °C with the heater on, city range falls by 20–41 % in published tests (docs/model.md; AAA
+  // 2019: 41 % with resistive heaters, 1/(1 − 0.41) = 1.69 the energy): the energy per km rises by 25–80 %
+  // (the model: about 1.7); a heat pump takes less.
+  SimulationOptions winter;
+  winter.ambient_c = -7.0;
+  const double winter_wh = simulate_procedure(resistive, cycle("udds"), winter).wall_wh_per_km;
+  EXPECT_GT(winter_wh / lab_wh, 1.25);
+  EXPECT_LT(winter_wh / lab_wh, 1.80);
+  EXPECT_GT(simulate_procedure(pump, cycle("udds"), winter).wall_wh_per_km / lab_wh, 1.1);
+}
+
+TEST(SimulationElectric, TheColdEnergyDoesNotDependOnTheStepLength) {
+  const VehicleParams params = electric_compact();
+  SimulationOptions coarse, fine;
+  coarse.ambient_c = fine.ambient_c = -15.0;
+  fine.step_s = 0.1;
+  const double coarse_wh = simulate_procedure(params, cycle("udds"), coarse).wall_wh_per_km;
+  EXPECT_NEAR(simulate_procedure(params, cycle("udds"), fine).wall_wh_per_km, coarse_wh, 0.01 * coarse_wh);
+}
+
 // Winter (docs/model.md, *Winter*): a colder day costs more, monotonically; the engine warms more
 // slowly with the heater; a warm engine on a mild day is what it was.
 TEST(Simulation, WinterCostsMoreTheColderTheDay) {
