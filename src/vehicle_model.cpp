@@ -172,9 +172,15 @@ StepOutput step_electric(const VehicleParams& params, VehicleState& state, const
   out.wheel_power_kw = force_n * speed_mps / 1000.0;
   if (std::isnan(state.battery_c)) state.battery_c = input.ambient_c;
   const ElectricConsumers consumers = electric_consumers(params, state, input);
-  ElectricDriveParams drive = rated;
-  drive.battery = battery_at_temperature(rated.battery, rated.battery_thermal, state.battery_c);
-  const ElectricDriveFlow flow = electric_drive_flow(drive, state.soc, force_n, speed_mps, params.dynamic_radius_m,
+  // Cold cells: a copy of the drive with the pack derated; at and above the lab the rated one.
+  ElectricDriveParams cold;
+  const ElectricDriveParams* drive = &rated;
+  if (state.battery_c < rated.battery_thermal.reference_c) {
+    cold = rated;
+    cold.battery = battery_at_temperature(rated.battery, rated.battery_thermal, state.battery_c);
+    drive = &cold;
+  }
+  const ElectricDriveFlow flow = electric_drive_flow(*drive, state.soc, force_n, speed_mps, params.dynamic_radius_m,
                                                      consumers.low_voltage_w, consumers.high_voltage_w, dt_s);
   out.power_limited = flow.power_limited;
   out.motor_kw = flow.shaft_w / 1000.0;

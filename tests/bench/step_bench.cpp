@@ -76,6 +76,15 @@ void BM_StepElectric(benchmark::State& bench) {
 }
 BENCHMARK(BM_StepElectric);
 
+// The same car at −7 °C: the cabin heater, the cold cells' resistance and limits, the pack's heat balance.
+void BM_StepElectricCold(benchmark::State& bench) {
+  std::vector<StepInput> inputs = wltc_inputs();
+  for (StepInput& input : inputs) input.ambient_c = -7.0;
+  step_through(bench, generic_calibration(test::electric_compact_spec()).params, inputs, -7.0);
+  bench.SetLabel("electric_compact (2022 Bolt) at -7 C");
+}
+BENCHMARK(BM_StepElectricCold);
+
 // 1000 vehicles of the three models, each at its own point of the cycle, advanced together.
 void BM_StepBatch(benchmark::State& bench) {
   constexpr std::size_t kFleet = 1000;

@@ -284,6 +284,21 @@ TEST(VehicleJsonPowertrain, AnElectricSpecsBatteryMotorAndChargerAreRead) {
   EXPECT_EQ(params.electric_drive.charger.efficiency, 0.9);
 }
 
+TEST(VehicleJsonPowertrain, AnElectricSpecsCabinHeatingIsReadAndChecked) {
+  json spec = electric_json();
+  EXPECT_EQ(
+      generic_calibration(parse_vehicle_spec(spec.dump(), kSource).spec).params.electric_drive.cabin_climate.heating,
+      CabinHeating::resistive);
+  spec["climate"] = {{"heating", "heat_pump"}};
+  const VehicleSpecFile file = parse_vehicle_spec(spec.dump(), kSource);
+  EXPECT_EQ(*file.spec.climate.heating, CabinHeating::heat_pump);
+  EXPECT_EQ(generic_calibration(file.spec).params.electric_drive.cabin_climate.heating, CabinHeating::heat_pump);
+  spec["climate"] = {{"heating", "seat_heaters"}};
+  const std::string message = error_of(spec);
+  EXPECT_TRUE(contains(message, "climate.heating")) << message;
+  EXPECT_TRUE(contains(message, "resistive, heat_pump")) << message;
+}
+
 TEST(VehicleJsonPowertrain, ElectricKeysOutOfRangeNameTheKeyAndTheUnit) {
   const std::pair<const char*, const char*> cases[] = {{"battery", "capacity_kwh"},
                                                        {"battery", "voltage_v"},
@@ -303,7 +318,7 @@ TEST(VehicleJsonPowertrain, ElectricKeysOutOfRangeNameTheKeyAndTheUnit) {
 }
 
 TEST(VehicleJsonPowertrain, ElectricSectionsInACombustionSpecAreErrors) {
-  for (const char* key : {"battery", "motor", "charger"}) {
+  for (const char* key : {"battery", "motor", "charger", "climate"}) {
     json spec = minimal_json();
     spec[key] = json::object();
     const std::string message = error_of(spec);
