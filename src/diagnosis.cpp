@@ -362,6 +362,13 @@ std::string driving_signal(std::string_view effect) {
 DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips,
                          const DiagnosisOptions& options) {
   if (road_trips.empty()) throw std::invalid_argument("no road trips to diagnose");
+  // Its gap is in CO2: an electric car has none, and its candidates (cold cells, the cabin's share)
+  // are not in the catalogue yet (docs/diagnosis.md, *Electric cars*).
+  if (base.powertrain == Powertrain::electric) {
+    throw std::invalid_argument(
+        "an electric car cannot be diagnosed yet: the diagnosis compares CO2, and an electric car's "
+        "battery energy is not among its signals (docs/diagnosis.md, Electric cars)");
+  }
   return Diagnoser(base, road_trips, options).run();
 }
 

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "diagnosis_cases.hpp"
+#include "test_vehicles.hpp"
 
 namespace lab2road {
 namespace {
@@ -113,6 +114,20 @@ TEST(Diagnosis, RefusesTripsWithoutMeasuredCo2) {
     road.push_back({std::move(trip), {}});
   }
   EXPECT_THROW(diagnose(generic_calibration(truth::gasoline_manual().spec).params, road, {}), std::invalid_argument);
+}
+
+// Not yet diagnosed (docs/diagnosis.md, *Electric cars*): said, not answered with a CO2 gap of zero.
+TEST(Diagnosis, RefusesAnElectricCarSayingWhy) {
+  std::vector<MeasuredTrip> road;
+  for (Trip& trip : truth::road_trips(truth::gasoline_manual(), {"none", 0.0}, 1))
+    road.push_back({std::move(trip), {}});
+  const VehicleParams electric = generic_calibration(test::electric_compact_spec()).params;
+  try {
+    diagnose(electric, road, {});
+    FAIL() << "an electric car was diagnosed";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("electric"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace
