@@ -66,6 +66,11 @@ add_library(lab2road_model
   src/power_electronics.cpp
   src/charger.cpp
   src/electric_drive.cpp
+  src/motor_position.cpp
+  src/power_split.cpp
+  src/ecms.cpp
+  src/hybrid_step.cpp
+  src/generic_hybrid.cpp
   src/effects.cpp
   src/generic_calibration.cpp
   src/generic_electric.cpp

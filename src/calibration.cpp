@@ -80,6 +80,11 @@ CalibrationResult calibrate(const VehicleParams& generic, std::span<const Measur
   if (generic.powertrain == Powertrain::electric) {
     throw CalibrationRefused("an electric powertrain burns no fuel: there is no CO2 or fuel model to fit");
   }
+  if (is_hybrid(generic.powertrain)) {
+    throw CalibrationRefused(
+        "a hybrid's calibration (ECMS, battery resistance, motor efficiency) is not implemented yet; its fuel "
+        "is not the conventional model's to fit");
+  }
   Context ctx(generic, options);
   ctx.stage("signals and time shifts");
   for (const MeasuredTrip& m : trips) ctx.prepared.push_back(prepare(ctx, m));

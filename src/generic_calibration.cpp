@@ -5,6 +5,7 @@
 
 #include "environment.hpp"
 #include "generic_electric.hpp"
+#include "generic_hybrid.hpp"
 #include "io/text_format.hpp"
 #include "units.hpp"
 #include "wheels.hpp"
@@ -324,6 +325,7 @@ GenericCalibration generic_calibration(const VehicleSpec& spec) {
   set_shift_strategy(spec, p);
   set_electrics(spec, p);
   if (spec.powertrain == Powertrain::electric) set_electric_drive(spec, p, result.derived);
+  if (is_hybrid(spec.powertrain)) set_hybrid_drive(spec, p, result.derived);
   return result;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "environment.hpp"
+#include "hybrid_step.hpp"
 #include "units.hpp"
 
 namespace lab2road {
@@ -15,6 +16,7 @@ VehicleState initial_state(const VehicleParams& params, double start_coolant_c) 
   state.start_coolant_c = start_coolant_c;
   state.soc =
       params.powertrain == Powertrain::electric ? params.electric_drive.initial_soc : params.electrics.balance_soc;
+  if (is_hybrid(params.powertrain)) state.soc = params.hybrid.initial_soc;
   return state;
 }
 
@@ -169,8 +171,18 @@ StepOutput step_electric(const VehicleParams& params, VehicleState& state, const
 
 }  // namespace
 
+const AcLoad& update_ambient_caches(const VehicleParams& params, VehicleState& state, const StepInput& input) {
+  update_ambient_factors(params, state, input.altitude_m, input.ambient_c);
+  return cached_ac_load(params.air_conditioning, state, input);
+}
+
 StepOutput step(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s) {
   if (params.powertrain == Powertrain::electric) return step_electric(params, state, input, dt_s);
+  if (is_hybrid(params.powertrain)) {
+    StepOutput out;
+    (void)hybrid_step(params, state, input, dt_s, out);
+    return out;
+  }
   const EngineParams& engine = params.engine;
   const Effects& effects = params.effects;
   const double speed_mps = std::max(0.0, input.speed_mps);

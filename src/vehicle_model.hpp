@@ -15,6 +15,7 @@
 #include "engine.hpp"
 #include "fuel.hpp"
 #include "gearbox.hpp"
+#include "hybrid_drive.hpp"
 #include "road_load.hpp"
 #include "thermal.hpp"
 #include "vehicle_spec.hpp"
@@ -40,6 +41,9 @@ struct VehicleParams {
   // A battery-electric car's powertrain (used when powertrain is electric; the engine, gearbox and
   // fuel above are then a stand-in that step() does not use).
   ElectricDriveParams electric_drive;
+  // A hybrid's electric half and energy management (used when powertrain is hybrid or plugin_hybrid,
+  // with the engine, gearbox and fuel above; hybrid_step.hpp).
+  HybridParams hybrid;
   Effects effects;
   // How a trip's 1 Hz speed trace drives the model (simulate_trip): 0, each interval's own acceleration
   // (exact for a speed linear between samples, as a dyno drives a cycle); 1, the mean of the central
@@ -66,6 +70,9 @@ struct VehicleState {
   double cached_ac_humidity = std::numeric_limits<double>::quiet_NaN();
   AcMode cached_ac_mode = AcMode::off;
   AcLoad ac_load;
+  // A hybrid's engine: running or not, and for how long (its shortest run, hybrid_step.hpp).
+  bool hybrid_engine_on = false;
+  double hybrid_engine_on_s = 0.0;
 };
 
 VehicleState initial_state(const VehicleParams& params, double start_coolant_c);
@@ -103,6 +110,9 @@ struct StepOutput {
   double motor_kw = 0.0;
   double motor_speed_rpm = 0.0;
 };
+
+// The state's air density, tyre and A/C caches brought up to the input's ambient; the A/C's load.
+const AcLoad& update_ambient_caches(const VehicleParams& params, VehicleState& state, const StepInput& input);
 
 // Advances one vehicle by dt_s (0.1 s … 1 s and beyond: every rate is integrated over the step).
 StepOutput step(const VehicleParams& params, VehicleState& state, const StepInput& input, double dt_s);

@@ -11,6 +11,7 @@
 #include "battery.hpp"
 #include "fuel.hpp"
 #include "gearbox.hpp"
+#include "hybrid_drive.hpp"
 
 namespace lab2road {
 
@@ -59,13 +60,19 @@ inline std::optional<VehicleCategory> category_from_name(std::string_view name) 
   return std::nullopt;
 }
 
-// What drives the vehicle: a combustion engine ("conventional", the default) or an electric motor
-// ("electric": no tailpipe CO2, no fuel). Parsed in one place (src/io/vehicle_json.cpp) so that the
-// hybrid kinds can join the list.
-enum class Powertrain { conventional, electric };
+// What drives the vehicle: a combustion engine ("conventional", the default), an electric motor
+// ("electric": no tailpipe CO2, no fuel), or both: "hybrid" (charge-sustaining, its battery charged
+// only by its engine and brakes) and "plugin_hybrid" (charged at the wall: charge-depleting, then
+// charge-sustaining). Parsed in one place (src/io/vehicle_json.cpp).
+enum class Powertrain { conventional, electric, hybrid, plugin_hybrid };
 
 // The names, in the enum's order: the spec's "powertrain".
-inline constexpr std::array<const char*, 2> kPowertrainNames{"conventional", "electric"};
+inline constexpr std::array<const char*, 4> kPowertrainNames{"conventional", "electric", "hybrid", "plugin_hybrid"};
+
+// Whether a powertrain has both an engine and a drive battery (hybrid_step.hpp steps it).
+inline bool is_hybrid(Powertrain powertrain) {
+  return powertrain == Powertrain::hybrid || powertrain == Powertrain::plugin_hybrid;
+}
 
 inline std::string_view to_string(Powertrain powertrain) {
   return kPowertrainNames[static_cast<std::size_t>(powertrain)];
@@ -119,6 +126,20 @@ struct MotorSpec {
   std::optional<double> reduction_ratio;  // motor over wheel speed (the EPA list's axle ratio)
 };
 
+// A hybrid's own keys (the section "hybrid"): its architecture, where its motor sits, the energy
+// management's parameters and the engine's start cost; every key optional (docs/formats.md).
+struct HybridSpec {
+  std::optional<HybridArchitecture> architecture;
+  std::optional<MotorPosition> motor_position;  // parallel only
+  std::optional<double> motor_ratio;
+  std::optional<double> generator_power_kw;  // MG1, power split only
+  std::optional<double> equivalence_factor;
+  std::optional<double> target_soc, min_soc, max_soc;
+  std::optional<double> engine_start_fuel_g;
+  std::optional<double> min_engine_on_s;
+  std::optional<double> initial_soc;
+};
+
 struct ChargerSpec {
   std::optional<double> efficiency;  // fraction, socket to battery terminals
   std::optional<double> power_kw;
@@ -132,9 +153,10 @@ struct VehicleSpec {
   EngineSpec engine;                   // electric: the class's generic stand-in, never burning fuel
   TransmissionSpec transmission;
   BodySpec vehicle;
-  BatterySpec battery;  // electric only
+  BatterySpec battery;  // electric and hybrids only
   MotorSpec motor;
-  ChargerSpec charger;
+  ChargerSpec charger;  // electric and plug-in hybrids
+  HybridSpec hybrid;    // hybrids only
 };
 
 }  // namespace lab2road

@@ -18,6 +18,11 @@ add_executable(model_tests
   src/power_electronics_test.cpp
   src/charger_test.cpp
   src/electric_drive_test.cpp
+  src/power_split_test.cpp
+  src/motor_position_test.cpp
+  src/ecms_test.cpp
+  src/hybrid_step_test.cpp
+  src/generic_hybrid_test.cpp
   src/generic_electric_test.cpp
   src/effects_test.cpp
   src/generic_calibration_test.cpp

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
+#include "hybrid_drive.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
 #include "io/json_text.hpp"
@@ -354,28 +356,92 @@ void parse_motor_and_charger(SpecReader& reader, const json& root, VehicleSpec& 
   reader.note_unknown_keys(charger, c, {"efficiency", "power_kw"});
 }
 
-// The electric sections: only in an electric spec (elsewhere they could not take effect); the
-// vehicle keys of a 12 V system charged by an alternator could not take effect in one.
+// The ranges of a hybrid's own keys: motor gears from a belt's 1 to an axle's 25; MG1 of 1 to 500 kW;
+// equivalence factors of 0.5 to 10 (the literature's 2–4); a restart's fuel up to 10 g.
+const KeyRange kMotorRatio{{0.5, 25, "-"}, ""};
+const KeyRange kGeneratorPower{{1, 500, "kW"}, "give kW (1 hp = 0.7457 kW)"};
+const KeyRange kEquivalence{{0.5, 10, "-"}, ""};
+const KeyRange kSoc{{0, 1, "fraction"}, "a value above 1 looks like percent: give 0.6"};
+const KeyRange kStartFuel{{0, 10, "g"}, ""};
+const KeyRange kEngineOn{{0, 120, "s"}, ""};
+
+// A hybrid's section "hybrid": each key checked, and the ones its architecture cannot use refused.
+void parse_hybrid(SpecReader& reader, const json& root, HybridSpec& hybrid) {
+  const json& section = reader.section(root, "hybrid", false);
+  const std::string h = "hybrid.";
+  if (const std::string a = reader.choice(section, h, "architecture", kHybridArchitectureNames, false); !a.empty())
+    hybrid.architecture = architecture_from_name(a);
+  if (const std::string m = reader.choice(section, h, "motor_position", kMotorPositionNames, false); !m.empty())
+    hybrid.motor_position = motor_position_from_name(m);
+  hybrid.motor_ratio = reader.number(section, h, "motor_ratio", kMotorRatio);
+  hybrid.generator_power_kw = reader.number(section, h, "generator_power_kw", kGeneratorPower);
+  hybrid.equivalence_factor = reader.number(section, h, "equivalence_factor", kEquivalence);
+  hybrid.target_soc = reader.number(section, h, "target_soc", kSoc);
+  hybrid.min_soc = reader.number(section, h, "min_soc", kSoc);
+  hybrid.max_soc = reader.number(section, h, "max_soc", kSoc);
+  hybrid.initial_soc = reader.number(section, h, "initial_soc", kSoc);
+  hybrid.engine_start_fuel_g = reader.number(section, h, "engine_start_fuel_g", kStartFuel);
+  hybrid.min_engine_on_s = reader.number(section, h, "min_engine_on_s", kEngineOn);
+  reader.note_unknown_keys(
+      section, h,
+      {"architecture", "motor_position", "motor_ratio", "generator_power_kw", "equivalence_factor", "target_soc",
+       "min_soc", "max_soc", "initial_soc", "engine_start_fuel_g", "min_engine_on_s"});
+  const bool split = hybrid.architecture == HybridArchitecture::power_split;
+  if (split && hybrid.motor_position)
+    reader.fail("hybrid.motor_position",
+                "not expected with \"architecture\": \"power_split\" (its motor drives "
+                "the planetary's ring); remove it or give \"architecture\": \"parallel\"");
+  if (!split && hybrid.generator_power_kw)
+    reader.fail("hybrid.generator_power_kw",
+                "expected only with \"architecture\": \"power_split\" (a parallel "
+                "hybrid has no generator beside its motor); remove it");
+  const double low = hybrid.min_soc.value_or(0.0), high = hybrid.max_soc.value_or(1.0);
+  if (low >= high) reader.fail("hybrid.min_soc", "expected below hybrid.max_soc");
+  for (const auto& [key, value] : {std::pair{"target_soc", hybrid.target_soc}, {"initial_soc", hybrid.initial_soc}}) {
+    if (value && (*value < low || *value > high))
+      reader.fail(h + key, "expected within the window hybrid.min_soc .. hybrid.max_soc");
+  }
+}
+
+// The vehicle keys of a 12 V system charged by an alternator could not take effect with a drive
+// battery (its DC/DC charges the 12 V side).
+void refuse_alternator_keys(SpecReader& reader, const json& root, std::string_view powertrain) {
+  if (!root.contains("vehicle") || !root.at("vehicle").is_object()) return;
+  for (const char* key : {"alternator_nominal_power_kw", "battery_capacity_ah", "battery_voltage_v", "start_stop"}) {
+    if (root.at("vehicle").contains(key))
+      reader.fail(std::string("vehicle.") + key,
+                  "not expected with \"powertrain\": \"" + std::string(powertrain) +
+                      "\" (no alternator or engine start-stop: the drive battery is the section \"battery\"); "
+                      "remove it");
+  }
+}
+
+// The electric sections: each only in a spec it can take effect in ("battery" and "motor" with a
+// drive battery, "charger" with a plug, "hybrid" in a hybrid).
 void parse_electric_sections(SpecReader& reader, const json& root, VehicleSpec& spec) {
-  if (spec.powertrain != Powertrain::electric) {
-    for (const char* key : {"battery", "motor", "charger"}) {
-      if (root.contains(key))
-        reader.fail(key,
-                    "expected only with \"powertrain\": \"electric\" (a combustion car has no drive battery, "
-                    "traction motor or charger); remove it");
-    }
-    return;
+  const bool electric = spec.powertrain == Powertrain::electric;
+  const bool hybrid = is_hybrid(spec.powertrain);
+  const bool plug = electric || spec.powertrain == Powertrain::plugin_hybrid;
+  const std::string name(to_string(spec.powertrain));
+  for (const char* key : {"battery", "motor"}) {
+    if (root.contains(key) && !electric && !hybrid)
+      reader.fail(key,
+                  "expected only with \"powertrain\": \"electric\", \"hybrid\" or \"plugin_hybrid\" (a combustion "
+                  "car has no drive battery or traction motor); remove it");
   }
-  if (root.contains("vehicle") && root.at("vehicle").is_object()) {
-    for (const char* key : {"alternator_nominal_power_kw", "battery_capacity_ah", "battery_voltage_v", "start_stop"}) {
-      if (root.at("vehicle").contains(key))
-        reader.fail(std::string("vehicle.") + key,
-                    "not expected with \"powertrain\": \"electric\" (no alternator or engine start-stop: "
-                    "the drive battery is the section \"battery\"); remove it");
-    }
-  }
+  if (root.contains("charger") && !plug)
+    reader.fail("charger", "not expected with \"powertrain\": \"" + name +
+                               "\" (only an electric car or a plug-in hybrid is charged at the wall); remove it");
+  if (root.contains("hybrid") && !hybrid)
+    reader.fail("hybrid", "expected only with \"powertrain\": \"hybrid\" or \"plugin_hybrid\"; remove it");
+  if (!electric && !hybrid) return;
+  refuse_alternator_keys(reader, root, name);
   parse_battery(reader, root, spec.battery);
   parse_motor_and_charger(reader, root, spec);
+  if (hybrid) parse_hybrid(reader, root, spec.hybrid);
+  if (hybrid && spec.transmission.torque_converter.value_or(false))
+    reader.fail("transmission.torque_converter",
+                "not expected in a hybrid (its launch is electric or through a clutch); remove it");
 }
 
 // F0, F1 and F2 together or none; together, a resistance at every speed.
@@ -470,7 +536,7 @@ VehicleSpecFile parse_vehicle_spec(const std::string& text, const std::string& s
   const CategoryRanges& ranges = ranges_for(spec.category);
   reader.note_unknown_keys(root, "",
                            {"id", "category", "powertrain", "fuel", "engine", "transmission", "vehicle", "battery",
-                            "motor", "charger", "provenance", "reference", "notes", "$schema"});
+                            "motor", "charger", "hybrid", "provenance", "reference", "notes", "$schema"});
   spec.powertrain = read_powertrain(reader, root);
   if (spec.powertrain == Powertrain::electric) {
     use_electric_stand_in(reader, root, spec);
