@@ -71,6 +71,7 @@ add_library(lab2road_model
   src/ecms.cpp
   src/hybrid_step.cpp
   src/generic_hybrid.cpp
+  src/charge_balance.cpp
   src/effects.cpp
   src/generic_calibration.cpp
   src/generic_electric.cpp

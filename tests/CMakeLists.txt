@@ -23,6 +23,7 @@ add_executable(model_tests
   src/ecms_test.cpp
   src/hybrid_step_test.cpp
   src/generic_hybrid_test.cpp
+  src/charge_balance_test.cpp
   src/generic_electric_test.cpp
   src/effects_test.cpp
   src/generic_calibration_test.cpp

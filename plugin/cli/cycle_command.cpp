@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
+#include "charge_balance.hpp"
 #include "commands.hpp"
 #include "install_paths.hpp"
 #include "io/atomic_file.hpp"
@@ -183,6 +185,28 @@ std::vector<std::string> run_warnings(const LoadedVehicle& vehicle, const TestPr
   return warnings;
 }
 
+// A hybrid's charge balance (src/charge_balance.hpp): the drive battery's change, the CO2 raw and
+// corrected the way SAE J1711 / UN GTR 15 do.
+nlohmann::json charge_balance_json(const ChargeBalance& b) {
+  return {{"start_soc", b.start_soc},
+          {"end_soc", b.end_soc},
+          {"battery_wh", b.cells_wh},
+          {"battery_wh_per_km", b.cells_wh_per_km},
+          {"net_energy_change", b.net_energy_change},
+          {"correction_required", b.correction_required},
+          {"k_co2_g_per_wh", b.k_co2_g_per_wh},
+          {"raw_co2_gkm", b.raw_co2_gkm},
+          {"corrected_co2_gkm", b.corrected_co2_gkm}};
+}
+
+void print_charge_balance(const ChargeBalance& b) {
+  std::printf("drive battery %.1f %% to %.1f %% (%+.1f Wh out of the cells, %.1f %% of the fuel's energy: %s)\n",
+              100.0 * b.start_soc, 100.0 * b.end_soc, b.cells_wh, 100.0 * b.net_energy_change,
+              b.correction_required ? "beyond the 1 % of SAE J1711 / UN GTR 15, corrected" : "within 1 %, balanced");
+  std::printf("co2 raw %.1f g/km, charge-balance corrected %.1f g/km (K_CO2 %.3f g/Wh)\n", b.raw_co2_gkm,
+              b.corrected_co2_gkm, b.k_co2_g_per_wh);
+}
+
 // --humidity-pct: dry to saturated air.
 constexpr Range kHumidityOption{0, 100, "%"};
 
@@ -259,10 +283,19 @@ int cycle_command(int argc, const char* const* argv) {
   for (const std::string& warning : warnings) std::cerr << "lab2road cycle: warning: " << warning << "\n";
 
   if (!timeseries_path.empty()) write_file_atomically(timeseries_path, timeseries_csv(result));
+  std::optional<ChargeBalance> balance;
+  if (is_hybrid(vehicle.params.powertrain)) {
+    SimulationOptions quiet = sim;
+    quiet.record_history = false;
+    balance = charge_balance(vehicle.params, procedure, quiet, result);
+  }
   if (vm.count("json")) {
-    std::cout << result_json(vehicle.params, result, vehicle, warnings, step_s).dump(2) << "\n";
+    nlohmann::json json = result_json(vehicle.params, result, vehicle, warnings, step_s);
+    if (balance) json["charge_balance"] = charge_balance_json(*balance);
+    std::cout << json.dump(2) << "\n";
   } else {
     print_text(result, vehicle.params, step_s);
+    if (balance) print_charge_balance(*balance);
   }
   return kExitOk;
 }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -528,6 +529,67 @@ TEST(VehicleJsonRanges, AHugeIntegerIsSaidAsWrittenNotWrapped) {
   const std::string message = error_of(spec);
   EXPECT_TRUE(contains(message, "key 'engine.cylinders'")) << message;
   EXPECT_TRUE(contains(message, "between 1 and 16, got 18446744073709551615")) << message;
+}
+
+}  // namespace
+}  // namespace lab2road
+
+namespace lab2road {
+namespace {
+
+// A hybrid: the combustion car's sections with the drive battery, motor and "hybrid" ones.
+json hybrid_json() {
+  json spec = minimal_json();
+  spec["powertrain"] = "hybrid";
+  spec["transmission"] = {{"type", "dct"}, {"gears", 6}};
+  spec["battery"] = {{"capacity_kwh", 1.56}, {"resistance_ohm", 0.3}};
+  spec["motor"] = {{"rated_power_kw", 32}};
+  spec["hybrid"] = {{"architecture", "parallel"},
+                    {"motor_position", "P2"},
+                    {"equivalence_factor", 2.4},
+                    {"min_soc", 0.3},
+                    {"max_soc", 0.8},
+                    {"target_soc", 0.55}};
+  return spec;
+}
+
+TEST(VehicleJsonHybrid, AHybridSpecReadsItsSections) {
+  const VehicleSpecFile file = parse_vehicle_spec(hybrid_json().dump(), kSource);
+  EXPECT_TRUE(file.warnings.empty()) << file.warnings.front();
+  EXPECT_EQ(file.spec.powertrain, Powertrain::hybrid);
+  EXPECT_EQ(file.spec.hybrid.architecture, HybridArchitecture::parallel);
+  EXPECT_EQ(file.spec.hybrid.motor_position, MotorPosition::p2);
+  EXPECT_DOUBLE_EQ(*file.spec.hybrid.equivalence_factor, 2.4);
+  const VehicleParams params = generic_calibration(file.spec).params;
+  EXPECT_DOUBLE_EQ(params.hybrid.battery.min_soc, 0.3);
+  EXPECT_DOUBLE_EQ(params.hybrid.ecms.target_soc, 0.55);
+  json plugin = hybrid_json();
+  plugin["powertrain"] = "plugin_hybrid";
+  plugin["charger"] = {{"efficiency", 0.9}};
+  EXPECT_EQ(parse_vehicle_spec(plugin.dump(), kSource).spec.powertrain, Powertrain::plugin_hybrid);
+}
+
+// Each key that could not take effect, or is out of its range, is an error naming it.
+TEST(VehicleJsonHybrid, KeysThatCannotTakeEffectAreErrors) {
+  const auto error_with = [](const std::function<void(json&)>& change) {
+    json spec = hybrid_json();
+    change(spec);
+    return error_of(spec);
+  };
+  EXPECT_TRUE(contains(error_with([](json& s) { s["charger"] = json::object(); }), "key 'charger'"));
+  EXPECT_TRUE(contains(error_with([](json& s) { s["hybrid"]["architecture"] = "power_split"; }),
+                       "key 'hybrid.motor_position'"));
+  EXPECT_TRUE(
+      contains(error_with([](json& s) { s["hybrid"]["generator_power_kw"] = 40; }), "key 'hybrid.generator_power_kw'"));
+  EXPECT_TRUE(contains(error_with([](json& s) { s["hybrid"]["motor_position"] = "P5"; }), "P0, P1, P2, P3, P4"));
+  EXPECT_TRUE(contains(error_with([](json& s) { s["hybrid"]["target_soc"] = 60; }), "percent"));
+  EXPECT_TRUE(contains(error_with([](json& s) { s["hybrid"]["target_soc"] = 0.9; }), "key 'hybrid.target_soc'"));
+  EXPECT_TRUE(contains(error_with([](json& s) { s["transmission"]["torque_converter"] = true; }),
+                       "key 'transmission.torque_converter'"));
+  EXPECT_TRUE(contains(error_with([](json& s) { s["vehicle"]["start_stop"] = true; }), "key 'vehicle.start_stop'"));
+  json conventional = minimal_json();
+  conventional["hybrid"] = json::object();
+  EXPECT_TRUE(contains(error_of(conventional), "key 'hybrid'")) << error_of(conventional);
 }
 
 }  // namespace
