@@ -65,6 +65,11 @@ void apply_calibration(const CalibratedValues& values, VehicleParams& params) {
   if (values.converter_stall_speed_rpm) params.drivetrain.converter_stall_speed_rpm = *values.converter_stall_speed_rpm;
   if (values.converter_standstill_torque_nm)
     params.drivetrain.converter_standstill_torque_nm = *values.converter_standstill_torque_nm;
+  if (values.hybrid) {
+    params.hybrid.ecms.equivalence_factor = values.hybrid->equivalence_factor;
+    params.hybrid.battery.resistance_ohm = values.hybrid->battery_resistance_ohm;
+    params.hybrid.motor.loss_scale = values.hybrid->motor_loss_scale;
+  }
   if (values.start_stop) {
     params.electrics.start_stop = values.start_stop->enabled;
     if (values.start_stop->enabled) {

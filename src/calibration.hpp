@@ -37,6 +37,15 @@ struct StartStopFit {
   double min_coolant_c = 0.0;
 };
 
+// A hybrid's fitted values (issue 16 item 7; not yet fitted by calibrate, but read, written and
+// applied, so that a model file can carry them): the ECMS's price of electricity, the drive
+// battery's resistance, the motor's loss scale.
+struct HybridFit {
+  double equivalence_factor = 0.0;
+  double battery_resistance_ohm = 0.0;
+  double motor_loss_scale = 1.0;
+};
+
 struct CalibratedValues {
   std::optional<WillansParams> willans;
   std::optional<double> idle_speed_rpm;
@@ -48,6 +57,7 @@ struct CalibratedValues {
   std::optional<double> trace_acceleration_smoothing;
   std::optional<double> converter_stall_speed_rpm;
   std::optional<double> converter_standstill_torque_nm;
+  std::optional<HybridFit> hybrid;
 };
 
 // Writes the fitted values into a model (a generic one, or one already calibrated).

@@ -79,6 +79,11 @@ json fitted_json(const CalibratedValues& v) {
   if (v.trace_acceleration_smoothing) fitted["trace_acceleration_smoothing"] = *v.trace_acceleration_smoothing;
   if (v.converter_stall_speed_rpm) fitted["converter_stall_speed_rpm"] = *v.converter_stall_speed_rpm;
   if (v.converter_standstill_torque_nm) fitted["converter_standstill_torque_nm"] = *v.converter_standstill_torque_nm;
+  if (v.hybrid) {
+    fitted["hybrid"] = {{"equivalence_factor", v.hybrid->equivalence_factor},
+                        {"battery_resistance_ohm", v.hybrid->battery_resistance_ohm},
+                        {"motor_loss_scale", v.hybrid->motor_loss_scale}};
+  }
   if (v.start_stop) {
     fitted["start_stop"] = {{"enabled", v.start_stop->enabled},
                             {"activation_s", v.start_stop->activation_s},
@@ -211,7 +216,7 @@ namespace {
 
 void check_fitted_keys(const FittedReader& reader, const json& fitted) {
   // The keys fitted_json writes; the message lists them as "a, b, … or z".
-  static constexpr std::array<std::string_view, 10> kKeys = {"willans",
+  static constexpr std::array<std::string_view, 11> kKeys = {"willans",
                                                              "idle_speed_rpm",
                                                              "gears",
                                                              "thermal",
@@ -220,7 +225,8 @@ void check_fitted_keys(const FittedReader& reader, const json& fitted) {
                                                              "fuel_cut_delay_s",
                                                              "trace_acceleration_smoothing",
                                                              "converter_stall_speed_rpm",
-                                                             "converter_standstill_torque_nm"};
+                                                             "converter_standstill_torque_nm",
+                                                             "hybrid"};
   for (const auto& [key, value] : fitted.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
       std::string expected = "unknown; expected ";
@@ -329,6 +335,13 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
   if (fitted.contains("converter_standstill_torque_nm"))
     values.converter_standstill_torque_nm = reader.number(fitted, "", "converter_standstill_torque_nm", 0.0, 200.0);
   if (fitted.contains("start_stop")) values.start_stop = parse_start_stop(reader, fitted);
+  if (fitted.contains("hybrid")) {
+    // The ranges of the spec's own keys (src/io/vehicle_json.cpp); a loss scale of 0.3 to 3.
+    const json& h = reader.object(fitted, "hybrid");
+    values.hybrid = HybridFit{reader.number(h, "hybrid.", "equivalence_factor", 0.5, 10.0),
+                              reader.number(h, "hybrid.", "battery_resistance_ohm", 0.001, 2.0),
+                              reader.number(h, "hybrid.", "motor_loss_scale", 0.3, 3.0)};
+  }
   return values;
 }
 

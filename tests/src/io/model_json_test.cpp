@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "../test_vehicles.hpp"
+#include "generic_calibration.hpp"
 #include "io/input_error.hpp"
 #include "io/vehicle_json.hpp"
 
@@ -135,6 +136,38 @@ TEST(ModelJson, BadFittedValuesNameTheKey) {
   json bad_spec = document;
   bad_spec["spec"]["engine"]["capacity_cc"] = 1.4;  // litres
   expect_error(bad_spec, "engine.capacity_cc");
+}
+
+// A hybrid's model file: its spec's hybrid sections come back with the spec, its fitted ECMS price,
+// battery resistance and motor loss scale with the fitted values, each range-checked.
+TEST(ModelJson, AHybridsFittedValuesRoundTrip) {
+  const json spec = json::parse(R"({"id": "prius", "powertrain": "hybrid", "fuel": "gasoline",
+      "engine": {"capacity_cc": 1798, "rated_power_kw": 72}, "transmission": {"type": "cvt"},
+      "vehicle": {"test_mass_kg": 1590}, "battery": {"capacity_kwh": 1.3}, "hybrid": {"target_soc": 0.55}})");
+  const LoadedVehicle generic = {
+      generic_calibration(parse_vehicle_spec(spec.dump(), "prius.json").spec).params, {}, {}};
+  CalibrationResult calibration;
+  calibration.values.hybrid = HybridFit{2.9, 0.35, 1.2};
+  calibration.params = generic.params;
+  apply_calibration(calibration.values, calibration.params);
+  const std::string text = calibrated_model_json(spec, "prius.json", calibration, {}, "1");
+  const auto path = write_model("hybrid.model.json", text);
+  const VehicleParams p = load_vehicle(path).params;
+  EXPECT_EQ(p.powertrain, Powertrain::hybrid);
+  EXPECT_DOUBLE_EQ(p.hybrid.ecms.target_soc, 0.55);
+  EXPECT_DOUBLE_EQ(p.hybrid.ecms.equivalence_factor, 2.9);
+  EXPECT_DOUBLE_EQ(p.hybrid.battery.resistance_ohm, 0.35);
+  EXPECT_DOUBLE_EQ(p.hybrid.motor.loss_scale, 1.2);
+  json bad = json::parse(text);
+  bad["fitted"]["hybrid"]["battery_resistance_ohm"] = 350.0;  // milliohms
+  const auto bad_path = write_model("bad_hybrid.model.json", bad.dump());
+  try {
+    load_vehicle(bad_path);
+    FAIL() << "expected an error";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("fitted.hybrid.battery_resistance_ohm"), std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(ModelJson, HashChangesWithTheContent) {
