@@ -76,6 +76,30 @@ void BM_StepElectric(benchmark::State& bench) {
 }
 BENCHMARK(BM_StepElectric);
 
+// Hybrids: the EPA list's 2022 Prius as a power split, and a parallel car with its motor at P2 (the
+// Ioniq's layout): the ECMS tries five or six ways to meet each step's demand.
+VehicleParams hybrid(bool power_split) {
+  VehicleSpec spec;
+  spec.id = power_split ? "prius_2022" : "parallel_p2";
+  spec.powertrain = Powertrain::hybrid;
+  spec.engine.capacity_cc = power_split ? 1798 : 1580;
+  spec.engine.rated_power_kw = power_split ? 72 : 77;
+  spec.transmission.type = power_split ? TransmissionType::cvt : TransmissionType::dct;
+  spec.transmission.gears = power_split ? 1 : 6;
+  spec.vehicle.test_mass_kg = power_split ? 1587.6 : 1530;
+  spec.vehicle.road_load = RoadLoadSpec{113.83, 0.43859, 0.025889};
+  spec.motor.rated_power_kw = power_split ? 53 : 32;
+  spec.battery.capacity_kwh = 1.3;
+  return generic_calibration(spec).params;
+}
+
+void BM_StepHybrid(benchmark::State& bench) {
+  const bool power_split = bench.range(0) == 0;
+  step_through(bench, hybrid(power_split), wltc_inputs(), 23.0);
+  bench.SetLabel(power_split ? "hybrid power split (2022 Prius)" : "hybrid parallel P2");
+}
+BENCHMARK(BM_StepHybrid)->DenseRange(0, 1);
+
 // 1000 vehicles of the three models, each at its own point of the cycle, advanced together.
 void BM_StepBatch(benchmark::State& bench) {
   constexpr std::size_t kFleet = 1000;
