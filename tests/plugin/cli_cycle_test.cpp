@@ -213,3 +213,26 @@ TEST(CliCycle, AnElectricCarReportsItsEnergyAndStateOfCharge) {
 }
 
 }  // namespace
+
+namespace {
+
+// A hybrid's cycle: the CO2 raw and corrected for its battery's charge change, the correction's
+// direction that of the battery's energy (a test that drew on the battery burnt too little).
+TEST(CliCycle, AHybridReportsItsChargeBalance) {
+  const auto spec = temp_file("cycle_hybrid.vehicle.json", R"({"id": "prius", "powertrain": "hybrid",
+      "fuel": "gasoline", "engine": {"capacity_cc": 1798, "rated_power_kw": 72}, "transmission": {"type": "cvt"},
+      "vehicle": {"test_mass_kg": 1590}, "battery": {"capacity_kwh": 1.3}})");
+  const CliRun r = run("cycle --vehicle " + spec.string() + " --cycle ftp75 --json", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto json = nlohmann::json::parse(r.out);
+  const auto& b = json["charge_balance"];
+  EXPECT_DOUBLE_EQ(b["raw_co2_gkm"].get<double>(), json["co2_gkm"].get<double>());
+  EXPECT_GT(json["co2_gkm"].get<double>(), 0.0);
+  const double shift = b["corrected_co2_gkm"].get<double>() - b["raw_co2_gkm"].get<double>();
+  EXPECT_EQ(shift > 0.0, b["battery_wh"].get<double>() > 0.0) << b.dump();
+  EXPECT_EQ(b["correction_required"].get<bool>(), b["net_energy_change"].get<double>() > 0.01);
+  const CliRun text = run("cycle --vehicle " + spec.string() + " --cycle ftp75", false);
+  EXPECT_NE(text.out.find("charge-balance corrected"), std::string::npos) << text.out;
+}
+
+}  // namespace
