@@ -27,6 +27,11 @@ struct Demand {
   bool engine_was_on = false, electric_allowed = true;
   GearChoice gear{0, 0.0};
   DrivelineSpeeds speeds;
+  // The same for every candidate, so found once: the battery's limits over the step, and for a
+  // parallel car the whole demand at the gearbox's output and input and the engine's coupling.
+  double max_discharge_w = 0.0, max_charge_w = 0.0;
+  double output_nm = 0.0, input_nm = 0.0;
+  CouplingPoint coupling{0.0, 0.0};
 };
 
 // One way to meet the demand: the engine's point, the machines' shafts and losses, the cells.
@@ -108,9 +113,7 @@ bool close_electric(const HybridParams& h, const Demand& d, Candidate& c, double
   c.inverter_loss_w = dc_w - motor_electric_w - generator_electric_w;
   c.machines_dc_w = dc_w;
   const double terminal_w = dc_w + d.auxiliary_dc_w;
-  if (terminal_w > max_terminal_discharge_w(h.battery, d.soc, d.dt_s) ||
-      -terminal_w > max_terminal_charge_w(h.battery, d.soc, d.dt_s))
-    return false;
+  if (terminal_w > d.max_discharge_w || -terminal_w > d.max_charge_w) return false;
   c.battery = battery_flow(h.battery, d.soc, terminal_w);
   return true;
 }
@@ -132,10 +135,8 @@ Candidate parallel_candidate(const VehicleParams& p, const Demand& d, bool engin
   const HybridParams& h = p.hybrid;
   Candidate c;
   c.engine_on = engine_on;
-  const double output_nm = final_drive_input_nm(p.drivetrain, d.wheel_torque_nm);
-  const double input_nm = gearbox_input_nm(p, d, output_nm);
-  const CouplingPoint coupling = couple_engine(p.drivetrain, d.gear.gearbox_speed_rpm, input_nm, d.speed_mps,
-                                               p.engine.idle_speed_rpm, p.engine.max_torque_nm, d.gear.gear);
+  const double output_nm = d.output_nm, input_nm = d.input_nm;
+  const CouplingPoint& coupling = d.coupling;
   DrivelineSpeeds speeds = d.speeds;
   speeds.crank_radps = engine_on ? rpm_to_radps(coupling.engine_speed_rpm) : 0.0;
   c.motor_radps = motor_speed_at_position_radps(h.position, speeds, h.motor_ratio);
@@ -317,7 +318,7 @@ Candidate braking(const VehicleParams& p, const Demand& d) {
                            : d.speeds.gearbox_output_radps * h.motor_ratio;
   double limit_nm = 0.0;
   if (c.motor_radps > 0.0 && c.motor_radps * kRpmPerRadps <= h.motor.max_speed_rpm && (!engine_side || dragged)) {
-    const double lowest_dc_w = -max_terminal_charge_w(h.battery, d.soc, d.dt_s) - d.auxiliary_dc_w;
+    const double lowest_dc_w = -d.max_charge_w - d.auxiliary_dc_w;
     const double charge_limit_nm =
         -machine_torque_for_electric_nm(h.motor, inverter_ac_w(h.electronics, lowest_dc_w), c.motor_radps);
     limit_nm = std::max(0.0, std::min(generating_torque_limit_nm(h.motor, c.motor_radps), charge_limit_nm));
@@ -385,6 +386,14 @@ Demand step_demand(const VehicleParams& p, VehicleState& state, const StepInput&
   d.speeds.wheel_radps = d.wheel_radps;
   d.speeds.gearbox_output_radps = d.wheel_radps * p.drivetrain.final_drive_ratio;
   d.speeds.gearbox_input_radps = rpm_to_radps(d.gear.gearbox_speed_rpm);
+  d.max_discharge_w = max_terminal_discharge_w(h.battery, state.soc, dt_s);
+  d.max_charge_w = max_terminal_charge_w(h.battery, state.soc, dt_s);
+  if (parallel && d.speed_mps >= kStandstillSpeed_mps) {
+    d.output_nm = final_drive_input_nm(p.drivetrain, d.wheel_torque_nm);
+    d.input_nm = gearbox_input_nm(p, d, d.output_nm);
+    d.coupling = couple_engine(p.drivetrain, d.gear.gearbox_speed_rpm, d.input_nm, d.speed_mps, p.engine.idle_speed_rpm,
+                               p.engine.max_torque_nm, d.gear.gear);
+  }
   return d;
 }
 
