@@ -68,6 +68,12 @@ add_library(lab2road_model
   src/electric_drive.cpp
   src/battery_thermal.cpp
   src/cabin_climate.cpp
+  src/motor_position.cpp
+  src/power_split.cpp
+  src/ecms.cpp
+  src/hybrid_step.cpp
+  src/generic_hybrid.cpp
+  src/charge_balance.cpp
   src/effects.cpp
   src/generic_calibration.cpp
   src/generic_electric.cpp

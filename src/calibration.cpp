@@ -65,6 +65,11 @@ void apply_calibration(const CalibratedValues& values, VehicleParams& params) {
   if (values.converter_stall_speed_rpm) params.drivetrain.converter_stall_speed_rpm = *values.converter_stall_speed_rpm;
   if (values.converter_standstill_torque_nm)
     params.drivetrain.converter_standstill_torque_nm = *values.converter_standstill_torque_nm;
+  if (values.hybrid) {
+    params.hybrid.ecms.equivalence_factor = values.hybrid->equivalence_factor;
+    params.hybrid.battery.resistance_ohm = values.hybrid->battery_resistance_ohm;
+    params.hybrid.motor.loss_scale = values.hybrid->motor_loss_scale;
+  }
   if (values.start_stop) {
     params.electrics.start_stop = values.start_stop->enabled;
     if (values.start_stop->enabled) {
@@ -79,6 +84,11 @@ CalibrationResult calibrate(const VehicleParams& generic, std::span<const Measur
   if (trips.empty()) throw CalibrationRefused("no trips to calibrate on");
   if (generic.powertrain == Powertrain::electric) {
     throw CalibrationRefused("an electric powertrain burns no fuel: there is no CO2 or fuel model to fit");
+  }
+  if (is_hybrid(generic.powertrain)) {
+    throw CalibrationRefused(
+        "a hybrid's calibration (ECMS, battery resistance, motor efficiency) is not implemented yet; its fuel "
+        "is not the conventional model's to fit");
   }
   Context ctx(generic, options);
   ctx.stage("signals and time shifts");

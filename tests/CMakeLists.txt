@@ -20,6 +20,12 @@ add_executable(model_tests
   src/electric_drive_test.cpp
   src/battery_thermal_test.cpp
   src/cabin_climate_test.cpp
+  src/power_split_test.cpp
+  src/motor_position_test.cpp
+  src/ecms_test.cpp
+  src/hybrid_step_test.cpp
+  src/generic_hybrid_test.cpp
+  src/charge_balance_test.cpp
   src/generic_electric_test.cpp
   src/effects_test.cpp
   src/generic_calibration_test.cpp
