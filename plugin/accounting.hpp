@@ -14,15 +14,19 @@ namespace lab2road {
 struct Totals {
   double co2_g = 0.0, fuel_g = 0.0, distance_km = 0.0, vehicle_s = 0.0;
   double sumo_co2_g = 0.0;  // SUMO's own model beside ours (--compare-sumo)
-  void add(double co2, double fuel, double distance, double seconds, double sumo_co2 = 0.0) {
+  // Electric vehicles' energy at the wall (the grid's side of the charger, what a grid study needs);
+  // a step that recuperates more than it draws is negative, so the sums stay exact.
+  double electricity_wh = 0.0;
+  void add(double co2, double fuel, double distance, double seconds, double sumo_co2 = 0.0, double electricity = 0.0) {
     co2_g += co2;
     fuel_g += fuel;
     distance_km += distance;
     vehicle_s += seconds;
     sumo_co2_g += sumo_co2;
+    electricity_wh += electricity;
   }
   void add(const Totals& other) {
-    add(other.co2_g, other.fuel_g, other.distance_km, other.vehicle_s, other.sumo_co2_g);
+    add(other.co2_g, other.fuel_g, other.distance_km, other.vehicle_s, other.sumo_co2_g, other.electricity_wh);
   }
 };
 

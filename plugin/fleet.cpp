@@ -14,8 +14,10 @@
 #include "generic_calibration.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
+#include "io/text_format.hpp"
 #include "io/vehicle_classes.hpp"
 #include "io/vehicle_json.hpp"
+#include "units.hpp"
 #include "xml_input.hpp"
 
 namespace lab2road {
@@ -27,11 +29,29 @@ std::filesystem::path resolve(const std::filesystem::path& base_file, const std:
   return (path.is_absolute() ? path : base_file.parent_path() / path).lexically_normal();
 }
 
-std::string param_value(const pugi::xml_node& element) {
+std::string param_value(const pugi::xml_node& element, const char* key = kVehicleParamKey) {
   for (const pugi::xml_node param : element.children("param")) {
-    if (std::string(param.attribute("key").value()) == kVehicleParamKey) return param.attribute("value").value();
+    if (std::string(param.attribute("key").value()) == key) return param.attribute("value").value();
   }
   return "";
+}
+
+// SUMO's battery device capacity of a vType, Wh: `maximumBatteryCapacity` (SUMO 1.15) or
+// `device.battery.capacity` (its later name); none when neither is given.
+std::optional<double> sumo_battery_capacity_wh(const pugi::xml_node& vtype, const std::filesystem::path& file) {
+  for (const char* key : {"device.battery.capacity", "maximumBatteryCapacity"}) {
+    const std::string text = param_value(vtype, key);
+    if (text.empty()) continue;
+    char* end = nullptr;
+    const double wh = std::strtod(text.c_str(), &end);
+    // 100 Wh (an e-bike's) to 2 MWh (beyond any truck's pack).
+    if (*end != '\0' || !(wh >= 100.0 && wh <= 2e6)) {
+      throw InputError(file.string(), std::string("vType '") + vtype.attribute("id").value() + "', param " + key,
+                       "'" + text + "': expected the battery's capacity in Wh, 100 to 2000000");
+    }
+    return wh;
+  }
+  return std::nullopt;
 }
 
 // SUMO's built-in vTypes (1.15), which a scenario's vehicles get without a type of their own.
@@ -159,6 +179,8 @@ void Fleet::read_type_file(const std::filesystem::path& file, ScenarioTypes& typ
       vtype_files_[vtype.attribute("id").value()] = resolve(source_file_of(vtype, file), value).string();
       vtype_values_[vtype.attribute("id").value()] = value;
     }
+    if (const auto wh = sumo_battery_capacity_wh(vtype, source_file_of(vtype, file)))
+      vtype_battery_kwh_[vtype.attribute("id").value()] = *wh / 1000.0;
     const pugi::xml_node parent = vtype.parent();
     if (std::string(parent.name()) == "vTypeDistribution") {
       distributions_[parent.attribute("id").value()].push_back(vtype.attribute("id").value());
@@ -320,6 +342,60 @@ const VehicleParams& Fleet::generic_for(VehicleCategory category) {
   return *slot;
 }
 
+namespace {
+
+// A class's electric pack where its generic spec cannot say (docs/sumo.md, "Vehicle classes"): usable
+// capacity and nominal voltage of the electric models on sale in 2022-2023 (makers' data sheets).
+// The car keeps src/generic_electric's (0.03 kWh per kg of test mass, 360 V).
+struct ClassPack {
+  VehicleCategory category;
+  double capacity_kwh, voltage_v;
+};
+constexpr ClassPack kClassPacks[] = {
+    {VehicleCategory::delivery, 75.0, 360.0},    // Ford E-Transit 68 kWh, Mercedes eSprinter 81-113 kWh
+    {VehicleCategory::bus, 350.0, 650.0},        // 12 m city buses: Mercedes eCitaro 294-441 kWh, 650 V
+    {VehicleCategory::coach, 450.0, 650.0},      // BYD C9 / Yutong 12 m coaches, 400-550 kWh
+    {VehicleCategory::truck, 300.0, 650.0},      // 16-19 t rigid: Mercedes eActros 300 (336 kWh), DAF LF 282 kWh
+    {VehicleCategory::trailer, 540.0, 650.0},    // 40 t tractors: Volvo FH Electric 540 kWh, eActros 600 621 kWh
+    {VehicleCategory::motorcycle, 14.0, 100.0},  // Zero SR/F 14.4 kWh, 102 V
+    {VehicleCategory::moped, 2.0, 48.0},         // NIU N-series 2 kWh, 48-60 V
+};
+// The motor's top speed at 1.1 times the class's top speed: the single reduction a class's motor
+// needs (a bus's 80 km/h on 0.47 m wheels: about 31, held to 25), instead of a car's 9.
+constexpr double kTopSpeedMargin = 1.1;
+constexpr double kMaxReductionRatio = 25.0;  // a spec's motor.reduction_ratio range (docs/formats.md)
+
+}  // namespace
+
+const VehicleParams& Fleet::generic_electric_for(VehicleCategory category, std::optional<double> capacity_kwh,
+                                                 std::string& key) {
+  key = std::string("generic:electric_") + kCategoryNames[static_cast<std::size_t>(category)];
+  if (capacity_kwh) key += format(":%gkWh", *capacity_kwh);
+  auto& slot = models_[key];
+  if (slot) return *slot;
+  VehicleSpec spec = generic_class_spec(category);
+  spec.powertrain = Powertrain::electric;
+  // The motor of the class's power: an electric version of the same vehicle, as fast.
+  spec.motor.rated_power_kw = spec.engine.rated_power_kw;
+  for (const ClassPack& pack : kClassPacks) {
+    if (pack.category != category) continue;
+    spec.battery.capacity_kwh = pack.capacity_kwh;
+    spec.battery.voltage_v = pack.voltage_v;
+  }
+  if (capacity_kwh) spec.battery.capacity_kwh = capacity_kwh;
+  VehicleParams params = generic_calibration(spec).params;
+  ElectricDriveParams& drive = params.electric_drive;
+  if (spec.vehicle.max_speed_kmh && !spec.motor.reduction_ratio) {
+    const double wheel_rpm =
+        kTopSpeedMargin * *spec.vehicle.max_speed_kmh / kKmhPerMps / params.dynamic_radius_m * kRpmPerRadps;
+    drive.reduction_ratio = std::min(kMaxReductionRatio, drive.machine.max_speed_rpm / wheel_rpm);
+  }
+  params.effects = effects_;
+  apply_car_override(params, key);
+  slot = std::make_unique<VehicleParams>(std::move(params));
+  return *slot;
+}
+
 FleetModel Fleet::by_class(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass,
                            const std::string& emission_class) {
   const VehicleClass kind = classify_vehicle(vclass, emission_class);
@@ -327,9 +403,16 @@ FleetModel Fleet::by_class(const std::string& vehicle_id, const std::string& vty
   const std::string class_name = kind.category ? kCategoryNames[static_cast<std::size_t>(*kind.category)] : "other";
   // Electric and SUMO-modelled vehicles step a generic model too (one batch for all): only its CO2 and
   // fuel are replaced.
-  const VehicleParams& stand_in = generic_for(kind.category.value_or(VehicleCategory::passenger));
-  if (kind.treatment == Treatment::electric)
-    return {&stand_in, "electric", "electric_" + class_name, Treatment::electric};
+  const VehicleCategory category = kind.category.value_or(VehicleCategory::passenger);
+  if (kind.treatment == Treatment::electric) {
+    std::optional<double> capacity_kwh;
+    if (const auto it = vtype_battery_kwh_.find(vtype); it != vtype_battery_kwh_.end()) capacity_kwh = it->second;
+    std::string key;
+    const VehicleParams& electric = generic_electric_for(category, capacity_kwh, key);
+    ++generic_vehicles_;
+    return {&electric, key, "electric_" + class_name, Treatment::electric};
+  }
+  const VehicleParams& stand_in = generic_for(category);
   if (on_missing_ == OnMissingModel::sumo) return {&stand_in, "sumo:" + emission_class, class_name, Treatment::sumo};
   const std::string what = "vehicle '" + vehicle_id + "' of vType '" + vtype + "' (vClass " + vclass +
                            ", emission class " + (emission_class.empty() ? "unknown" : emission_class) + ")";

@@ -1,7 +1,8 @@
 // Which model each simulated vehicle gets. In order: the vehicle's own, or its vType's,
 // <param key="lab2road.vehicle" value="FILE"/> (FILE relative to the XML file that names it); else a
 // fleet mapping file (vType or vTypeDistribution id → FILE, relative to the mapping file); else by its
-// class (docs/sumo.md, "Vehicle classes"): an electric vehicle has no tailpipe CO2, a bicycle, a
+// class (docs/sumo.md, "Vehicle classes"): an electric vehicle the generic electric model of its class
+// (wall energy, no tailpipe CO2), a bicycle, a
 // pedestrian or a train is left out and counted, and a road vehicle gets, with on_missing = generic,
 // the generic model of its class, with on_missing = sumo SUMO's model of its emission class; else an
 // error naming the vType.
@@ -29,7 +30,7 @@ inline constexpr const char* kVehicleParamKey = "lab2road.vehicle";
 // How a vehicle is accounted.
 enum class Treatment {
   modelled,  // our model's CO2
-  electric,  // no tailpipe CO2 (its distance counts)
+  electric,  // an electric model: electricity, no tailpipe CO2
   sumo,      // SUMO's model of its emission class (the controller reads the CO2 per step)
   excluded,  // not a motor road vehicle: left out of the accounting, counted
 };
@@ -48,9 +49,10 @@ bool is_electric_emission_class(const std::string& emission_class);
 std::optional<VehicleCategory> category_of_emission_class(const std::string& emission_class);
 
 struct FleetModel {
-  const VehicleParams* params;  // null when excluded; for electric and sumo, the class's generic (its
-                                // engine state only: CO2 and fuel come from elsewhere)
-  std::string file;             // the model file, "generic:<class>", "electric", "sumo:<emission class>" or "excluded"
+  const VehicleParams* params;  // null when excluded; for sumo, the class's generic (its engine state
+                                // only: CO2 and fuel come from SUMO)
+  std::string file;             // the model file, "generic:<class>", "generic:electric_<class>[:<kWh>kWh]",
+                                // "sumo:<emission class>" or "excluded"
   std::string vehicle_class;    // what the vehicle is counted as: a class name (kCategoryNames), electric_<class>,
                                 // or, excluded, its vClass
   Treatment treatment = Treatment::modelled;
@@ -104,11 +106,16 @@ class Fleet {
   const VehicleParams& load(const std::string& file);
   void apply_car_override(VehicleParams& params, const std::string& model) const;
   const VehicleParams& generic_for(VehicleCategory category);
+  // The class's generic vehicle with an electric powertrain (docs/sumo.md, "Vehicle classes"); the
+  // battery's usable capacity SUMO's vType gives, when it gives one.
+  const VehicleParams& generic_electric_for(VehicleCategory category, std::optional<double> capacity_kwh,
+                                            std::string& key);
   FleetModel by_class(const std::string& vehicle_id, const std::string& vtype, const std::string& vclass,
                       const std::string& emission_class);
 
   std::map<std::string, std::string> vtype_files_;    // vType id → model file (absolute)
   std::map<std::string, std::string> vtype_values_;   // vType id → its param as written in the file
+  std::map<std::string, double> vtype_battery_kwh_;   // vType id → SUMO's battery device capacity
   std::set<std::string> sumo_vtypes_;                 // the vTypes whose param SUMO has given
   std::map<std::string, std::string> vehicle_files_;  // vehicle or flow id → model file
   std::map<std::string, std::string> mapped_files_;   // from the fleet mapping file

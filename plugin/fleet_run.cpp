@@ -113,8 +113,13 @@ void FleetRun::advance(double dt_s, double step_start_s, const std::vector<doubl
       out.co2_gps = sumo_rates_mg_per_s_[i] / 1000.0;
       out.fuel_gps = out.co2_gps / params_[i]->fuel_constants.co2_g_per_fuel_g;
     }
-    const Totals step{out.co2_gps * dt_s, out.fuel_gps * dt_s, inputs_[i].speed_mps * dt_s / 1000.0, dt_s,
-                      sumo_co2_g != nullptr ? (*sumo_co2_g)[i] : 0.0};
+    // kW·s to Wh: the wall's energy (zero for a combustion car, negative while recuperating).
+    const Totals step{out.co2_gps * dt_s,
+                      out.fuel_gps * dt_s,
+                      inputs_[i].speed_mps * dt_s / 1000.0,
+                      dt_s,
+                      sumo_co2_g != nullptr ? (*sumo_co2_g)[i] : 0.0,
+                      out.wall_kw * dt_s / 3.6};
     accounting_.add(edges_[i], step_start_s, step, out.coolant_c < kColdEngineCoolant_c, trips_[i]);
     if (out.power_limited && treatments_[i] == Treatment::modelled) power_limited_s_ += dt_s;
   }

@@ -254,7 +254,8 @@ void write_replay_outputs(const ReplayOptions& options, const Accounting& accoun
   EdgeLengthFunction edge_length_m;
   if (!networks.empty())
     edge_length_m = [&network](const std::string& edge) { return network.edge(edge).lane_length_m; };
-  write_run_outputs(options.out_dir, accounting, summary, report, generic_vehicles, false, edge_length_m);
+  write_run_outputs(options.out_dir, accounting, summary, report, generic_vehicles, false,
+                    options.environment.grid_co2_g_per_kwh, edge_length_m);
 }
 
 }  // namespace

@@ -23,6 +23,9 @@ struct RunEnvironment {
   std::filesystem::path fleet_file;
   OnMissingModel on_missing = OnMissingModel::error;
   RoadLoadOverride road_load_override;  // --mass-kg, --road-load: for every model of the run
+  // The grid's CO2 per kWh at the wall (--grid-co2-g-per-kwh): electricity_co2_g beside the tailpipe's
+  // co2_g, never added into it. 0: tank-to-wheel only.
+  double grid_co2_g_per_kwh = 0.0;
 
   double departure_coolant_c() const { return start_coolant_c.value_or(ambient_c); }
 };

@@ -31,9 +31,9 @@ double sumo_gkm(const Totals& totals) {
 // One edge of SUMO's emission meandata (meandata_file.xsd), as SUMO's own emission edgeData computes
 // it: CO2_abs and fuel_abs in mg; with the edge's length, CO2_normed/fuel_normed in g/km/h (per km of
 // edge and hour of interval) and CO2_perVeh/fuel_perVeh in mg per vehicle over the whole edge.
-// `fuel_g` NaN: no fuel (SUMO's model when compared gives CO2 only).
-std::string meandata_edge(const std::string& id, const Totals& e, double co2_g, double fuel_g, double period_s,
-                          double length_m) {
+// `fuel_g`, `electricity_wh` NaN: none (SUMO's model when compared gives CO2 only).
+std::string meandata_edge(const std::string& id, const Totals& e, double co2_g, double fuel_g, double electricity_wh,
+                          double period_s, double length_m) {
   const double distance_m = e.distance_km * 1000.0;
   std::string xml = "        <edge id=\"" + xml_attribute(id) + "\" sampledSeconds=\"" + number(e.vehicle_s) + "\"";
   if (e.vehicle_s > 0.0) xml += " speed=\"" + number(distance_m / e.vehicle_s) + "\"";
@@ -49,6 +49,15 @@ std::string meandata_edge(const std::string& id, const Totals& e, double co2_g, 
   };
   pollutant("CO2", co2_g);
   pollutant("fuel", fuel_g);
+  // SUMO's electricity_* are in Wh (not mg) and non-negative in its schema: an edge where recuperation
+  // gave back more than was drawn has its signed value in edges.csv only.
+  if (!std::isnan(electricity_wh) && electricity_wh >= 0.0) {
+    xml += " electricity_abs=\"" + number(electricity_wh) + "\"";
+    if (length_m > 0.0 && period_s > 0.0)
+      xml += " electricity_normed=\"" + number(electricity_wh * 3600.0 / (period_s * length_m)) + "\"";
+    if (length_m > 0.0 && distance_m > 0.0)
+      xml += " electricity_perVeh=\"" + number(electricity_wh * length_m / distance_m) + "\"";
+  }
   return xml + "/>\n";
 }
 
@@ -60,17 +69,18 @@ std::string meandata_document(const Accounting& accounting, const EdgeLengthFunc
   std::string xml =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<!-- lab2road per-edge " +
-      std::string(sumo ? "CO2 of SUMO's own model (compare-sumo)" : "CO2 and fuel") +
+      std::string(sumo ? "CO2 of SUMO's own model (compare-sumo)" : "CO2, fuel and electricity") +
       " as SUMO's emission meandata (meandata_file.xsd):\n"
-      "     *_abs in mg, *_normed in g/km/h, *_perVeh in mg per vehicle over the edge, sampledSeconds in\n"
-      "     vehicle-seconds, speed in m/s, traveltime in s. Per edge co2_g, distance_km, co2_gkm: edges.csv. -->\n"
+      "     *_abs in mg, *_normed in g/km/h, *_perVeh in mg per vehicle over the edge (electricity_*: Wh at\n"
+      "     the wall, Wh/km/h, Wh; left out where negative), sampledSeconds in vehicle-seconds, speed in m/s,\n"
+      "     traveltime in s. Per edge co2_g, distance_km, co2_gkm, electricity_wh: edges.csv. -->\n"
       "<meandata>\n";
   const auto length_of = [&](std::size_t edge) {
     return edge_length_m ? edge_length_m(accounting.edge_ids()[edge]) : 0.0;
   };
   const auto edge_line = [&](std::size_t edge, const Totals& e, double period_s) {
     return meandata_edge(accounting.edge_ids()[edge], e, sumo ? e.sumo_co2_g : e.co2_g, sumo ? std::nan("") : e.fuel_g,
-                         period_s, length_of(edge));
+                         sumo ? std::nan("") : e.electricity_wh, period_s, length_of(edge));
   };
   const std::size_t intervals = accounting.interval_count(), edges = accounting.edge_ids().size();
   if (total) {
@@ -237,14 +247,17 @@ nlohmann::json environment_json(const RunEnvironment& environment) {
           {"start_coolant_c", environment.departure_coolant_c()},
           {"effects", environment.effect_assignments},
           {"fleet", environment.fleet_file.string()},
-          {"on_missing", on_missing_text(environment.on_missing)}};
+          {"on_missing", on_missing_text(environment.on_missing)},
+          {"grid_co2_g_per_kwh", environment.grid_co2_g_per_kwh}};
 }
 
 std::vector<std::string> class_summary_lines(const Accounting& accounting) {
   std::vector<std::string> lines;
   for (const auto& [name, c] : totals_by_class(accounting)) {
-    lines.push_back(format("  %s: %zu vehicles, %.1f km, %.1f kg CO2 (%.0f g/km)", name, c.vehicles,
-                           c.totals.distance_km, c.totals.co2_g / 1000.0, gkm(c.totals)));
+    std::string line = format("  %s: %zu vehicles, %.1f km, %.1f kg CO2 (%.0f g/km)", name, c.vehicles,
+                              c.totals.distance_km, c.totals.co2_g / 1000.0, gkm(c.totals));
+    if (c.totals.electricity_wh != 0.0) line += format(", %.1f kWh at the wall", c.totals.electricity_wh / 1000.0);
+    lines.push_back(std::move(line));
   }
   for (const auto& [vclass, count] : accounting.excluded()) {
     lines.push_back(format("  %s: %zu left out (not a motor road vehicle)", vclass, count));
@@ -274,17 +287,35 @@ struct SumoColumns {
   }
 };
 
+// The electric vehicles' energy and its grid CO2, last in every table.
+struct ElectricColumns {
+  double grid_co2_g_per_kwh;
+  static std::string header() {
+    std::string header(",");
+    header.append(edges_csv::kElectricity_wh).append(",").append(edges_csv::kElectricityCo2_g);
+    return header;
+  }
+  double co2_g(const Totals& t) const { return grid_co2_g_per_kwh * t.electricity_wh / 1000.0; }
+  std::string cells(const Totals& t) const {
+    std::string cells(",");  // appended: g++ 12 warns falsely on "," + std::string (-Wrestrict)
+    cells.append(number(t.electricity_wh)).append(",").append(number(co2_g(t)));
+    return cells;
+  }
+};
+
 struct TableTexts {
   std::string edges, network;
   Totals total;  // over every interval
 };
 
 // edges.csv (one row per edge and interval with vehicles on it) and network.csv (one per interval).
-TableTexts edge_and_network_tables(const Accounting& accounting, const SumoColumns& sumo) {
+TableTexts edge_and_network_tables(const Accounting& accounting, const SumoColumns& sumo,
+                                   const ElectricColumns& electric) {
   const double interval_s = accounting.interval_s();
   std::ostringstream edges, network;
-  edges << edges_csv::header() << sumo.header() << "\n";
-  network << "interval_begin_s,interval_end_s,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm" << sumo.header() << "\n";
+  edges << edges_csv::header() << sumo.header() << electric.header() << "\n";
+  network << "interval_begin_s,interval_end_s,co2_g,fuel_g,distance_km,vehicle_s,co2_gkm" << sumo.header()
+          << electric.header() << "\n";
   TableTexts tables;
   for (std::size_t interval = 0; interval < accounting.interval_count(); ++interval) {
     const std::string begin = number(static_cast<double>(interval) * interval_s);
@@ -292,14 +323,15 @@ TableTexts edge_and_network_tables(const Accounting& accounting, const SumoColum
     const Totals& net = accounting.network(interval);
     network << begin << ',' << end << ',' << number(net.co2_g) << ',' << number(net.fuel_g) << ','
             << number(net.distance_km) << ',' << number(net.vehicle_s) << ',' << number(gkm(net)) << sumo.cells(net)
-            << '\n';
+            << electric.cells(net) << '\n';
     tables.total.add(net);
     for (std::size_t edge = 0; edge < accounting.edge_ids().size(); ++edge) {
       const Totals& e = accounting.edge(interval, edge);
       if (e.vehicle_s <= 0.0) continue;
       const std::string& id = accounting.edge_ids()[edge];
       edges << begin << ',' << end << ',' << csv_field(id) << ',' << number(e.co2_g) << ',' << number(e.fuel_g) << ','
-            << number(e.distance_km) << ',' << number(e.vehicle_s) << ',' << number(gkm(e)) << sumo.cells(e) << '\n';
+            << number(e.distance_km) << ',' << number(e.vehicle_s) << ',' << number(gkm(e)) << sumo.cells(e)
+            << electric.cells(e) << '\n';
     }
   }
   tables.edges = edges.str();
@@ -312,11 +344,12 @@ struct TripCounts {
 };
 
 // vehicles.csv: one row per trip.
-std::string vehicles_table(const Accounting& accounting, const SumoColumns& sumo, TripCounts& counts) {
+std::string vehicles_table(const Accounting& accounting, const SumoColumns& sumo, const ElectricColumns& electric,
+                           TripCounts& counts) {
   std::ostringstream vehicles;
   vehicles << "vehicle,vtype,model,depart_s,arrival_s,distance_km,co2_g,co2_gkm,fuel_g,cold_co2_share,status,"
               "teleports,vclass,class"
-           << sumo.header() << "\n";
+           << sumo.header() << electric.header() << "\n";
   for (const TripRecord& trip : accounting.trips()) {
     const Totals& t = trip.totals;
     // vclass and class last: a reader by column number keeps working.
@@ -325,7 +358,7 @@ std::string vehicles_table(const Accounting& accounting, const SumoColumns& sumo
              << ',' << number(t.distance_km) << ',' << number(t.co2_g) << ',' << number(gkm(t)) << ','
              << number(t.fuel_g) << ',' << number(t.co2_g > 0.0 ? trip.cold_co2_g / t.co2_g : 0.0) << ','
              << status_text(trip) << ',' << trip.teleports << ',' << csv_field(trip.vclass) << ','
-             << csv_field(trip.vehicle_class) << sumo.cells(t) << '\n';
+             << csv_field(trip.vehicle_class) << sumo.cells(t) << electric.cells(t) << '\n';
     (trip.status == TripStatus::arrived ? counts.arrived : counts.running) += 1;
     counts.teleports += static_cast<std::size_t>(trip.teleports);
   }
@@ -334,12 +367,14 @@ std::string vehicles_table(const Accounting& accounting, const SumoColumns& sumo
 
 // summary.json's totals, counts and classes.
 void summarise_totals(nlohmann::json& summary, const Accounting& accounting, const Totals& total,
-                      const TripCounts& counts, bool with_sumo_co2) {
+                      const TripCounts& counts, bool with_sumo_co2, const ElectricColumns& electric) {
   summary["totals"] = {{"co2_g", total.co2_g},
                        {"fuel_g", total.fuel_g},
                        {"distance_km", total.distance_km},
                        {"vehicle_s", total.vehicle_s},
-                       {"co2_gkm", gkm(total)}};
+                       {"co2_gkm", gkm(total)},
+                       {"electricity_wh", total.electricity_wh},
+                       {"electricity_co2_g", electric.co2_g(total)}};
   if (with_sumo_co2) {
     summary["totals"]["sumo_co2_g"] = total.sumo_co2_g;
     summary["totals"]["sumo_co2_gkm"] = sumo_gkm(total);
@@ -355,7 +390,9 @@ void summarise_totals(nlohmann::json& summary, const Accounting& accounting, con
     summary["classes"][name] = {{"vehicles", c.vehicles},
                                 {"distance_km", c.totals.distance_km},
                                 {"co2_g", c.totals.co2_g},
-                                {"co2_gkm", gkm(c.totals)}};
+                                {"co2_gkm", gkm(c.totals)},
+                                {"electricity_wh", c.totals.electricity_wh},
+                                {"electricity_co2_g", electric.co2_g(c.totals)}};
   }
   std::size_t excluded = 0;
   summary["counts"]["excluded"] = nlohmann::json::object();
@@ -370,20 +407,21 @@ void summarise_totals(nlohmann::json& summary, const Accounting& accounting, con
 
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
                        const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2,
-                       const EdgeLengthFunction& edge_length_m) {
+                       double grid_co2_g_per_kwh, const EdgeLengthFunction& edge_length_m) {
   summary["simulated_s"] = report.simulated_s;
   summary["wall_s"] = report.wall_s;
   summary["vehicle_steps"] = report.vehicle_steps;
   summary["power_limited_s"] = report.power_limited_s;
   summary["counts"]["generic_model_vehicles"] = generic_model_vehicles;
   const SumoColumns sumo{with_sumo_co2};
+  const ElectricColumns electric{grid_co2_g_per_kwh};
   prepare_run_outputs(out_dir);
-  TableTexts tables = edge_and_network_tables(accounting, sumo);
+  TableTexts tables = edge_and_network_tables(accounting, sumo, electric);
   TripCounts counts;
-  std::string vehicles = vehicles_table(accounting, sumo, counts);
+  std::string vehicles = vehicles_table(accounting, sumo, electric, counts);
   summary["partial"] = report.partial;
   summary["partial_reason"] = report.partial ? nlohmann::json(report.partial_reason) : nlohmann::json(nullptr);
-  summarise_totals(summary, accounting, tables.total, counts, with_sumo_co2);
+  summarise_totals(summary, accounting, tables.total, counts, with_sumo_co2, electric);
 
   std::vector<std::pair<const char*, std::string>> files = {
       {"edges.csv", std::move(tables.edges)},

@@ -40,6 +40,11 @@ inline constexpr const char* kCo2_g = kColumns[3];
 inline constexpr const char* kDistance_km = kColumns[5];
 // The header without SUMO's columns: the names, comma-separated.
 std::string header();
+// Last in edges.csv, network.csv and vehicles.csv (after SUMO's when compared): the electric vehicles'
+// energy at the wall, Wh (negative where recuperation gave more than was drawn), and its CO2 at the
+// run's --grid-co2-g-per-kwh, g, apart from the tailpipe's co2_g.
+inline constexpr const char* kElectricity_wh = "electricity_wh";
+inline constexpr const char* kElectricityCo2_g = "electricity_co2_g";
 }  // namespace edges_csv
 
 // `lab2road gui`: each vehicle's CO2 rate as a numerical vehicle parameter that sumo-gui colours by
@@ -73,8 +78,9 @@ using EdgeLengthFunction = std::function<double(const std::string&)>;
 // SUMO's own CO2 beside ours (sumo_co2_g, sumo_co2_gkm) and edgedata_sumo*.xml holds it per edge
 // (edgedata*.xml stays valid against SUMO's meandata_file.xsd). summary.json comes last and lists the
 // other files with their sizes ("files"), so that a reader can check they are the ones it describes.
+// `grid_co2_g_per_kwh` (RunEnvironment's) turns electricity_wh into electricity_co2_g wherever it is.
 void write_run_outputs(const std::filesystem::path& out_dir, const Accounting& accounting, nlohmann::json summary,
                        const RunReport& report, std::size_t generic_model_vehicles, bool with_sumo_co2,
-                       const EdgeLengthFunction& edge_length_m = {});
+                       double grid_co2_g_per_kwh, const EdgeLengthFunction& edge_length_m = {});
 
 }  // namespace lab2road

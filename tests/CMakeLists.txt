@@ -70,7 +70,7 @@ endif()
 add_executable(cli_tests plugin/cli_cycle_test.cpp plugin/cli_calibrate_test.cpp plugin/run_test.cpp plugin/cli_diagnose_test.cpp
   plugin/cli_study_test.cpp plugin/failure_injection_test.cpp plugin/cli_hostile_names_test.cpp
   plugin/cli_hostile_input_test.cpp plugin/property_test.cpp plugin/run_scenario_forms_test.cpp
-  plugin/run_classes_test.cpp)
+  plugin/run_classes_test.cpp plugin/run_electric_test.cpp)
 target_link_libraries(cli_tests PRIVATE lab2road_coupling ZLIB::ZLIB GTest::gtest_main)
 add_dependencies(cli_tests lab2road)
 target_compile_definitions(cli_tests PRIVATE

@@ -33,7 +33,10 @@ inline void add_environment_options(boost::program_options::options_description&
       "on-missing", po::value(&arguments.on_missing)->default_value("error"),
       "a vehicle without a model: error; generic (the generic model of its class: passenger car, van, bus, coach, "
       "truck, tractor-trailer, motorcycle, moped; counted); or sumo (SUMO's own model of its emission class, labelled "
-      "sumo:CLASS)");
+      "sumo:CLASS)")(
+      "grid-co2-g-per-kwh", po::value(&environment.grid_co2_g_per_kwh)->default_value(0.0),
+      "the grid's CO2 per kWh at the wall, g/kWh: electric vehicles' electricity_co2_g beside the tailpipe co2_g "
+      "(never added into it); 0: none (tank-to-wheel only)");
   add_road_load_options(options, arguments.road_load);
 }
 
@@ -49,6 +52,7 @@ inline void apply_environment_options(const boost::program_options::variables_ma
   checked_option("interval", environment.interval_s, kIntervalOption);
   checked_option("ambient-c", environment.ambient_c, kAmbientOption);
   checked_option("altitude-offset-m", environment.altitude_offset_m, kAltitudeOffsetOption);
+  checked_option("grid-co2-g-per-kwh", environment.grid_co2_g_per_kwh, kGridCo2Option);
   environment.start_coolant_c = checked_option(vm, "start-coolant-c", kStartCoolantOption);
   environment.fleet_file = arguments.fleet_file;
   for (const std::string& effect : arguments.effects) set_effect_from_assignment(environment.effects, effect);

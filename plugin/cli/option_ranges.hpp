@@ -22,6 +22,9 @@ inline constexpr Range kSeedOption{0, 2147483647, "-"};         // SUMO's --seed
 inline constexpr Range kModelStepOption{0, 10, "s"};            // --step-s: 0 is "as sampled"
 inline constexpr Range kTimeShiftOption{0, 60, "s"};            // --max-time-shift-s
 inline constexpr Range kJobsOption{1, 256, "-"};                // study --jobs: runs at a time
+// --grid-co2-g-per-kwh: a grid's CO2 per kWh at the socket, from none (hydro, nuclear: 0, as the
+// default asks for none) past a coal-fired grid's ~1100 g/kWh.
+inline constexpr Range kGridCo2Option{0, 2000, "g/kWh"};
 // --mass-kg and --road-load as a car's spec keys (src/io/vehicle_json.cpp, kCarRanges): they set a
 // car's test conditions (a PEMS trip's mass, a coast-down's coefficients).
 inline constexpr Range kMassOption{300, 6000, "kg"};

@@ -517,7 +517,7 @@ RunReport run_scenario(const RunOptions& options, const std::atomic<bool>& stop)
   report.class_lines = class_summary_lines(run.accounting);
   const NetworkGeometry& geometry = scenario.geometry;
   write_run_outputs(options.out_dir, run.accounting, run_summary(run, scenario), report,
-                    scenario.fleet->generic_vehicle_count(), run.comparing,
+                    scenario.fleet->generic_vehicle_count(), run.comparing, run.environment.grid_co2_g_per_kwh,
                     [&geometry](const std::string& edge) { return geometry.edge(edge).lane_length_m; });
   return report;
 }

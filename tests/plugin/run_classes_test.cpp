@@ -208,7 +208,7 @@ TEST(RunClasses, OnMissingSumoLabelsSumosModel) {
     if (vehicle.at("vtype") == "car_petrol") {
       EXPECT_NE(model.find("paper_vehicle_6"), std::string::npos) << "a named model stays ours";
     } else if (vehicle.at("class") == "electric_passenger") {
-      EXPECT_EQ(model, "electric");
+      EXPECT_EQ(model, "generic:electric_passenger");
     } else {
       EXPECT_EQ(model.rfind("sumo:", 0), 0u) << vehicle.at("vehicle") << ": " << model;
       EXPECT_GT(model.size(), 5u) << "the emission class is named";

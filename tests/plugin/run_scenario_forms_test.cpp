@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -234,9 +235,10 @@ TEST(RunScenarioForms, AVTypeOnlySumoCanFindGetsItsModelFromSumosParam) {
   ASSERT_EQ(run.status, 0) << run.out;
   const auto rows = read_csv(out / "vehicles.csv");
   ASSERT_EQ(rows.size(), 6u);
+  const auto class_column = std::find(rows[0].begin(), rows[0].end(), "class") - rows[0].begin();
   for (std::size_t r = 1; r < rows.size(); ++r) {
     EXPECT_EQ(fs::path(rows[r][2]), dir / "types/ev.vehicle.json") << rows[r][0];
-    EXPECT_EQ(rows[r].back(), "electric_passenger") << rows[r][0];
+    EXPECT_EQ(rows[r][static_cast<std::size_t>(class_column)], "electric_passenger") << rows[r][0];
   }
 }
 

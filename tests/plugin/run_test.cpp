@@ -239,7 +239,10 @@ TEST(Run, ComparesWithSumosOwnModel) {
   const auto totals = summary(out)["totals"];
   EXPECT_GT(totals["sumo_co2_g"].get<double>(), 0.0);
   const auto header = read_csv(out / "vehicles.csv")[0];
-  EXPECT_EQ(header.back(), "sumo_co2_gkm");
+  // SUMO's two after ours, then the electricity's: readers by column number keep working.
+  ASSERT_GE(header.size(), 3u);
+  EXPECT_EQ(header[header.size() - 3], "sumo_co2_gkm");
+  EXPECT_EQ(header.back(), "electricity_co2_g");
   // HBEFA takes the slope and ignores it: our uphill/downhill contrast is far stronger than SUMO's.
   const auto sumo_gkm = [&](const std::string& edge) {
     double co2 = 0, km = 0;
