@@ -46,16 +46,36 @@ double number(const json& obj, const std::string& where, const char* key, double
 // SUMO's --seed: a non-negative int.
 constexpr std::uint64_t kMaxSeed = 2147483647;
 
+// A variant's speed_limits: {"edge:ID" | "type:TYPE" | "all": km/h}.
+std::map<std::string, double> read_speed_limits(const json& limits, const std::string& prefix,
+                                                const std::string& source) {
+  if (!limits.is_object()) {
+    throw InputError(source, "key '" + prefix + "speed_limits'",
+                     "expected {\"edge:ID\" | \"type:TYPE\" | \"all\": km/h}");
+  }
+  std::map<std::string, double> speed_limits_kmh;
+  for (const auto& [target, value] : limits.items()) {
+    const bool known = target == "all" || target.rfind("edge:", 0) == 0 || target.rfind("type:", 0) == 0;
+    if (!known || !value.is_number() || !(value.get<double>() > 0.0 && value.get<double>() <= 300.0)) {
+      throw InputError(source, "key '" + prefix + "speed_limits." + target + "'",
+                       "expected edge:ID, type:TYPE or all, with a limit of 0 to 300 km/h");
+    }
+    speed_limits_kmh[target] = value.get<double>();
+  }
+  return speed_limits_kmh;
+}
+
 RunChanges read_changes(const json& obj, const std::string& where, const std::filesystem::path& file) {
   const std::string source = file.string();
   if (!obj.is_object()) throw InputError(source, "key '" + where + "'", "expected an object of changes");
   static const std::set<std::string> kKeys = {
-      "name", "ambient_c", "altitude_offset_m", "start_coolant_c", "demand_scale", "effects", "fleet", "speed_limits"};
+      "name",    "ambient_c", "altitude_offset_m", "start_coolant_c",   "demand_scale",
+      "effects", "fleet",     "speed_limits",      "grid_co2_g_per_kwh"};
   for (const auto& [key, value] : obj.items()) {
     if (!kKeys.count(key)) {
       throw InputError(source, "key '" + where + "." + key + "'",
                        "unknown; expected name, ambient_c, altitude_offset_m, start_coolant_c, demand_scale, effects, "
-                       "fleet or speed_limits");
+                       "fleet, speed_limits or grid_co2_g_per_kwh");
     }
   }
   RunChanges c;
@@ -65,6 +85,9 @@ RunChanges read_changes(const json& obj, const std::string& where, const std::fi
     c.altitude_offset_m = number(obj, prefix, "altitude_offset_m", -500, 5000, source);
   if (obj.contains("start_coolant_c")) c.start_coolant_c = number(obj, prefix, "start_coolant_c", -40, 120, source);
   if (obj.contains("demand_scale")) c.demand_scale = number(obj, prefix, "demand_scale", 0.01, 100, source);
+  // As run's --grid-co2-g-per-kwh (plugin/cli/option_ranges.hpp, kGridCo2Option).
+  if (obj.contains("grid_co2_g_per_kwh"))
+    c.grid_co2_g_per_kwh = number(obj, prefix, "grid_co2_g_per_kwh", 0, 2000, source);
   if (obj.contains("effects")) {
     const json& effects = obj.at("effects");
     if (!effects.is_object()) throw InputError(source, "key '" + prefix + "effects'", "expected {effect: strength}");
@@ -85,21 +108,7 @@ RunChanges read_changes(const json& obj, const std::string& where, const std::fi
       c.effects[name] = value.get<double>();
     }
   }
-  if (obj.contains("speed_limits")) {
-    const json& limits = obj.at("speed_limits");
-    if (!limits.is_object()) {
-      throw InputError(source, "key '" + prefix + "speed_limits'",
-                       "expected {\"edge:ID\" | \"type:TYPE\" | \"all\": km/h}");
-    }
-    for (const auto& [target, value] : limits.items()) {
-      const bool known = target == "all" || target.rfind("edge:", 0) == 0 || target.rfind("type:", 0) == 0;
-      if (!known || !value.is_number() || !(value.get<double>() > 0.0 && value.get<double>() <= 300.0)) {
-        throw InputError(source, "key '" + prefix + "speed_limits." + target + "'",
-                         "expected edge:ID, type:TYPE or all, with a limit of 0 to 300 km/h");
-      }
-      c.speed_limits_kmh[target] = value.get<double>();
-    }
-  }
+  if (obj.contains("speed_limits")) c.speed_limits_kmh = read_speed_limits(obj.at("speed_limits"), prefix, source);
   if (obj.contains("fleet")) {
     if (!obj.at("fleet").is_string()) throw InputError(source, "key '" + prefix + "fleet'", "expected a file name");
     c.fleet = resolve(file, obj.at("fleet").get<std::string>());
@@ -118,6 +127,7 @@ RunChanges on_top(RunChanges base, const RunChanges& variant) {
   if (variant.altitude_offset_m) base.altitude_offset_m = variant.altitude_offset_m;
   if (variant.start_coolant_c) base.start_coolant_c = variant.start_coolant_c;
   if (variant.demand_scale) base.demand_scale = variant.demand_scale;
+  if (variant.grid_co2_g_per_kwh) base.grid_co2_g_per_kwh = variant.grid_co2_g_per_kwh;
   for (const auto& [name, strength] : variant.effects) base.effects[name] = strength;
   if (variant.fleet) base.fleet = variant.fleet;
   for (const auto& [target, kmh] : variant.speed_limits_kmh) base.speed_limits_kmh[target] = kmh;
@@ -126,8 +136,9 @@ RunChanges on_top(RunChanges base, const RunChanges& variant) {
 
 bool same(const RunChanges& a, const RunChanges& b) {
   return a.ambient_c == b.ambient_c && a.altitude_offset_m == b.altitude_offset_m &&
-         a.start_coolant_c == b.start_coolant_c && a.demand_scale == b.demand_scale && a.effects == b.effects &&
-         a.fleet == b.fleet && a.speed_limits_kmh == b.speed_limits_kmh;
+         a.start_coolant_c == b.start_coolant_c && a.demand_scale == b.demand_scale &&
+         a.grid_co2_g_per_kwh == b.grid_co2_g_per_kwh && a.effects == b.effects && a.fleet == b.fleet &&
+         a.speed_limits_kmh == b.speed_limits_kmh;
 }
 
 // A variant's name is a directory under --out and a field of comparison.csv and of diff_NAME.xml:
@@ -246,6 +257,7 @@ std::vector<StudyRun> study_runs(const Study& study, const std::filesystem::path
       if (c.altitude_offset_m) a.insert(a.end(), {"--altitude-offset-m", number_text(*c.altitude_offset_m)});
       if (c.start_coolant_c) a.insert(a.end(), {"--start-coolant-c", number_text(*c.start_coolant_c)});
       if (c.demand_scale) a.insert(a.end(), {"--demand-scale", number_text(*c.demand_scale)});
+      if (c.grid_co2_g_per_kwh) a.insert(a.end(), {"--grid-co2-g-per-kwh", number_text(*c.grid_co2_g_per_kwh)});
       for (const auto& [name, strength] : c.effects)
         a.insert(a.end(), {"--effect", name + "=" + number_text(strength)});
       if (c.fleet) a.push_back("--fleet=" + c.fleet->string());
@@ -301,6 +313,51 @@ MeanInterval mean_interval(const std::vector<double>& values) {
   return m;
 }
 
+namespace {
+
+// A run's electricity (Wh) and its grid CO2 (g): zero in a summary written before they existed.
+double electricity_wh(const json& totals) { return totals.value("electricity_wh", 0.0); }
+double electricity_co2_g(const json& totals) { return totals.value("electricity_co2_g", 0.0); }
+
+// One variant's runs (totals by seed) against the baseline's, paired by seed.
+VariantComparison compare_variant(const std::string& name, const std::map<int, json>& runs,
+                                  const std::map<int, json>& base) {
+  VariantComparison c;
+  c.variant = name;
+  std::vector<double> co2, gkm, fuel, km, hours, change, kwh, grid_kg, kwh_change, grid_change;
+  for (const auto& [seed, t] : runs) {
+    co2.push_back(t["co2_g"].get<double>() / 1000.0);
+    gkm.push_back(t["co2_gkm"].get<double>());
+    fuel.push_back(t["fuel_g"].get<double>() / 1000.0);
+    km.push_back(t["distance_km"].get<double>());
+    hours.push_back(t["vehicle_s"].get<double>() / 3600.0);
+    kwh.push_back(electricity_wh(t) / 1000.0);
+    grid_kg.push_back(electricity_co2_g(t) / 1000.0);
+    if (const auto b = base.find(seed); b != base.end()) {
+      const json& bt = b->second;
+      change.push_back(100.0 * (t["co2_g"].get<double>() / bt["co2_g"].get<double>() - 1.0));
+      kwh_change.push_back((electricity_wh(t) - electricity_wh(bt)) / 1000.0);
+      const double with_grid_g = t["co2_g"].get<double>() + electricity_co2_g(t);
+      const double base_with_grid_g = bt["co2_g"].get<double>() + electricity_co2_g(bt);
+      grid_change.push_back(100.0 * (with_grid_g / base_with_grid_g - 1.0));
+    }
+  }
+  c.runs = co2.size();
+  c.co2_kg = mean_interval(co2);
+  c.co2_gkm = mean_interval(gkm);
+  c.fuel_kg = mean_interval(fuel);
+  c.distance_km = mean_interval(km);
+  c.vehicle_h = mean_interval(hours);
+  c.co2_change_pct = mean_interval(change);
+  c.electricity_kwh = mean_interval(kwh);
+  c.electricity_co2_kg = mean_interval(grid_kg);
+  c.electricity_change_kwh = mean_interval(kwh_change);
+  c.co2_with_grid_change_pct = mean_interval(grid_change);
+  return c;
+}
+
+}  // namespace
+
 std::vector<VariantComparison> compare_study(const Study& study, const std::vector<StudyRun>& runs) {
   // Totals per variant and seed.
   std::map<std::string, std::map<int, json>> totals;
@@ -311,45 +368,60 @@ std::vector<VariantComparison> compare_study(const Study& study, const std::vect
   }
   std::vector<VariantComparison> out;
   const auto& base = totals["baseline"];
-  for (const StudyVariant& v : study.variants) {
-    VariantComparison c;
-    c.variant = v.name;
-    std::vector<double> co2, gkm, fuel, km, hours, change;
-    for (const auto& [seed, t] : totals[v.name]) {
-      co2.push_back(t["co2_g"].get<double>() / 1000.0);
-      gkm.push_back(t["co2_gkm"].get<double>());
-      fuel.push_back(t["fuel_g"].get<double>() / 1000.0);
-      km.push_back(t["distance_km"].get<double>());
-      hours.push_back(t["vehicle_s"].get<double>() / 3600.0);
-      if (const auto b = base.find(seed); b != base.end()) {
-        change.push_back(100.0 * (t["co2_g"].get<double>() / b->second["co2_g"].get<double>() - 1.0));
-      }
-    }
-    c.runs = co2.size();
-    c.co2_kg = mean_interval(co2);
-    c.co2_gkm = mean_interval(gkm);
-    c.fuel_kg = mean_interval(fuel);
-    c.distance_km = mean_interval(km);
-    c.vehicle_h = mean_interval(hours);
-    c.co2_change_pct = mean_interval(change);
-    out.push_back(c);
-  }
+  for (const StudyVariant& v : study.variants) out.push_back(compare_variant(v.name, totals[v.name], base));
   return out;
 }
 
 std::string comparison_csv(const std::vector<VariantComparison>& comparison) {
   std::ostringstream csv;
+  // The electricity's columns last: a reader by column number keeps working.
   csv << "variant,runs,co2_kg,co2_kg_ci95,co2_gkm,co2_gkm_ci95,fuel_kg,distance_km,vehicle_h,co2_change_pct,"
-         "co2_change_pct_ci95\n";
+         "co2_change_pct_ci95,electricity_kwh,electricity_kwh_ci95,electricity_co2_kg,electricity_co2_kg_ci95,"
+         "electricity_change_kwh,electricity_change_kwh_ci95,co2_with_grid_change_pct,co2_with_grid_change_pct_ci95\n";
+  const auto cells = [](const MeanInterval& m) { return number_text(m.mean) + ',' + number_text(m.half_width_95); };
   for (const VariantComparison& c : comparison) {
     csv << csv_field(c.variant) << ',' << c.runs << ',' << number_text(c.co2_kg.mean) << ','
         << number_text(c.co2_kg.half_width_95) << ',' << number_text(c.co2_gkm.mean) << ','
         << number_text(c.co2_gkm.half_width_95) << ',' << number_text(c.fuel_kg.mean) << ','
         << number_text(c.distance_km.mean) << ',' << number_text(c.vehicle_h.mean) << ','
-        << number_text(c.co2_change_pct.mean) << ',' << number_text(c.co2_change_pct.half_width_95) << '\n';
+        << number_text(c.co2_change_pct.mean) << ',' << number_text(c.co2_change_pct.half_width_95) << ','
+        << cells(c.electricity_kwh) << ',' << cells(c.electricity_co2_kg) << ',' << cells(c.electricity_change_kwh)
+        << ',' << cells(c.co2_with_grid_change_pct) << '\n';
   }
   return csv.str();
 }
+
+namespace {
+
+// The electricity's table, when a variant has electric vehicles: their energy at the wall, its CO2 at
+// the grid intensity the runs were given, and against the baseline the energy's difference and the
+// change of tailpipe and grid CO2 together.
+std::string electricity_markdown(const std::vector<VariantComparison>& comparison) {
+  const bool any = std::any_of(comparison.begin(), comparison.end(),
+                               [](const VariantComparison& c) { return c.electricity_kwh.mean != 0.0; });
+  if (!any) return "";
+  std::string md =
+      "\nElectric vehicles: energy at the wall (charger losses included), its CO2 at the grid intensity "
+      "(grid_co2_g_per_kwh, 0 unless the study sets it), apart from the tailpipe CO2 above.\n\n"
+      "| variant | electricity kWh | grid CO2 t | kWh vs baseline | tailpipe + grid CO2 vs baseline |\n"
+      "|---|---|---|---|---|\n";
+  for (const VariantComparison& c : comparison) {
+    const bool baseline = c.variant == "baseline";
+    md += format(
+        "| %s | %.1f ± %.1f | %.3f ± %.3f | %s | %s |\n", c.variant.c_str(), c.electricity_kwh.mean,
+        c.electricity_kwh.half_width_95, c.electricity_co2_kg.mean / 1000.0,
+        c.electricity_co2_kg.half_width_95 / 1000.0,
+        baseline
+            ? "–"
+            : format("%+.1f ± %.1f", c.electricity_change_kwh.mean, c.electricity_change_kwh.half_width_95).c_str(),
+        baseline ? "–"
+                 : format("%+.2f %% ± %.2f", c.co2_with_grid_change_pct.mean, c.co2_with_grid_change_pct.half_width_95)
+                       .c_str());
+  }
+  return md;
+}
+
+}  // namespace
 
 std::string comparison_markdown(const Study& study, const std::vector<VariantComparison>& comparison,
                                 const std::vector<std::string>& failed) {
@@ -367,6 +439,7 @@ std::string comparison_markdown(const Study& study, const std::vector<VariantCom
                      ? "–"
                      : format("%+.2f %% ± %.2f", c.co2_change_pct.mean, c.co2_change_pct.half_width_95).c_str());
   }
+  md << electricity_markdown(comparison);
   if (!failed.empty()) {
     md << "\nFailed runs (left out above):\n\n";
     for (const std::string& f : failed) md << "- " << f << "\n";

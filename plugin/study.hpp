@@ -14,12 +14,13 @@ namespace lab2road {
 // What a variant changes in the run; unset keeps the baseline's.
 struct RunChanges {
   std::optional<double> ambient_c, altitude_offset_m, start_coolant_c, demand_scale;
+  std::optional<double> grid_co2_g_per_kwh;        // --grid-co2-g-per-kwh: the electricity's CO2
   std::map<std::string, double> effects;           // catalogue id → strength
   std::optional<std::filesystem::path> fleet;      // a --fleet mapping file (absolute)
   std::map<std::string, double> speed_limits_kmh;  // "edge:ID", "type:TYPE" or "all" → km/h
   bool empty() const {
-    return !ambient_c && !altitude_offset_m && !start_coolant_c && !demand_scale && effects.empty() && !fleet &&
-           speed_limits_kmh.empty();
+    return !ambient_c && !altitude_offset_m && !start_coolant_c && !demand_scale && !grid_co2_g_per_kwh &&
+           effects.empty() && !fleet && speed_limits_kmh.empty();
   }
 };
 
@@ -65,6 +66,11 @@ struct VariantComparison {
   std::size_t runs = 0;
   MeanInterval co2_kg, co2_gkm, fuel_kg, distance_km, vehicle_h;
   MeanInterval co2_change_pct;  // against the baseline, paired by seed
+  // The electric vehicles' energy at the wall and its CO2 at the run's grid intensity, apart from the
+  // tailpipe's; against the baseline the energy's difference and the change of both CO2s together
+  // (well-to-wheel for the electricity, tank-to-wheel for the fuel), paired by seed.
+  MeanInterval electricity_kwh, electricity_co2_kg;
+  MeanInterval electricity_change_kwh, co2_with_grid_change_pct;
 };
 
 // Reads each complete run's summary.json; the baseline is the first variant.

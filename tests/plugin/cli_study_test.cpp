@@ -122,6 +122,44 @@ TEST(Study, AFleetOfLighterCarsLowersCo2) {
   EXPECT_LT(change_pct(rows.at("lighter_fleet")), -change_ci(rows.at("lighter_fleet")));
 }
 
+// The hill's cars electric in the variant: its electricity at the wall beside the tailpipe CO2, the
+// grid's CO2 the study's intensity times the kWh, and tailpipe and grid together below the
+// combustion baseline (a compact electric car's ~0.2 kWh/km at 250 g/kWh is ~50 g/km, a petrol
+// car's tailpipe three times that).
+TEST(Study, ElectricCarsShowTheirElectricityAndItsGridCo2BesideTheTailpipe) {
+  const auto dir = temp_path("study_electric");
+  std::filesystem::remove_all(dir);
+  const auto spec = temp_file("study_ev.vehicle.json", R"({"id": "ev", "powertrain": "electric",
+      "vehicle": {"test_mass_kg": 1758, "f0_n": 135.7, "f1_n_per_kmh": 0.042, "f2_n_per_kmh2": 0.0369}})");
+  const auto fleet = temp_file("electric_fleet.csv", "vtype,model\nsmall_petrol," + spec.string() + "\n");
+  const auto study = temp_file("electric_study.json", R"({"scenario": ")" + kHill + R"(", "seeds": [1, 2],
+      "end_s": 200, "baseline": {"grid_co2_g_per_kwh": 250},
+      "variants": [{"name": "electric", "fleet": ")" + fleet.string() +
+                                                          R"("}]})");
+  const CliRun r = run_cli("study " + study.string() + " --out " + dir.string() + " --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto table = read_csv(dir / "comparison.csv");
+  ASSERT_GE(table.size(), 3u);
+  std::map<std::string, std::map<std::string, double>> rows;
+  for (std::size_t k = 1; k < table.size(); ++k) {
+    for (std::size_t c = 1; c < table[0].size(); ++c) rows[table[k][0]][table[0][c]] = std::stod(table[k][c]);
+  }
+  const auto& base = rows.at("baseline");
+  const auto& electric = rows.at("electric");
+  EXPECT_EQ(base.at("electricity_kwh"), 0.0);
+  EXPECT_GT(electric.at("electricity_kwh"), 0.0);
+  EXPECT_NEAR(electric.at("electricity_co2_kg"), 250.0 * electric.at("electricity_kwh") / 1000.0,
+              1e-9 * electric.at("electricity_co2_kg"));
+  EXPECT_NEAR(electric.at("electricity_change_kwh"), electric.at("electricity_kwh"), 1e-9);
+  EXPECT_EQ(electric.at("co2_change_pct"), -100.0);  // no tailpipe left
+  EXPECT_GT(electric.at("co2_with_grid_change_pct"), -100.0);
+  EXPECT_LT(electric.at("co2_with_grid_change_pct"), -40.0);
+  EXPECT_NE(read_file(dir / "comparison.md").find("electricity kWh"), std::string::npos);
+  // The intensity reached the runs.
+  const auto summary = nlohmann::json::parse(read_file(dir / "electric" / "seed_1" / "summary.json"));
+  EXPECT_EQ(summary["parameters"]["grid_co2_g_per_kwh"].get<double>(), 250.0);
+}
+
 TEST(Study, AMissingCalibrationFailsBeforeAnythingRuns) {
   const auto dir = temp_path("study_missing_model");
   std::filesystem::remove_all(dir);

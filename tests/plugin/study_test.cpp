@@ -68,6 +68,24 @@ TEST(Study, BadInputIsNamedBeforeAnythingRuns) {
             std::string::npos);
 }
 
+TEST(Study, TheGridIntensityIsARunArgumentAndOutOfRangeNamesTheKey) {
+  const Study study = parse_study(R"({"scenario": "hill.sumocfg", "baseline": {"grid_co2_g_per_kwh": 251},
+      "variants": [{"name": "coal", "grid_co2_g_per_kwh": 1000}]})",
+                                  kStudy);
+  const std::vector<StudyRun> runs = study_runs(study, "/tmp/out");
+  ASSERT_EQ(runs.size(), 2u);
+  for (const auto& [run, value] : {std::pair{runs[0], "251"}, std::pair{runs[1], "1000"}}) {
+    const auto at = std::find(run.arguments.begin(), run.arguments.end(), "--grid-co2-g-per-kwh");
+    ASSERT_NE(at, run.arguments.end()) << run.variant;
+    EXPECT_EQ(*(at + 1), value) << run.variant;
+  }
+  for (const char* bad : {"-1", "2500", "\"high\""}) {
+    const std::string error = error_of(
+        R"({"scenario": "hill.sumocfg", "variants": [{"name": "x", "grid_co2_g_per_kwh": )" + std::string(bad) + "}]}");
+    EXPECT_NE(error.find("variants[0].grid_co2_g_per_kwh"), std::string::npos) << bad << ": " << error;
+  }
+}
+
 // The fuzzer's finding (tests/fuzz/corpus/fuzz_study/file_name_too_long.json): a file name longer
 // than the file system allows made std::filesystem::exists throw, not an InputError naming the key.
 TEST(Study, AFileNameTooLongIsAnInputErrorNamingTheKey) {
