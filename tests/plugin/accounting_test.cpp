@@ -21,6 +21,23 @@ TEST(Accounting, EveryIncrementReachesEdgeTripAndNetwork) {
   EXPECT_DOUBLE_EQ(b.totals.vehicle_s, 1.0);
 }
 
+// Electricity, signed: a recuperating step (negative) takes away from its edge, trip and interval
+// alike, so the three still add up exactly.
+TEST(Accounting, SignedElectricityReachesEdgeTripAndNetworkAlike) {
+  Accounting accounting(60.0);
+  TripRecord ev;
+  const std::size_t up = accounting.edge_index("up"), down = accounting.edge_index("down");
+  accounting.add(up, 10.0, {0.0, 0.0, 0.01, 1.0, 0.0, 12.5}, false, ev);
+  accounting.add(down, 20.0, {0.0, 0.0, 0.01, 1.0, 0.0, -4.25}, false, ev);
+  accounting.add(down, 70.0, {0.0, 0.0, 0.01, 1.0, 0.0, -1.0}, false, ev);
+  EXPECT_DOUBLE_EQ(accounting.edge(0, up).electricity_wh, 12.5);
+  EXPECT_DOUBLE_EQ(accounting.edge(0, down).electricity_wh + accounting.edge(1, down).electricity_wh, -5.25);
+  const double network_wh = accounting.network(0).electricity_wh + accounting.network(1).electricity_wh;
+  EXPECT_DOUBLE_EQ(network_wh, 7.25);
+  EXPECT_DOUBLE_EQ(ev.totals.electricity_wh, network_wh);
+  EXPECT_EQ(ev.totals.co2_g, 0.0);
+}
+
 TEST(Accounting, EdgeIdsAreInternedOnce) {
   Accounting accounting(300.0);
   EXPECT_EQ(accounting.edge_index("x"), accounting.edge_index("x"));
