@@ -58,6 +58,7 @@ add_library(lab2road_model
   src/gearbox.cpp
   src/engine.cpp
   src/fuel.cpp
+  src/high_load.cpp
   src/thermal.cpp
   src/electrics.cpp
   src/air_conditioning.cpp
@@ -78,6 +79,7 @@ add_library(lab2road_model
   src/calibration/context.cpp
   src/calibration/prepare.cpp
   src/calibration/gears.cpp
+  src/calibration/high_load.cpp
   src/calibration/converter.cpp
   src/calibration/electrics.cpp
   src/calibration/thermal.cpp

@@ -28,6 +28,7 @@ void fit_thermal_and_willans(Context& ctx) {
                          : "thermal model and Willans line, round 2 of 2");
     fit_thermal(ctx);
     fit_willans(ctx);
+    fit_high_load(ctx);  // on the Willans line of this round; the next round's line includes it
     if (round == 0) {
       ctx.result.fitted.resize(fitted);
       ctx.result.not_fitted.resize(not_fitted);
@@ -65,6 +66,7 @@ void apply_calibration(const CalibratedValues& values, VehicleParams& params) {
   if (values.converter_stall_speed_rpm) params.drivetrain.converter_stall_speed_rpm = *values.converter_stall_speed_rpm;
   if (values.converter_standstill_torque_nm)
     params.drivetrain.converter_standstill_torque_nm = *values.converter_standstill_torque_nm;
+  if (values.high_load) params.high_load = *values.high_load;
   if (values.start_stop) {
     params.electrics.start_stop = values.start_stop->enabled;
     if (values.start_stop->enabled) {

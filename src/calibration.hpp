@@ -48,6 +48,7 @@ struct CalibratedValues {
   std::optional<double> trace_acceleration_smoothing;
   std::optional<double> converter_stall_speed_rpm;
   std::optional<double> converter_standstill_torque_nm;
+  std::optional<HighLoadParams> high_load;
 };
 
 // Writes the fitted values into a model (a generic one, or one already calibrated).

@@ -10,8 +10,8 @@
 
 namespace lab2road {
 
-const std::array<EffectInfo, 7>& effect_catalogue() {
-  static const std::array<EffectInfo, 7> catalogue{{
+const std::array<EffectInfo, 8>& effect_catalogue() {
+  static const std::array<EffectInfo, 8> catalogue{{
       {"payload_mass", "kg", "mass added to the vehicle", &Effects::payload_mass_kg, -1000, 5000},
       {"rolling_resistance", "-", "factor on F0 (F0 *= 1 + strength)", &Effects::rolling_resistance_factor, -1, 10},
       {"aero_drag", "-", "factor on F2 (F2 *= 1 + strength)", &Effects::aero_drag_factor, -1, 10},
@@ -21,6 +21,8 @@ const std::array<EffectInfo, 7>& effect_catalogue() {
       {"altitude_engine", "1/km", "fractional fuel penalty per km of altitude under load",
        &Effects::altitude_engine_per_km, -1, 2},
       {"cold_start", "-", "factor on the cold-engine penalty", &Effects::cold_start_factor, -1, 20},
+      {"high_load", "-", "factor on the high-load fuel extra (knock, enrichment, transient)",
+       &Effects::high_load_factor, -1, 20},
   }};
   return catalogue;
 }

@@ -16,6 +16,7 @@ struct Effects {
   double auxiliary_load_constant_kw = 0.0;       // electric consumers, supplied through the alternator
   double altitude_engine_per_km = 0.0;           // fuel *= 1 + strength * altitude_km under load
   double cold_start_factor = 0.0;                // cold-engine friction penalty *= 1 + factor
+  double high_load_factor = 0.0;                 // high-load fuel extra (knock, enrichment, transient) *= 1 + factor
 };
 
 struct EffectInfo {
@@ -30,7 +31,7 @@ struct EffectInfo {
 
 inline constexpr double kAuxiliaryAmbientThreshold_c = 20.0;
 
-const std::array<EffectInfo, 7>& effect_catalogue();
+const std::array<EffectInfo, 8>& effect_catalogue();
 
 // nullptr when the name is not in the catalogue.
 const EffectInfo* find_effect(std::string_view name);

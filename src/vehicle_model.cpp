@@ -90,9 +90,25 @@ inline CrankPoint crank_point(const VehicleParams& params, const VehicleState& s
   return point;
 }
 
+// The high-load extra's multiplier on the Willans fuel at engine_kw (≤ full_load_kw); moves the lagged load.
+inline double high_load_multiplier(const VehicleParams& params, VehicleState& state, double engine_speed_rpm,
+                                   double engine_kw, double full_load_kw, double dt_s) {
+  const EngineParams& engine = params.engine;
+  const double load_fraction = full_load_kw > 0.0 ? std::max(0.0, engine_kw) / full_load_kw : 0.0;
+  const double speed_share =
+      (engine_speed_rpm - engine.idle_speed_rpm) / std::max(1.0, engine.rated_speed_rpm - engine.idle_speed_rpm);
+  const HighLoadExtra extra =
+      high_load_extra(params.high_load, load_fraction,
+                      engine.rated_power_kw > 0.0 ? std::max(0.0, engine_kw) / engine.rated_power_kw : 0.0, speed_share,
+                      state.lagged_load_fraction);
+  state.lagged_load_fraction =
+      next_lagged_load_fraction(params.high_load, state.lagged_load_fraction, load_fraction, dt_s);
+  return high_load_fuel_multiplier(extra, params.effects.high_load_factor);
+}
+
 // The fuel of a fuelled engine (not in overrun cut-off) at engine_kw, capped at full load.
-inline void fuel_at_load(const VehicleParams& params, const VehicleState& state, const StepInput& input,
-                         const CrankPoint& point, double engine_kw, StepOutput& out) {
+inline void fuel_at_load(const VehicleParams& params, VehicleState& state, const StepInput& input,
+                         const CrankPoint& point, double engine_kw, double dt_s, StepOutput& out) {
   const EngineParams& engine = params.engine;
   const double full_load_kw = full_load_power_kw(engine, point.engine_speed_rpm);
   if (engine_kw > full_load_kw || point.over_revved) {
@@ -104,8 +120,10 @@ inline void fuel_at_load(const VehicleParams& params, const VehicleState& state,
                                                state.start_coolant_c);
   const double x_bar =
       fuel_mep_bar(params.willans, bmep, mean_piston_speed_mps(engine.stroke_mm, point.engine_speed_rpm), cold);
+  out.high_load_multiplier = high_load_multiplier(params, state, point.engine_speed_rpm, engine_kw, full_load_kw, dt_s);
   out.fuel_gps = fuel_rate_gps(x_bar, point.engine_speed_rpm, engine.capacity_cc,
-                               params.fuel_constants.lower_heating_value_kj_per_kg);
+                               params.fuel_constants.lower_heating_value_kj_per_kg) *
+                 out.high_load_multiplier;
   if (engine_kw > 0.0 && input.altitude_m > 0.0) {
     out.fuel_gps *= 1.0 + params.effects.altitude_engine_per_km * input.altitude_m / 1000.0;
   }
@@ -129,8 +147,9 @@ inline double run_engine(const VehicleParams& params, VehicleState& state, const
     // Overrun: the wheels drive the engine; the alternator recuperates at full power.
     alternator_w = alternator_power_w(params.electrics, state.soc, electric_load_w, true, true);
     out.engine_power_kw = mechanical_kw + alternator_w / params.electrics.alternator_efficiency / 1000.0;
+    state.lagged_load_fraction = next_lagged_load_fraction(params.high_load, state.lagged_load_fraction, 0.0, dt_s);
   } else {
-    fuel_at_load(params, state, input, point, engine_kw, out);
+    fuel_at_load(params, state, input, point, engine_kw, dt_s, out);
   }
   out.engine_speed_rpm = point.engine_speed_rpm;
   return alternator_w;
@@ -212,6 +231,7 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
     alternator_w = run_engine(params, state, input, point, choice.gear, auxiliary_kw, electric_load_w, dt_s, out);
   } else {
     state.overrun_s = 0.0;
+    state.lagged_load_fraction = 0.0;
   }
   out.engine_on = engine_on;
   out.co2_gps = out.fuel_gps * params.fuel_constants.co2_g_per_fuel_g;

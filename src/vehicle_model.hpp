@@ -15,6 +15,7 @@
 #include "engine.hpp"
 #include "fuel.hpp"
 #include "gearbox.hpp"
+#include "high_load.hpp"
 #include "road_load.hpp"
 #include "thermal.hpp"
 #include "vehicle_spec.hpp"
@@ -34,6 +35,7 @@ struct VehicleParams {
   GearboxParams gearbox;
   EngineParams engine;
   WillansParams willans;
+  HighLoadParams high_load;  // zero extras unless set (generic_calibration sets them by engine type)
   ThermalParams thermal;
   ElectricsParams electrics;  // electric: only the 12 V consumers' load (fed by the DC/DC)
   AirConditioningParams air_conditioning = generic_air_conditioning();
@@ -55,6 +57,7 @@ struct VehicleState {
   double soc = 0.8;  // the 12 V battery's; an electric car's drive battery's (its 12 V one is kept by the DC/DC)
   GearState gear;
   double time_since_start_s = 0.0;
+  double lagged_load_fraction = 0.0;  // the load the engine has reached, for the transient extra (high_load)
   double overrun_s = 0.0;  // how long the engine has been on overrun (driven by the wheels), for the cut delay
   // The air density ratio is recomputed only when altitude or ambient temperature change.
   double cached_altitude_m = std::numeric_limits<double>::quiet_NaN();
@@ -95,7 +98,8 @@ struct StepOutput {
   int gear = 0;
   bool engine_on = false;
   bool fuel_cut = false;
-  bool power_limited = false;  // the demand exceeded the full-load power and was capped
+  bool power_limited = false;         // the demand exceeded the full-load power and was capped
+  double high_load_multiplier = 1.0;  // the high-load extra's factor on the Willans fuel (high_load.hpp)
   // Electric powertrain (zero otherwise): the drive battery's cells (what its state of charge counts;
   // negative charging), the same energy as the wall will give it back, and the motor's shaft.
   double battery_kw = 0.0;

@@ -8,6 +8,7 @@ add_executable(model_tests
   src/wheels_test.cpp
   src/engine_test.cpp
   src/fuel_test.cpp
+  src/high_load_test.cpp
   src/drivetrain_test.cpp
   src/gearbox_test.cpp
   src/thermal_test.cpp
@@ -43,6 +44,7 @@ add_executable(model_tests
   src/calibration/converter_test.cpp
   src/calibration/electrics_test.cpp
   src/calibration/willans_test.cpp
+  src/calibration/high_load_test.cpp
   src/calibration/co2_choices_test.cpp
   src/io/model_json_test.cpp
   src/diagnosis_generator_test.cpp

@@ -21,6 +21,8 @@ void fit_start_stop(Context& ctx);
 void fit_thermal(Context& ctx);
 // willans.cpp: the Willans line and the cold-start penalty, from the fuel or CO2 measured.
 void fit_willans(Context& ctx);
+// high_load.cpp: a factor on the generic high-load extra, where the data reach high load.
+void fit_high_load(Context& ctx);
 // co2_choices.cpp: what only the CO2 rate can choose, the Willans line refitted for each candidate.
 void fit_trace_smoothing(Context& ctx);
 void fit_converter_drag(Context& ctx);

@@ -28,8 +28,10 @@ struct FuelSample {
   double bmep_bar, cm_mps, tn, speed_rpm, duration_s;
   double coolant_c;
   double measured_fuel_gps = std::numeric_limits<double>::quiet_NaN();  // NaN where not measured per second
-  int bag = -1;               // index of the bag the step falls in, −1 for none
-  double winter_scale = 1.0;  // winter_cold_scale of the trip's start (1 from the lab's 23 °C up)
+  int bag = -1;                       // index of the bag the step falls in, −1 for none
+  double winter_scale = 1.0;          // winter_cold_scale of the trip's start (1 from the lab's 23 °C up)
+  double high_load_multiplier = 1.0;  // the step's high-load factor on the Willans fuel (high_load.hpp)
+  double high_load_extra = 0.0;       // its extra before the high_load effect: (multiplier − 1)/(1 + effect)
 };
 
 // The fuel rate of a sample for the blocks: the model's Willans equation, x·n·V/(LHV·1200).
@@ -39,7 +41,7 @@ T willans_fuel_gps(const T* line, const T* shape, const T* cold, const FuelSampl
   const WillansLine<T> w{line[0], shape[0], shape[1], shape[2], line[1], shape[3]};
   const T x =
       fuel_mep_bar(w, s.bmep_bar, s.cm_mps, cold_friction_multiplier(cold[0], cold[1] * s.winter_scale, s.tn, 0.0));
-  return x * (s.speed_rpm * capacity_cc / (lhv_kj_per_kg * 1200.0));
+  return x * (s.speed_rpm * capacity_cc * s.high_load_multiplier / (lhv_kj_per_kg * 1200.0));
 }
 
 // Per second: simulated − measured fuel rate, in units of the measurement noise.
@@ -56,6 +58,22 @@ struct FuelRateResidual {
                                      double noise_gps) {
     return new ceres::AutoDiffCostFunction<FuelRateResidual, 1, kLineSize, kShapeSize, kColdSize>(
         new FuelRateResidual{sample, capacity_cc, lhv_kj_per_kg, noise_gps});
+  }
+};
+
+// Per second at high load: the Willans fuel (fixed, without the high-load extra) times 1 + scale·extra −
+// measured, in units of the noise. One block {scale}: the factor on the generic high-load extra.
+struct HighLoadResidual {
+  double willans_fuel_gps, high_load_extra, measured_fuel_gps, noise_gps;
+  template <typename T>
+  bool operator()(const T* scale, T* residual) const {
+    residual[0] = (willans_fuel_gps * (T(1.0) + scale[0] * high_load_extra) - measured_fuel_gps) / noise_gps;
+    return true;
+  }
+  static ceres::CostFunction* Create(double willans_fuel_gps, double high_load_extra, double measured_fuel_gps,
+                                     double noise_gps) {
+    return new ceres::AutoDiffCostFunction<HighLoadResidual, 1, 1>(
+        new HighLoadResidual{willans_fuel_gps, high_load_extra, measured_fuel_gps, noise_gps});
   }
 };
 

@@ -55,6 +55,8 @@ FuelSteps fuel_steps(const Context& ctx, const PreparedTrip& p, const TripResult
     f.winter_scale = winter_cold_scale(ctx.params.willans, sim.start_coolant_c);
     f.duration_s = next_s - r.time_s;
     f.measured_fuel_gps = p.co2_usable ? p.co2_gps[k] / co2_per_fuel : kNaN;
+    f.high_load_multiplier = r.output.high_load_multiplier;
+    f.high_load_extra = (f.high_load_multiplier - 1.0) / (1.0 + ctx.params.effects.high_load_factor);
     for (std::size_t b = 0; b < p.source->bags.size(); ++b) {
       if (r.time_s >= p.source->bags[b].start_s && r.time_s < p.source->bags[b].end_s) f.bag = static_cast<int>(b);
     }

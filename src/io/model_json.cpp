@@ -79,6 +79,17 @@ json fitted_json(const CalibratedValues& v) {
   if (v.trace_acceleration_smoothing) fitted["trace_acceleration_smoothing"] = *v.trace_acceleration_smoothing;
   if (v.converter_stall_speed_rpm) fitted["converter_stall_speed_rpm"] = *v.converter_stall_speed_rpm;
   if (v.converter_standstill_torque_nm) fitted["converter_standstill_torque_nm"] = *v.converter_standstill_torque_nm;
+  if (v.high_load) {
+    const HighLoadParams& h = *v.high_load;
+    fitted["high_load"] = {{"knock_max", h.knock_max},
+                           {"knock_onset_load", h.knock_onset_load},
+                           {"knock_speed_share", h.knock_speed_share},
+                           {"enrichment_max", h.enrichment_max},
+                           {"enrichment_onset_power", h.enrichment_onset_power},
+                           {"transient_max", h.transient_max},
+                           {"transient_onset_load", h.transient_onset_load},
+                           {"turbo_lag_s", h.turbo_lag_s}};
+  }
   if (v.start_stop) {
     fitted["start_stop"] = {{"enabled", v.start_stop->enabled},
                             {"activation_s", v.start_stop->activation_s},
@@ -211,7 +222,7 @@ namespace {
 
 void check_fitted_keys(const FittedReader& reader, const json& fitted) {
   // The keys fitted_json writes; the message lists them as "a, b, … or z".
-  static constexpr std::array<std::string_view, 10> kKeys = {"willans",
+  static constexpr std::array<std::string_view, 11> kKeys = {"willans",
                                                              "idle_speed_rpm",
                                                              "gears",
                                                              "thermal",
@@ -220,7 +231,8 @@ void check_fitted_keys(const FittedReader& reader, const json& fitted) {
                                                              "fuel_cut_delay_s",
                                                              "trace_acceleration_smoothing",
                                                              "converter_stall_speed_rpm",
-                                                             "converter_standstill_torque_nm"};
+                                                             "converter_standstill_torque_nm",
+                                                             "high_load"};
   for (const auto& [key, value] : fitted.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
       std::string expected = "unknown; expected ";
@@ -271,6 +283,18 @@ constexpr std::array<NumberKey<ThermalParams>, 7> kThermalKeys{{
     {&ThermalParams::radiator_w_per_k, "radiator_w_per_k", 0.0, 1e5},
     {&ThermalParams::radiator_w_per_k_per_mps, "radiator_w_per_k_per_mps", 0.0, 1e4},
     {&ThermalParams::thermostat_c, "thermostat_c", 40.0, 130.0},
+}};
+
+// The onsets stay below 1 (each ramp divides by 1 − onset); the maxima are fractions of the fuel.
+constexpr std::array<NumberKey<HighLoadParams>, 8> kHighLoadKeys{{
+    {&HighLoadParams::knock_max, "knock_max", 0.0, 1.0},
+    {&HighLoadParams::knock_onset_load, "knock_onset_load", 0.0, 0.99},
+    {&HighLoadParams::knock_speed_share, "knock_speed_share", 0.01, 2.0},
+    {&HighLoadParams::enrichment_max, "enrichment_max", 0.0, 1.0},
+    {&HighLoadParams::enrichment_onset_power, "enrichment_onset_power", 0.0, 0.99},
+    {&HighLoadParams::transient_max, "transient_max", 0.0, 1.0},
+    {&HighLoadParams::transient_onset_load, "transient_onset_load", 0.0, 0.99},
+    {&HighLoadParams::turbo_lag_s, "turbo_lag_s", 0.01, 30.0},
 }};
 
 GearStrategy parse_gear_strategy(const FittedReader& reader, const json& fitted) {
@@ -329,6 +353,7 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
   if (fitted.contains("converter_standstill_torque_nm"))
     values.converter_standstill_torque_nm = reader.number(fitted, "", "converter_standstill_torque_nm", 0.0, 200.0);
   if (fitted.contains("start_stop")) values.start_stop = parse_start_stop(reader, fitted);
+  if (fitted.contains("high_load")) values.high_load = read_numbers(reader, fitted, "high_load", kHighLoadKeys);
   return values;
 }
 

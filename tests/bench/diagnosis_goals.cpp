@@ -1,9 +1,10 @@
 // The issue's goals for the diagnosis, measured on every case of tests/src/diagnosis_test.cpp: for each
 // hidden effect on a gasoline manual and a diesel automatic, is it named, is its strength within 30 %
 // of the truth, does the mean absolute trip error shrink by at least 70 %; and `none` without a hidden
-// effect on three cars. Prints a Markdown table (docs/validation.md): `build/diagnosis_goals`.
-// `build/diagnosis_goals --seed N` draws other measurement noise and hills (lab seed N, road seed N + 6;
-// the tests' cases are N = 1). `build/diagnosis_goals --winter` runs only the winter rows (issue 15).
+// effect on three cars; high_load (named, gap) on three cars. Prints a Markdown table
+// (docs/validation.md): `build/diagnosis_goals`. `build/diagnosis_goals --seed N` draws other
+// measurement noise and hills (lab seed N, road seed N + 6; the tests' cases are N = 1).
+// `build/diagnosis_goals --winter` runs only the winter rows (issue 15).
 // Beside each case, the trip MAE of the base model with the hidden effect added at its TRUE strength,
 // and how much of the gap that closes: what a diagnosis that finds the truth exactly achieves. The base
 // model's own error on the trips stays; a fitted strength closes more only by absorbing some of it.
@@ -96,6 +97,23 @@ int main(int argc, char** argv) {
                   100.0 * shrink, goals ? "yes" : "**no**", true_mae_pct,
                   100.0 * (1.0 - true_mae_pct / r.before_mae_pct));
     }
+  }
+  // high_load hides the generator's own high-load shape (diagnosis_generator.hpp): its strength is not on the
+  // model's scale, so its goals are the name and the gap (HighLoadHiddenEffectTest).
+  for (const auto& car : {truth::gasoline_manual(), truth::gasoline_automatic(), truth::diesel_automatic()}) {
+    const DiagnosisResult r =
+        test::diagnose_hidden(car, {"high_load", truth::kHighLoadHiddenStrength}, lab_seed, road_seed);
+    const double shrink = 1.0 - r.after_mae_pct / r.before_mae_pct;
+    const bool goals = r.effect == "high_load" && shrink >= 0.7;
+    met += goals;
+    ++cases;
+    std::size_t rank = 1;
+    while (rank <= r.candidates.size() && r.candidates[rank - 1].effect != "high_load") ++rank;
+    std::printf(
+        "| %s | high_load | %s (%.0f %%) | %zu | %s | %.2f (fitted; truth of its own shape) | %.1f %% → %.1f %% | "
+        "%.0f %% | %s | – |\n",
+        car.name.c_str(), r.candidates.front().effect.c_str(), 100.0 * r.candidates.front().explained_share, rank,
+        r.effect.c_str(), r.strength, r.before_mae_pct, r.after_mae_pct, 100.0 * shrink, goals ? "yes" : "**no**");
   }
   for (const auto& car : {truth::gasoline_manual(), truth::diesel_automatic(), truth::gasoline_automatic()}) {
     const auto start = std::chrono::steady_clock::now();

@@ -22,7 +22,7 @@
 namespace lab2road::test::truth {
 
 // Catalogue ids: payload_mass (kg), rolling_resistance (-), aero_drag (-), auxiliary_load_ambient (kW/K),
-// auxiliary_load_constant (kW), altitude_engine (1/km), cold_start (-), none.
+// auxiliary_load_constant (kW), altitude_engine (1/km), cold_start (-), high_load (-), none.
 struct HiddenEffect {
   std::string id = "none";
   double strength = 0.0;
@@ -43,6 +43,18 @@ inline const std::map<std::string, double>& hidden_strengths() {
   return strengths;
 }
 inline constexpr std::uint32_t kLabSeed = 1, kRoadSeed = 7;
+
+// high_load (-): the car burns more near full load than its lab test showed (knock-limited timing,
+// richer protection, slower boost): fuel *= 1 + strength·(kHighLoadExtra·r²·(1 + lugging) + step), r the load
+// above kHighLoadFrom as a share of the rest, lugging the share of the speed range below 40 % of it. Not in
+// hidden_strengths: its truth is this generator's own shape, so a fitted strength on the model's shape is not
+// comparable to it; the tests hold that it is named and the gap shrinks (diagnosis_test.cpp, HighLoadHiddenEffectTest).
+inline constexpr double kHighLoadHiddenStrength = 2.0;
+inline constexpr double kHighLoadExtra = 0.5;  // fraction of the fuel at full load, high speed, strength 1
+inline constexpr double kHighLoadFrom = 0.5;   // load (fraction of full load) where the extra begins
+// And on a step up in load beyond what the boost has built (its lag kBoostLag_s): kHighLoadStepExtra·the step
+// above kHighLoadStepFrom, as a share of the rest, per unit of strength.
+inline constexpr double kHighLoadStepExtra = 0.2, kHighLoadStepFrom = 0.3, kBoostLag_s = 2.0;
 
 // The car's own engine: indicated efficiency + friction + pumping (Heywood-style mean effective pressures).
 // The first line is the public data (copied from the spec); the rest is this generator's own.
@@ -212,7 +224,7 @@ inline double effect_strength(const HiddenEffect& effect, const char* id) {
 
 inline void check_effect(const HiddenEffect& effect) {
   for (const char* id : {"none", "payload_mass", "rolling_resistance", "aero_drag", "auxiliary_load_ambient",
-                         "auxiliary_load_constant", "altitude_engine", "cold_start"}) {
+                         "auxiliary_load_constant", "altitude_engine", "cold_start", "high_load"}) {
     if (effect.id == id) return;
   }
   throw std::invalid_argument("unknown hidden effect '" + effect.id + "'");
@@ -237,9 +249,11 @@ inline TrueSignals drive(const TrueCar& car, const Trip& route, const HiddenEffe
   const double f2_n_per_kmh2 = rl.f2_n_per_kmh2 * (1.0 + effect_strength(effect, "aero_drag"));
   const double cold_factor = 1.0 + effect_strength(effect, "cold_start");
   const double alt_per_km = effect_strength(effect, "altitude_engine");
+  const double high_load = effect_strength(effect, "high_load");
 
   const std::size_t n = route.size();
   TrueSignals out;
+  double reached_load = 0.0;  // the load the boost has built (high_load's steps)
   double coolant_c = route.start_coolant_c.value_or(route.ambient_temp_c.front());
   const double winter_oil = 1.0 + e.k_winter_per_k * std::max(0.0, 20.0 - coolant_c);
   int gear = 0;
@@ -291,6 +305,15 @@ inline TrueSignals drive(const TrueCar& car, const Trip& route, const HiddenEffe
       if (e.enrich_at_full_load && load > 0.85) eta_i *= 1.0 - 0.5 * (load - 0.85);
       fuel_kw = (brake_kw + mep_kw(e, fmep_bar, op.rpm) + mep_kw(e, pmep_bar, op.rpm)) / eta_i;
       if (brake_kw > 0) fuel_kw *= 1.0 + alt_per_km * route.altitude_m[k] / 1000.0;  // thin air, under load
+      if (high_load != 0.0) {
+        const double lugging = std::clamp(1.0 - (op.rpm - e.idle_rpm) / (0.4 * (e.rated_rpm - e.idle_rpm)), 0.0, 1.0);
+        const double steady =
+            std::pow(std::max(0.0, load - kHighLoadFrom) / (1.0 - kHighLoadFrom), 2) * (1.0 + lugging);
+        const double step = std::max(0.0, load - std::max(reached_load, kHighLoadStepFrom)) / (1.0 - kHighLoadStepFrom);
+        fuel_kw *= 1.0 + high_load * (kHighLoadExtra * steady + kHighLoadStepExtra * step);
+      }
+      // The load the boost has built, for the next step (first order, kBoostLag_s).
+      reached_load += (1.0 - std::exp(-dt_s / kBoostLag_s)) * (load - reached_load);
     }
     const double fuel_gps = fuel_kw / kLhv_mj_per_kg;
 

@@ -79,6 +79,19 @@ TEST(TruthCar, LabWltcCo2IsPlausibleAndWarmsUp) {
   }
 }
 
+// The hidden high load costs most on the trips with hard driving (the two with a US06) and least in
+// the city, on every car; it costs the lab test nothing (it is hidden in the road trips only).
+TEST(TruthCar, HighLoadCostsMostOnHardDriving) {
+  const HiddenEffect high_load{"high_load", kHighLoadHiddenStrength};
+  for (const TrueCar& car : all_cars()) {
+    const double hard = increase_over(car, high_load, {kMixed26, kHighway33});
+    const double city = increase_over(car, high_load, {kCity8, kCity36});
+    EXPECT_GT(hard, 0.02) << car.name;
+    EXPECT_GT(hard, 2.0 * city) << car.name;
+    EXPECT_LT(hard, 0.3) << car.name;
+  }
+}
+
 TEST(TruthCar, ColdLabStartCostsFuelOverAWarmOne) {
   for (const TrueCar& car : all_cars()) {
     Trip warm = lab_route();

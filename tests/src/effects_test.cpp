@@ -29,7 +29,7 @@ TEST(Effects, DefaultIsNoEffect) {
 
 TEST(Effects, FindsEveryCatalogueId) {
   for (const char* name : {"payload_mass", "rolling_resistance", "aero_drag", "auxiliary_load_ambient",
-                           "auxiliary_load_constant", "altitude_engine", "cold_start"}) {
+                           "auxiliary_load_constant", "altitude_engine", "cold_start", "high_load"}) {
     const EffectInfo* info = find_effect(name);
     ASSERT_NE(info, nullptr) << name;
     EXPECT_EQ(info->name, name);
@@ -53,6 +53,7 @@ TEST(Effects, EachIdSetsItsOwnField) {
       {"auxiliary_load_constant", &Effects::auxiliary_load_constant_kw},
       {"altitude_engine", &Effects::altitude_engine_per_km},
       {"cold_start", &Effects::cold_start_factor},
+      {"high_load", &Effects::high_load_factor},
   };
   for (const auto& [name, field] : expected) {
     Effects effects;
@@ -70,7 +71,7 @@ TEST(Effects, CatalogueIdsAreUniqueAndListed) {
     EXPECT_TRUE(names.insert(info.name).second) << info.name;
     EXPECT_NE(effect_names().find(info.name), std::string::npos) << info.name;
   }
-  EXPECT_EQ(names.size(), 7u);
+  EXPECT_EQ(names.size(), 8u);
 }
 
 TEST(Effects, WritesAStrengthWithItsUnitAndAFactorWithout) {

@@ -120,6 +120,7 @@ TEST(Simulation, EveryEffectMovesCo2TheExpectedWay) {
   EXPECT_GT(run("auxiliary_load_constant", 0.5), hot_base);
   EXPECT_GT(run("altitude_engine", 0.05), high_base);
   EXPECT_GT(run("cold_start", 0.5), hot_base);
+  EXPECT_GT(run("high_load", 0.5), hot_base);  // the WLTC's extra-high phase and its drive-offs
   for (const auto& info : effect_catalogue()) {
     const double base_gkm = info.name == "altitude_engine" ? high_base : hot_base;
     EXPECT_EQ(run(info.name.data(), 0.0), base_gkm) << info.name << " at zero strength changes nothing";

@@ -125,6 +125,21 @@ TEST(BagResidual, IsZeroAtTheTruthAndItsJacobianMatchesAFiniteDifference) {
   EXPECT_GT(evaluate(*cost, blocks.all), 0.5);
 }
 
+TEST(HighLoadResidual, IsZeroAtTheScaleThatMadeTheFuelAndItsJacobianIsTheExtra) {
+  // 2 g/s of Willans fuel, a generic extra of 8 %, measured with 1.5 times the extra: 2·1.12 g/s.
+  const double willans_gps = 2.0, extra = 0.08, noise_gps = 0.1;
+  std::unique_ptr<ceres::CostFunction> cost(
+      HighLoadResidual::Create(willans_gps, extra, willans_gps * (1.0 + 1.5 * extra), noise_gps));
+  EXPECT_EQ(cost->parameter_block_sizes(), std::vector<int32_t>{1});
+  double scale[1] = {1.5}, jacobian[1] = {0.0};
+  double* blocks[1] = {scale};
+  double* rows[1] = {jacobian};
+  EXPECT_NEAR(evaluate(*cost, blocks, rows), 0.0, 1e-12);
+  EXPECT_NEAR(jacobian[0], willans_gps * extra / noise_gps, 1e-12);  // linear in the scale
+  scale[0] = 0.5;  // too little extra: the model burns less than measured
+  EXPECT_NEAR(evaluate(*cost, blocks), -willans_gps * extra / noise_gps, 1e-12);
+}
+
 TEST(PriorResidual, IsTheDistanceFromTheTargetInSigmas) {
   double shape[kShapeSize] = {0.0, 0.0, 0.0, -0.004};
   double* blocks[1] = {shape};

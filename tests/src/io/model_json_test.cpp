@@ -137,6 +137,33 @@ TEST(ModelJson, BadFittedValuesNameTheKey) {
   expect_error(bad_spec, "engine.capacity_cc");
 }
 
+TEST(ModelJson, TheHighLoadExtraRoundTripsAndIsChecked) {
+  const std::string spec_file = test::source_file("calibrations/paper_vehicle_4.vehicle.json");
+  const LoadedVehicle generic = load_vehicle(spec_file);
+  std::ifstream in(spec_file);
+  const json spec = json::parse(in);
+  CalibrationResult calibration = some_calibration(generic.params);
+  HighLoadParams high_load = generic.params.high_load;
+  high_load.transient_max = 0.21;
+  high_load.turbo_lag_s = 3.0;
+  calibration.values.high_load = high_load;
+  const std::string text = calibrated_model_json(spec, spec_file, calibration, {}, "1");
+  const VehicleParams p = load_vehicle(write_model("high_load.model.json", text)).params;
+  EXPECT_DOUBLE_EQ(p.high_load.transient_max, 0.21);
+  EXPECT_DOUBLE_EQ(p.high_load.turbo_lag_s, 3.0);
+  EXPECT_DOUBLE_EQ(p.high_load.knock_max, generic.params.high_load.knock_max);
+  // An onset of 1 would divide by zero in the ramp: out of range, naming the key.
+  json document = json::parse(text);
+  document["fitted"]["high_load"]["knock_onset_load"] = 1.0;
+  const auto path = write_model("bad_high_load.model.json", document.dump());
+  try {
+    load_vehicle(path);
+    FAIL() << "expected an error for fitted.high_load.knock_onset_load";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("fitted.high_load.knock_onset_load"), std::string::npos) << error.what();
+  }
+}
+
 TEST(ModelJson, HashChangesWithTheContent) {
   EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");  // the FNV-1a offset basis
   EXPECT_NE(fnv1a64_hex("time_s,speed_kmh\n0,0\n"), fnv1a64_hex("time_s,speed_kmh\n0,1\n"));

@@ -1,0 +1,67 @@
+#include "high_load.hpp"
+
+#include <algorithm>
+
+namespace lab2road {
+
+namespace {
+// (x − onset)/(1 − onset), clamped to 0..1.
+inline double ramp(double x, double onset) { return std::clamp((x - onset) / (1.0 - onset), 0.0, 1.0); }
+}  // namespace
+
+// The generic values. The shapes (onsets, knock's speed range, lags) from the physics and the literature
+// (docs/model.md, "High load"); the sizes chosen on the even EPA US06 rows and scored on the odd ones
+// (docs/validation.md), within physical bounds: knock costs at most 8–12 % of the fuel at full load
+// and idle speed (10–20° of spark retard), enrichment at most 15–18 % at rated power (λ ≈ 0.85), a
+// load step from idle to full load at most 20–30 % while the boost or the wall film catches up.
+HighLoadParams default_high_load(FuelType fuel, bool turbo) {
+  HighLoadParams params;
+  params.knock_onset_load = 0.5;   // knock-limited spark from mid load at low speed
+  params.knock_speed_share = 1.0;  // fading to none at rated speed
+  params.transient_onset_load = 0.2;
+  if (fuel == FuelType::diesel) {
+    // Lean at any load: no knock, no enrichment; the smoke limit and the turbo's lag cost fuel on steps.
+    // No diesel row has a US06: the turbo gasoline's transient, not chosen on data.
+    params.transient_max = 0.3;
+    params.turbo_lag_s = 2.5;
+    return params;
+  }
+  if (turbo) {
+    // Downsized turbo engines run at high BMEP, closer to the knock limit, and protect the turbine with
+    // fuel (Heywood 2018, ch. 9.6; Kalghatgi 2014); the boost builds over seconds.
+    params.knock_max = 0.12;
+    params.enrichment_max = 0.18;
+    params.enrichment_onset_power = 0.65;
+    params.transient_max = 0.3;
+    params.turbo_lag_s = 2.5;
+    return params;
+  }
+  params.knock_max = 0.08;
+  params.enrichment_max = 0.15;
+  params.enrichment_onset_power = 0.7;
+  params.transient_max = 0.2;
+  params.turbo_lag_s = 1.0;  // the wall film of port injection, not a turbo
+  return params;
+}
+
+HighLoadExtra high_load_extra(const HighLoadParams& params, double load_fraction, double power_fraction,
+                              double speed_share, double lagged_load_fraction) {
+  HighLoadExtra extra;
+  const double knock_load = ramp(load_fraction, params.knock_onset_load);
+  const double low_speed = std::clamp(1.0 - speed_share / params.knock_speed_share, 0.0, 1.0);
+  extra.knock = params.knock_max * knock_load * knock_load * low_speed;
+  const double power = ramp(power_fraction, params.enrichment_onset_power);
+  extra.enrichment = params.enrichment_max * power * power;
+  const double reached = std::max(lagged_load_fraction, params.transient_onset_load);
+  extra.transient =
+      params.transient_max * std::clamp((load_fraction - reached) / (1.0 - params.transient_onset_load), 0.0, 1.0);
+  return extra;
+}
+
+double next_lagged_load_fraction(const HighLoadParams& params, double lagged_load_fraction, double load_fraction,
+                                 double dt_s) {
+  const double weight = dt_s / (params.turbo_lag_s + dt_s);
+  return lagged_load_fraction + weight * (load_fraction - lagged_load_fraction);
+}
+
+}  // namespace lab2road

@@ -1,0 +1,54 @@
+// The high-load fit (src/calibration/high_load.cpp): the factor on the generic high-load extra recovered
+// from per-second CO2 where the trip reaches high load, and refused, keeping the generic, where it does not.
+#include <gtest/gtest.h>
+
+#include "calibration/calibration_support.hpp"
+
+namespace lab2road {
+namespace {
+
+using namespace test;
+
+// The true car burns twice the generic high-load extra; its WLTC reaches high load in the extra-high phase.
+VehicleParams hard_working_car() {
+  VehicleParams truth = true_car();
+  truth.high_load.knock_max *= 2.0;
+  truth.high_load.enrichment_max *= 2.0;
+  truth.high_load.transient_max *= 2.0;
+  return truth;
+}
+
+TEST(Calibration, ScalesTheHighLoadExtraWhereTheTripReachesHighLoad) {
+  const VehicleParams truth = hard_working_car();
+  const std::vector<MeasuredTrip> trips{{measured_wltc(truth, Noise{}), {}}};
+  const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
+  ASSERT_NE(find_fit(result, "high_load"), nullptr) << "the WLTC's extra-high phase reaches high load";
+  ASSERT_TRUE(result.values.high_load);
+  const double generic_max = small_gasoline().high_load.enrichment_max;
+  ASSERT_GT(generic_max, 0.0);
+  // The noise (3 % per second) and the Willans line's own slack at high load leave a wide margin.
+  EXPECT_NEAR(result.params.high_load.enrichment_max / generic_max, 2.0, 0.6);
+  // What matters: a hot US06, harder than anything in the WLTC, predicted within 3 %.
+  EXPECT_NEAR(hot_cycle_gkm(result.params, "us06") / hot_cycle_gkm(truth, "us06"), 1.0, 0.03);
+}
+
+TEST(Calibration, KeepsTheGenericHighLoadWhereTheTripStaysLight) {
+  // The WLTC's low phase only: nowhere near full load.
+  Trip low = measured_wltc(true_car(), Noise{});
+  const auto keep = static_cast<std::size_t>(590);
+  for (auto* signal : {&low.time_s, &low.speed_kmh, &low.altitude_m, &low.grade_pct, &low.ambient_temp_c,
+                       &low.engine_speed_rpm, &low.coolant_temp_c, &low.gear, &low.co2_gps, &low.fuel_gps,
+                       &low.fuel_ccps, &low.alternator_current_a, &low.battery_current_a}) {
+    if (signal->size() > keep) signal->resize(keep);
+  }
+  const std::vector<MeasuredTrip> trips{{low, {}}};
+  const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
+  const NotFitted* refusal = find_refusal(result, "high_load");
+  ASSERT_NE(refusal, nullptr);
+  EXPECT_NE(refusal->reason.find("generic values are kept"), std::string::npos) << refusal->reason;
+  EXPECT_FALSE(result.values.high_load);
+  EXPECT_EQ(result.params.high_load.enrichment_max, small_gasoline().high_load.enrichment_max);
+}
+
+}  // namespace
+}  // namespace lab2road

@@ -1,0 +1,130 @@
+#include "high_load.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "generic_calibration.hpp"
+#include "simulation.hpp"
+#include "test_vehicles.hpp"
+#include "vehicle_model.hpp"
+
+namespace lab2road {
+namespace {
+
+struct EngineType {
+  const char* name;
+  FuelType fuel;
+  bool turbo;
+};
+constexpr std::array<EngineType, 3> kTypes{{
+    {"natural", FuelType::gasoline, false},
+    {"turbo", FuelType::gasoline, true},
+    {"diesel", FuelType::diesel, true},
+}};
+
+// Full load and power ramp together along the full-load curve: power = load at rated speed.
+HighLoadExtra steady_extra(const HighLoadParams& params, double load, double speed_share) {
+  return high_load_extra(params, load, load * (0.5 + 0.5 * speed_share), speed_share, load);
+}
+
+TEST(HighLoad, NoExtraAtLightAndPartLoad) {
+  for (const EngineType& type : kTypes) {
+    const HighLoadParams params = default_high_load(type.fuel, type.turbo);
+    for (double speed_share = 0.0; speed_share <= 1.2; speed_share += 0.1) {
+      for (double load = 0.0; load <= 0.45; load += 0.05) {
+        EXPECT_EQ(steady_extra(params, load, speed_share).total(), 0.0) << type.name << " load " << load;
+        // A step from idle to below the transient's onset costs no fuel of its own.
+        const double light = std::min(load, params.transient_onset_load);
+        EXPECT_EQ(high_load_extra(params, light, light, speed_share, 0.0).transient, 0.0) << type.name;
+      }
+    }
+  }
+}
+
+TEST(HighLoad, ExtraGrowsWithLoadAndIsBounded) {
+  for (const EngineType& type : kTypes) {
+    const HighLoadParams params = default_high_load(type.fuel, type.turbo);
+    const double bound = params.knock_max + params.enrichment_max + params.transient_max;
+    // The maxima never coincide (knock at low speed, enrichment at rated power): their sum is a loose bound.
+    EXPECT_LE(bound, 0.75) << type.name;
+    for (double speed_share = 0.0; speed_share <= 1.2; speed_share += 0.1) {
+      double previous = 0.0;
+      for (double load = 0.0; load <= 1.0001; load += 0.02) {
+        const double steady = steady_extra(params, load, speed_share).total();
+        EXPECT_GE(steady, previous - 1e-12) << type.name << " load " << load << " speed share " << speed_share;
+        EXPECT_LE(high_load_extra(params, load, load, speed_share, 0.0).total(), bound + 1e-12) << type.name;
+        previous = steady;
+      }
+    }
+    // Beyond full load (a capped demand) and beyond rated power the extra stays at its bound.
+    EXPECT_LE(high_load_extra(params, 3.0, 3.0, 0.0, 0.0).total(), bound + 1e-12) << type.name;
+  }
+}
+
+TEST(HighLoad, GasolineFullLoadCostsFuelDieselNoKnock) {
+  const HighLoadParams natural = default_high_load(FuelType::gasoline, false);
+  const HighLoadParams turbo = default_high_load(FuelType::gasoline, true);
+  const HighLoadParams diesel = default_high_load(FuelType::diesel, true);
+  EXPECT_GT(steady_extra(natural, 1.0, 1.0).enrichment, 0.0);  // rated power: enriched
+  EXPECT_GT(steady_extra(natural, 1.0, 0.1).knock, 0.0);       // lugging: spark retarded
+  EXPECT_GE(turbo.knock_max, natural.knock_max);               // higher BMEP, closer to knock
+  EXPECT_EQ(steady_extra(diesel, 1.0, 0.1).knock, 0.0);        // compression ignition does not knock
+  EXPECT_EQ(steady_extra(diesel, 1.0, 1.0).enrichment, 0.0);   // a diesel runs lean at full load
+  // Knock is a low-speed limit: at the top of the speed range it is gone.
+  EXPECT_LT(steady_extra(natural, 1.0, 0.9).knock, steady_extra(natural, 1.0, 0.1).knock);
+}
+
+TEST(HighLoad, TransientFadesAsTheLoadCatchesUp) {
+  const HighLoadParams turbo = default_high_load(FuelType::gasoline, true);
+  double lagged = 0.0, previous = 1.0;
+  for (int k = 0; k < 40; ++k) {
+    const double transient = high_load_extra(turbo, 1.0, 0.8, 0.3, lagged).transient;
+    EXPECT_LE(transient, previous + 1e-12);
+    previous = transient;
+    lagged = next_lagged_load_fraction(turbo, lagged, 1.0, 0.5);
+  }
+  EXPECT_LT(previous, 0.01 * turbo.transient_max) << "twenty seconds after the step, the boost has caught up";
+}
+
+TEST(HighLoad, LagDoesNotDependOnTheStepLength) {
+  // The implicit step follows the exponential; after 3 s at 0.1 s and at 1 s steps they agree closely.
+  const HighLoadParams turbo = default_high_load(FuelType::gasoline, true);
+  double fine = 0.0, coarse = 0.0;
+  for (int k = 0; k < 30; ++k) fine = next_lagged_load_fraction(turbo, fine, 1.0, 0.1);
+  for (int k = 0; k < 3; ++k) coarse = next_lagged_load_fraction(turbo, coarse, 1.0, 1.0);
+  const double exact = 1.0 - std::exp(-3.0 / turbo.turbo_lag_s);
+  EXPECT_NEAR(fine, exact, 0.03);
+  EXPECT_NEAR(coarse, exact, 0.1);
+}
+
+TEST(HighLoad, TheEffectScalesTheExtra) {
+  HighLoadExtra extra;
+  extra.enrichment = 0.1;
+  EXPECT_DOUBLE_EQ(high_load_fuel_multiplier(extra, 0.0), 1.1);
+  EXPECT_DOUBLE_EQ(high_load_fuel_multiplier(extra, 1.0), 1.2);
+  EXPECT_DOUBLE_EQ(high_load_fuel_multiplier(extra, -1.0), 1.0);
+}
+
+// In the model: US06's hard driving costs fuel beyond the Willans line; the WLTC's low phase does not.
+TEST(HighLoad, TheModelBurnsMoreOnHardDrivingOnly) {
+  VehicleSpec spec = test::small_gasoline_spec();
+  spec.engine.rated_power_kw = 110.0;  // 79 kW/l: turbocharged
+  VehicleParams with = generic_calibration(spec).params;
+  VehicleParams without = with;
+  without.high_load = HighLoadParams{};
+  const auto extra = [&](const std::string& cycle) {
+    return simulate_procedure(with, test::cycle(cycle), {}).co2_g /
+               simulate_procedure(without, test::cycle(cycle), {}).co2_g -
+           1.0;
+  };
+  const double hard = extra("us06");
+  EXPECT_LT(extra("udds"), 0.5 * hard) << "city driving stays closer to the Willans line";
+  EXPECT_GT(hard, 0.02) << "US06 spends much of its time near full power";
+  EXPECT_LT(hard, 0.3);
+}
+
+}  // namespace
+}  // namespace lab2road
