@@ -68,22 +68,35 @@ int choose_manual(const GearboxParams& gearbox, const EngineParams& engine, doub
 }
 
 int choose_automatic(const GearboxParams& gearbox, const EngineParams& engine, double rpm_per_mps,
-                     const GearState& state, double speed_mps, double demand_kw) {
+                     const GearState& state, double speed_mps, double accel_mps2, double demand_kw) {
   const int top = gearbox.gear_count;
   int gear = std::clamp(state.gear, 1, top);
   const double load = std::clamp(demand_kw / engine.rated_power_kw, 0.0, 1.0);
   const double threshold_scale = 1.0 + gearbox.shift_load_gain * load;
+  const auto gear_rpm = [&](int g) { return speed_mps * rpm_per_mps * gearbox.ratios[g - 1]; };
+  // The shift map's load axis (generic gearboxes only: a calibrated table has its own load gain).
+  const double kickdown_share =
+      gearbox.shift_by_speed_table || accel_mps2 * speed_mps < gearbox.kickdown_accel_power_m2ps3
+          ? 1.0
+          : gearbox.kickdown_load_share;
+  const auto too_loaded = [&](int g) {
+    return kickdown_share < 1.0 &&
+           demand_kw > kickdown_share * full_load_power_kw(engine, std::max(gear_rpm(g), engine.idle_speed_rpm));
+  };
   while (gear < top && speed_mps > gearbox.upshift_speed_mps[gear - 1] * threshold_scale &&
-         covers_demand(gearbox, engine, speed_mps * rpm_per_mps * gearbox.ratios[gear], demand_kw)) {
+         covers_demand(gearbox, engine, gear_rpm(gear + 1), demand_kw) && !too_loaded(gear + 1)) {
     ++gear;
   }
   while (gear > 1 && speed_mps < gearbox.downshift_speed_mps[gear - 1] * threshold_scale) --gear;
   // Kick-down: the highest lower gear that delivers the power without over-revving.
-  while (gear > 1 && !covers_demand(gearbox, engine, speed_mps * rpm_per_mps * gearbox.ratios[gear - 1], demand_kw) &&
-         speed_mps * rpm_per_mps * gearbox.ratios[gear - 2] <= engine.max_gear_speed_rpm) {
+  while (gear > 1 && !covers_demand(gearbox, engine, gear_rpm(gear), demand_kw) &&
+         gear_rpm(gear - 1) <= engine.max_gear_speed_rpm) {
     --gear;
   }
-  while (gear < top && speed_mps * rpm_per_mps * gearbox.ratios[gear - 1] > engine.max_gear_speed_rpm) ++gear;
+  // Load-axis kick-down: a lower gear while the engine turns below rated speed there, where it has
+  // more power and the same power comes at a lower BMEP.
+  while (gear > 1 && too_loaded(gear) && gear_rpm(gear - 1) <= engine.rated_speed_rpm) --gear;
+  while (gear < top && gear_rpm(gear) > engine.max_gear_speed_rpm) ++gear;
   return gear;
 }
 
@@ -103,7 +116,7 @@ GearChoice choose_gear(const GearboxParams& gearbox, const EngineParams& engine,
     } else {
       gear = gearbox.type == TransmissionType::manual && !gearbox.shift_by_speed_table
                  ? choose_manual(gearbox, engine, rpm_per_mps_per_ratio, state, speed_mps, accel_mps2, demand_kw)
-                 : choose_automatic(gearbox, engine, rpm_per_mps_per_ratio, state, speed_mps, demand_kw);
+                 : choose_automatic(gearbox, engine, rpm_per_mps_per_ratio, state, speed_mps, accel_mps2, demand_kw);
       if (gear > 0) gearbox_speed_rpm = speed_mps * rpm_per_mps_per_ratio * gearbox.ratios[gear - 1];
     }
   }

@@ -32,6 +32,12 @@ struct GearboxParams {
   double min_gear_hold_s = 2.0;           // manual: a gear is held at least this long
   double manual_min_drive_share = 0.125;  // manual, 3rd gear up: n ≥ idle + share·(rated − idle) (WLTP: 0.125)
   double power_reserve = 0.9;             // a gear is allowed when this share of its full load covers the demand
+  // Automatic and DCT without a calibrated speed table: the load axis of a shift map. A gear is held
+  // (no upshift into it) and kicked down from when the demand exceeds this share of its full load at
+  // its engine speed, under a hard acceleration (the pedal); 1 leaves only power_reserve's kick-down
+  // (docs/model.md, "Kick-down").
+  double kickdown_load_share = 1.0;
+  double kickdown_accel_power_m2ps3 = 0.0;  // ... while the driver asks at least this acceleration × speed
   // CVT operating line: n = cvt_base_speed_rpm + cvt_speed_per_kw·P, within the ratio range.
   double cvt_base_speed_rpm = 1200.0;
   double cvt_speed_per_kw_rpm = 40.0;

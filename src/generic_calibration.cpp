@@ -23,6 +23,13 @@ constexpr double kBaseElectricLoad_w = 590.0;    // consumers and engine electri
 constexpr double kCvtHotEfficiency = 0.93;       // belt or chain, pump and converter
 constexpr double kUpshiftSpeedShare = 0.126;     // automatic upshift at idle + share·(rated − idle)
 constexpr double kDctUpshiftSpeedShare = 0.172;  // DCTs hold gears longer
+// Automatic and DCT: a gear is kicked down from (and not shifted up into) when the demand exceeds
+// this share of its full load at its engine speed while the driver asks at least
+// kKickdownAccelPower_m2ps3 of acceleration × speed: above the hardest second of FTP-75 (19.1), HWFET
+// (14.6), SC03 and the WLTC class 3 (20.9), so the lab cycles keep their gears; US06 asks up to 43.
+// The load share chosen on the even EPA US06 rows (docs/validation.md, "US06").
+constexpr double kKickdownLoadShare = 0.2;
+constexpr double kKickdownAccelPower_m2ps3 = 23.0;
 constexpr double kConverterCreepTorque_nm_per_l = 6.0;  // drag at rest in Drive: ~1 kW for 2.5 L at idle
 constexpr double kReferenceSpecificPower_kw_per_l = 75.0;
 constexpr double kReferenceCapacity_cc = 2000.0;
@@ -178,7 +185,7 @@ void set_willans_and_thermal(const VehicleSpec& spec, bool turbo, VehicleParams&
   const bool diesel = spec.fuel == FuelType::diesel;
   const EngineSpec& es = spec.engine;
   p.willans = default_willans(spec.fuel, turbo);
-  p.high_load = default_high_load(spec.fuel, turbo);
+  p.high_load_shape = default_high_load(spec.fuel, turbo);  // p.high_load stays zero: VehicleParams
   if (!diesel) {
     // Gasoline engines of high specific power run with more friction and convert a little better;
     // large ones have less friction per displacement (cylinder deactivation, long strokes).
@@ -279,6 +286,8 @@ void set_shift_strategy(const VehicleSpec& spec, VehicleParams& p) {
         engine.idle_speed_rpm +
             (type == TransmissionType::dct ? kDctUpshiftSpeedShare : kUpshiftSpeedShare) * speed_range_rpm,
         engine.idle_speed_rpm + 0.04 * speed_range_rpm);
+    gearbox.kickdown_load_share = kKickdownLoadShare;
+    gearbox.kickdown_accel_power_m2ps3 = kKickdownAccelPower_m2ps3;
   }
   if (type == TransmissionType::cvt) {
     gearbox.cvt_base_speed_rpm = engine.idle_speed_rpm + 0.08 * speed_range_rpm;

@@ -10,15 +10,18 @@ inline double ramp(double x, double onset) { return std::clamp((x - onset) / (1.
 }  // namespace
 
 // The generic values. The shapes (onsets, knock's speed range, lags) from the physics and the literature
-// (docs/model.md, "High load"); the sizes chosen on the even EPA US06 rows and scored on the odd ones
-// (docs/validation.md), within physical bounds: knock costs at most 8–12 % of the fuel at full load
-// and idle speed (10–20° of spark retard), enrichment at most 15–18 % at rated power (λ ≈ 0.85), a
-// load step from idle to full load at most 20–30 % while the boost or the wall film catches up.
+// (docs/model.md, "High load"); the sizes within physical bounds: knock costs at most 8–12 % of the fuel
+// at full load and idle speed (10–20° of spark retard), enrichment at most 15–18 % at rated power
+// (λ ≈ 0.85), a load step to full load at most 20–30 % while the boost or the wall film catches up.
+// Every onset is above what FTP-75, HWFET and the WLTC's low and medium phases ask (70–80 % of the
+// full load at the engine's speed, 60–65 % of rated power; their accelerations reach a third of rated
+// power at most), so the extra is zero where a lab calibration's Willans line lives; chosen with the
+// generic kick-down on the even EPA US06 rows, scored on the odd ones (docs/validation.md).
 HighLoadParams default_high_load(FuelType fuel, bool turbo) {
   HighLoadParams params;
-  params.knock_onset_load = 0.5;   // knock-limited spark from mid load at low speed
+  params.knock_onset_load = 0.7;   // knock-limited spark near full load at low speed
   params.knock_speed_share = 1.0;  // fading to none at rated speed
-  params.transient_onset_load = 0.2;
+  params.transient_onset_load = 0.8;
   if (fuel == FuelType::diesel) {
     // Lean at any load: no knock, no enrichment; the smoke limit and the turbo's lag cost fuel on steps.
     // No diesel row has a US06: the turbo gasoline's transient, not chosen on data.
@@ -31,14 +34,14 @@ HighLoadParams default_high_load(FuelType fuel, bool turbo) {
     // fuel (Heywood 2018, ch. 9.6; Kalghatgi 2014); the boost builds over seconds.
     params.knock_max = 0.12;
     params.enrichment_max = 0.18;
-    params.enrichment_onset_power = 0.65;
+    params.enrichment_onset_power = 0.6;
     params.transient_max = 0.3;
     params.turbo_lag_s = 2.5;
     return params;
   }
   params.knock_max = 0.08;
   params.enrichment_max = 0.15;
-  params.enrichment_onset_power = 0.7;
+  params.enrichment_onset_power = 0.65;
   params.transient_max = 0.2;
   params.turbo_lag_s = 1.0;  // the wall film of port injection, not a turbo
   return params;

@@ -31,7 +31,7 @@ struct HighLoadSample {
 std::vector<HighLoadSample> high_load_samples(const Context& ctx) {
   std::vector<HighLoadSample> samples;
   VehicleParams model = ctx.params;
-  model.high_load = ctx.generic.high_load;
+  model.high_load = ctx.generic.high_load_shape;
   const double co2_per_fuel = ctx.params.fuel_constants.co2_g_per_fuel_g;
   const double effect = 1.0 + model.effects.high_load_factor;
   for (const PreparedTrip& p : ctx.prepared) {
@@ -55,9 +55,9 @@ std::vector<HighLoadSample> high_load_samples(const Context& ctx) {
 // per-second fuel at high load with the Willans line held; refused, keeping the generic values, where
 // the data do not reach high load or measure no per-second rate.
 void fit_high_load(Context& ctx) {
-  const HighLoadParams& generic = ctx.generic.high_load;
+  const HighLoadParams& generic = ctx.generic.high_load_shape;
   if (generic.knock_max + generic.enrichment_max + generic.transient_max <= 0.0) {
-    ctx.refuse("high_load", "the model has no high-load extra to scale (all maxima are 0)");
+    ctx.refuse("high_load", "the engine type has no high-load extra to scale (all maxima are 0)");
     return;
   }
   if (!ctx.any_co2_rate()) {
@@ -66,9 +66,10 @@ void fit_high_load(Context& ctx) {
   }
   const std::vector<HighLoadSample> samples = high_load_samples(ctx);
   if (samples.size() < kMinFuelSamples) {
-    ctx.refuse("high_load", format("the trips reach high load (a generic extra of at least 5 %% of the fuel) in %zu "
-                                   "samples; at least %zu are needed, so the generic values are kept",
-                                   samples.size(), kMinFuelSamples));
+    ctx.refuse("high_load",
+               format("the trips reach high load (a generic extra of at least 5 %% of the fuel) in %zu "
+                      "samples; at least %zu are needed, so the model keeps no high-load extra (the generic one)",
+                      samples.size(), kMinFuelSamples));
     return;
   }
   double scale[1] = {1.0};
@@ -82,6 +83,7 @@ void fit_high_load(Context& ctx) {
   problem.SetParameterUpperBound(scale, 0, kMaxScale);
   solve(problem, 50);
   HighLoadParams& fitted = ctx.params.high_load;
+  fitted = generic;  // the shape (onsets, lags) by engine type; the maxima scaled below
   fitted.knock_max = scale[0] * generic.knock_max;
   fitted.enrichment_max = scale[0] * generic.enrichment_max;
   fitted.transient_max = scale[0] * generic.transient_max;

@@ -32,7 +32,7 @@ TEST(Diagnose, TheLighterWltpLCarIsFoundAsLessMassAndTheGapCloses) {
   const auto& trip = report["trips"][0];
   EXPECT_GT(trip["before_error_pct"].get<double>(), 5.0);
   EXPECT_LT(std::abs(trip["after_error_pct"].get<double>()), 0.3 * trip["before_error_pct"].get<double>());
-  EXPECT_EQ(report["candidates"].size(), 7u);
+  EXPECT_EQ(report["candidates"].size(), 8u);  // the catalogue: seven effects and high_load
   for (const char* key : {"measured_gkm", "before_gkm", "after_gkm", "before_error_pct", "after_error_pct"}) {
     EXPECT_TRUE(trip.contains(key)) << key;
   }

@@ -9,6 +9,7 @@
 #include "generic_calibration.hpp"
 #include "io/vehicle_json.hpp"
 #include "road_load.hpp"
+#include "simulation.hpp"
 #include "units.hpp"
 
 #include "test_vehicles.hpp"
@@ -185,7 +186,8 @@ TEST(Gearbox, GearSpeedNeverExceedsTheMaximumAtPlausibleSpeeds) {
 }
 
 TEST(Gearbox, AutomaticUpshiftsAsItAccelerates) {
-  const VehicleParams p = automatic_car();
+  VehicleParams p = automatic_car();
+  p.gearbox.kickdown_load_share = 1.0;  // the shift speeds alone; the load axis has its own tests below
   GearState state;
   int previous = 0;
   for (double speed_kmh = 1.0; speed_kmh <= 130.0; speed_kmh += 3.6) {
@@ -221,6 +223,62 @@ TEST(Gearbox, AutomaticKicksDownForFullPower) {
       choose_gear(p.gearbox, p.engine, rpm_per_mps_per_ratio(p), kick, v_mps, 2.0, 0.85 * p.engine.rated_power_kw, 1.0)
           .gear;
   EXPECT_LT(heavy, light);
+}
+
+// The shift map's load axis: hard acceleration at 80 km/h holds a lower gear than a light one, in which
+// the engine turns faster (below rated speed) and has more power in hand; the lower gear's share of
+// its full load is smaller than the upper gear's would be.
+TEST(Gearbox, AutomaticHoldsALowerGearUnderHardAcceleration) {
+  const VehicleParams p = automatic_car();
+  VehicleParams without = p;
+  without.gearbox.kickdown_load_share = 1.0;
+  const double v_mps = kmh_to_mps(80.0);
+  const double hard_kw = 0.45 * p.engine.rated_power_kw;
+  const auto gear_at = [&](const VehicleParams& car, double kw, double accel_mps2 = 1.5) {
+    GearState state;
+    state.gear = car.gearbox.gear_count;
+    return choose_gear(car.gearbox, car.engine, rpm_per_mps_per_ratio(car), state, v_mps, accel_mps2, kw, 1.0).gear;
+  };
+  const int held = gear_at(p, hard_kw);
+  EXPECT_LT(held, gear_at(without, hard_kw));
+  const double held_rpm = v_mps * rpm_per_mps_per_ratio(p) * p.gearbox.ratios[static_cast<std::size_t>(held - 1)];
+  EXPECT_LE(held_rpm, p.engine.rated_speed_rpm);
+  // The same power at a light pedal (0.5 m/s² at 80 km/h: 11 m²/s³, as a lab cycle asks): its own gear.
+  EXPECT_EQ(gear_at(p, hard_kw, 0.5), gear_at(without, hard_kw, 0.5));
+}
+
+// FTP-75's and HWFET's accelerations ask less than the load axis's power share: not one gear changes
+// (the CO2 is the same to the last bit); US06's hard driving is kicked down and burns more.
+TEST(Gearbox, KickDownLeavesTheLabCyclesGearsAlone) {
+  for (const TransmissionType type : {TransmissionType::automatic, TransmissionType::dct}) {
+    const VehicleParams p = generic_calibration(compact_spec(type, type == TransmissionType::dct ? 7 : 8)).params;
+    ASSERT_LT(p.gearbox.kickdown_load_share, 1.0);
+    VehicleParams without = p;
+    without.gearbox.kickdown_load_share = 1.0;
+    const auto co2 = [](const VehicleParams& car, const char* name) {
+      return simulate_procedure(car, test::cycle(name), {}).co2_g;
+    };
+    for (const char* name : {"udds", "hwfet"}) {
+      EXPECT_DOUBLE_EQ(co2(p, name), co2(without, name)) << to_string(type) << " " << name;
+    }
+    EXPECT_GT(co2(p, "us06"), 1.005 * co2(without, "us06")) << to_string(type);
+  }
+}
+
+// A calibrated shift table (gears fitted from measured engine speed) keeps its own gears.
+TEST(Gearbox, ACalibratedSpeedTableHasNoLoadAxis) {
+  VehicleParams p = automatic_car();
+  p.gearbox.shift_by_speed_table = true;
+  VehicleParams without = p;
+  without.gearbox.kickdown_load_share = 1.0;
+  for (double share = 0.3; share <= 0.8; share += 0.1) {
+    GearState a, b;
+    a.gear = b.gear = p.gearbox.gear_count;
+    const double kw = share * p.engine.rated_power_kw, v_mps = kmh_to_mps(90.0);
+    EXPECT_EQ(choose_gear(p.gearbox, p.engine, rpm_per_mps_per_ratio(p), a, v_mps, 1.0, kw, 1.0).gear,
+              choose_gear(without.gearbox, without.engine, rpm_per_mps_per_ratio(p), b, v_mps, 1.0, kw, 1.0).gear)
+        << share;
+  }
 }
 
 TEST(Gearbox, GenericShiftSpeedsHaveHysteresis) {

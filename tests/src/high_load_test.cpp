@@ -34,7 +34,7 @@ TEST(HighLoad, NoExtraAtLightAndPartLoad) {
   for (const EngineType& type : kTypes) {
     const HighLoadParams params = default_high_load(type.fuel, type.turbo);
     for (double speed_share = 0.0; speed_share <= 1.2; speed_share += 0.1) {
-      for (double load = 0.0; load <= 0.45; load += 0.05) {
+      for (double load = 0.0; load <= 0.5001; load += 0.05) {
         EXPECT_EQ(steady_extra(params, load, speed_share).total(), 0.0) << type.name << " load " << load;
         // A step from idle to below the transient's onset costs no fuel of its own.
         const double light = std::min(load, params.transient_onset_load);
@@ -108,22 +108,29 @@ TEST(HighLoad, TheEffectScalesTheExtra) {
   EXPECT_DOUBLE_EQ(high_load_fuel_multiplier(extra, -1.0), 1.0);
 }
 
-// In the model: US06's hard driving costs fuel beyond the Willans line; the WLTC's low phase does not.
+// In the model: US06's hard driving costs fuel beyond the Willans line; the lab's light cycles, where a
+// calibration's Willans line is fitted, next to none (at most 0.3 %, so that a calibrated car is not
+// shifted at its own test conditions), for every engine type.
 TEST(HighLoad, TheModelBurnsMoreOnHardDrivingOnly) {
-  VehicleSpec spec = test::small_gasoline_spec();
-  spec.engine.rated_power_kw = 110.0;  // 79 kW/l: turbocharged
-  VehicleParams with = generic_calibration(spec).params;
-  VehicleParams without = with;
-  without.high_load = HighLoadParams{};
-  const auto extra = [&](const std::string& cycle) {
-    return simulate_procedure(with, test::cycle(cycle), {}).co2_g /
-               simulate_procedure(without, test::cycle(cycle), {}).co2_g -
-           1.0;
-  };
-  const double hard = extra("us06");
-  EXPECT_LT(extra("udds"), 0.5 * hard) << "city driving stays closer to the Willans line";
-  EXPECT_GT(hard, 0.02) << "US06 spends much of its time near full power";
-  EXPECT_LT(hard, 0.3);
+  for (const EngineType& type : kTypes) {
+    VehicleSpec spec = test::small_gasoline_spec();
+    spec.fuel = type.fuel;
+    spec.engine.turbo = type.turbo;
+    VehicleParams without = generic_calibration(spec).params;
+    ASSERT_EQ(without.high_load.knock_max + without.high_load.enrichment_max + without.high_load.transient_max, 0.0)
+        << type.name << ": the generic model adds no extra";
+    VehicleParams with = without;
+    with.high_load = with.high_load_shape;  // as a calibration with factor 1 would
+    const auto extra = [&](const std::string& cycle) {
+      return simulate_procedure(with, test::cycle(cycle), {}).co2_g /
+                 simulate_procedure(without, test::cycle(cycle), {}).co2_g -
+             1.0;
+    };
+    for (const char* light : {"udds", "hwfet"}) EXPECT_LE(extra(light), 0.003) << type.name << " " << light;
+    const double hard = extra("us06");
+    EXPECT_GT(hard, extra("udds")) << type.name;
+    EXPECT_LT(hard, 0.3) << type.name;
+  }
 }
 
 }  // namespace

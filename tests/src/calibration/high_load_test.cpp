@@ -9,9 +9,19 @@ namespace {
 
 using namespace test;
 
-// The true car burns twice the generic high-load extra; its WLTC reaches high load in the extra-high phase.
+// The true car burns twice the extra of its engine type's shape; its WLTC reaches high load in the extra-high phase.
+// The onsets lowered (for the truth and the model's shape alike) so that the WLTC reaches them: the
+// generic shape's onsets are above what the WLTC asks of this car.
+VehicleParams with_low_onsets(VehicleParams params) {
+  params.high_load_shape.knock_onset_load = 0.5;
+  params.high_load_shape.enrichment_onset_power = 0.4;
+  params.high_load_shape.transient_onset_load = 0.3;
+  return params;
+}
+
 VehicleParams hard_working_car() {
-  VehicleParams truth = true_car();
+  VehicleParams truth = with_low_onsets(true_car());
+  truth.high_load = truth.high_load_shape;
   truth.high_load.knock_max *= 2.0;
   truth.high_load.enrichment_max *= 2.0;
   truth.high_load.transient_max *= 2.0;
@@ -21,10 +31,10 @@ VehicleParams hard_working_car() {
 TEST(Calibration, ScalesTheHighLoadExtraWhereTheTripReachesHighLoad) {
   const VehicleParams truth = hard_working_car();
   const std::vector<MeasuredTrip> trips{{measured_wltc(truth, Noise{}), {}}};
-  const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
+  const CalibrationResult result = calibrate(with_low_onsets(small_gasoline()), trips, with_gear_count());
   ASSERT_NE(find_fit(result, "high_load"), nullptr) << "the WLTC's extra-high phase reaches high load";
   ASSERT_TRUE(result.values.high_load);
-  const double generic_max = small_gasoline().high_load.enrichment_max;
+  const double generic_max = small_gasoline().high_load_shape.enrichment_max;
   ASSERT_GT(generic_max, 0.0);
   // The noise (3 % per second) and the Willans line's own slack at high load leave a wide margin.
   EXPECT_NEAR(result.params.high_load.enrichment_max / generic_max, 2.0, 0.6);
@@ -45,9 +55,9 @@ TEST(Calibration, KeepsTheGenericHighLoadWhereTheTripStaysLight) {
   const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
   const NotFitted* refusal = find_refusal(result, "high_load");
   ASSERT_NE(refusal, nullptr);
-  EXPECT_NE(refusal->reason.find("generic values are kept"), std::string::npos) << refusal->reason;
+  EXPECT_NE(refusal->reason.find("keeps no high-load extra"), std::string::npos) << refusal->reason;
   EXPECT_FALSE(result.values.high_load);
-  EXPECT_EQ(result.params.high_load.enrichment_max, small_gasoline().high_load.enrichment_max);
+  EXPECT_EQ(result.params.high_load.enrichment_max, 0.0) << "the generic model adds no high-load extra";
 }
 
 }  // namespace
