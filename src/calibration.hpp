@@ -58,6 +58,7 @@ struct CalibratedValues {
   std::optional<double> converter_stall_speed_rpm;
   std::optional<double> converter_standstill_torque_nm;
   std::optional<HybridFit> hybrid;
+  std::optional<HighLoadParams> high_load;
 };
 
 // Writes the fitted values into a model (a generic one, or one already calibrated).

@@ -15,6 +15,7 @@
 #include "engine.hpp"
 #include "fuel.hpp"
 #include "gearbox.hpp"
+#include "high_load.hpp"
 #include "hybrid_drive.hpp"
 #include "road_load.hpp"
 #include "thermal.hpp"
@@ -35,6 +36,11 @@ struct VehicleParams {
   GearboxParams gearbox;
   EngineParams engine;
   WillansParams willans;
+  HighLoadParams high_load;  // the extras the model adds: none unless a calibration fitted them
+  // The extras' shape by engine type (default_high_load), which a calibration scales where its trips reach
+  // high load; the generic model adds none (docs/model.md, "High load": on the EPA US06 rows they added
+  // at most 0.3 points, on the CO2MPAS demo car's WLTP-L 1.1).
+  HighLoadParams high_load_shape;
   ThermalParams thermal;
   ElectricsParams electrics;  // electric: only the 12 V consumers' load (fed by the DC/DC)
   AirConditioningParams air_conditioning = generic_air_conditioning();
@@ -62,6 +68,7 @@ struct VehicleState {
   // ambient (a pack soaked where the car stood).
   double battery_c = std::numeric_limits<double>::quiet_NaN();
   double time_since_start_s = 0.0;
+  double lagged_load_fraction = 0.0;  // the load the engine has reached, for the transient extra (high_load)
   double overrun_s = 0.0;  // how long the engine has been on overrun (driven by the wheels), for the cut delay
   // The air density ratio is recomputed only when altitude or ambient temperature change.
   double cached_altitude_m = std::numeric_limits<double>::quiet_NaN();
@@ -105,7 +112,8 @@ struct StepOutput {
   int gear = 0;
   bool engine_on = false;
   bool fuel_cut = false;
-  bool power_limited = false;  // the demand exceeded the full-load power and was capped
+  bool power_limited = false;         // the demand exceeded the full-load power and was capped
+  double high_load_multiplier = 1.0;  // the high-load extra's factor on the Willans fuel (high_load.hpp)
   // Electric powertrain (zero otherwise): the drive battery's cells (what its state of charge counts;
   // negative charging), the same energy as the wall will give it back, and the motor's shaft.
   double battery_kw = 0.0;

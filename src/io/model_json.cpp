@@ -84,6 +84,17 @@ json fitted_json(const CalibratedValues& v) {
                         {"battery_resistance_ohm", v.hybrid->battery_resistance_ohm},
                         {"motor_loss_scale", v.hybrid->motor_loss_scale}};
   }
+  if (v.high_load) {
+    const HighLoadParams& h = *v.high_load;
+    fitted["high_load"] = {{"knock_max", h.knock_max},
+                           {"knock_onset_load", h.knock_onset_load},
+                           {"knock_speed_share", h.knock_speed_share},
+                           {"enrichment_max", h.enrichment_max},
+                           {"enrichment_onset_power", h.enrichment_onset_power},
+                           {"transient_max", h.transient_max},
+                           {"transient_onset_load", h.transient_onset_load},
+                           {"turbo_lag_s", h.turbo_lag_s}};
+  }
   if (v.start_stop) {
     fitted["start_stop"] = {{"enabled", v.start_stop->enabled},
                             {"activation_s", v.start_stop->activation_s},
@@ -226,7 +237,8 @@ void check_fitted_keys(const FittedReader& reader, const json& fitted) {
                                                              "trace_acceleration_smoothing",
                                                              "converter_stall_speed_rpm",
                                                              "converter_standstill_torque_nm",
-                                                             "hybrid"};
+                                                             "hybrid",
+                                                             "high_load"};
   for (const auto& [key, value] : fitted.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
       std::string expected = "unknown; expected ";
@@ -277,6 +289,18 @@ constexpr std::array<NumberKey<ThermalParams>, 7> kThermalKeys{{
     {&ThermalParams::radiator_w_per_k, "radiator_w_per_k", 0.0, 1e5},
     {&ThermalParams::radiator_w_per_k_per_mps, "radiator_w_per_k_per_mps", 0.0, 1e4},
     {&ThermalParams::thermostat_c, "thermostat_c", 40.0, 130.0},
+}};
+
+// The onsets stay below 1 (each ramp divides by 1 − onset); the maxima are fractions of the fuel.
+constexpr std::array<NumberKey<HighLoadParams>, 8> kHighLoadKeys{{
+    {&HighLoadParams::knock_max, "knock_max", 0.0, 1.0},
+    {&HighLoadParams::knock_onset_load, "knock_onset_load", 0.0, 0.99},
+    {&HighLoadParams::knock_speed_share, "knock_speed_share", 0.01, 2.0},
+    {&HighLoadParams::enrichment_max, "enrichment_max", 0.0, 1.0},
+    {&HighLoadParams::enrichment_onset_power, "enrichment_onset_power", 0.0, 0.99},
+    {&HighLoadParams::transient_max, "transient_max", 0.0, 1.0},
+    {&HighLoadParams::transient_onset_load, "transient_onset_load", 0.0, 0.99},
+    {&HighLoadParams::turbo_lag_s, "turbo_lag_s", 0.01, 30.0},
 }};
 
 GearStrategy parse_gear_strategy(const FittedReader& reader, const json& fitted) {
@@ -342,6 +366,7 @@ CalibratedValues parse_calibrated_values(const json& fitted, const std::string& 
                               reader.number(h, "hybrid.", "battery_resistance_ohm", 0.001, 2.0),
                               reader.number(h, "hybrid.", "motor_loss_scale", 0.3, 3.0)};
   }
+  if (fitted.contains("high_load")) values.high_load = read_numbers(reader, fitted, "high_load", kHighLoadKeys);
   return values;
 }
 
