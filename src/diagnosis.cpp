@@ -347,7 +347,9 @@ StrengthRange strength_range(std::string_view effect) {
   if (effect == "auxiliary_load_constant") return {-0.5, 5.0};
   if (effect == "altitude_engine") return {-0.2, 0.5};
   if (effect == "cold_start") return {-0.9, 6.0};
-  if (effect == "high_load") return {-0.9, 19.0};  // the extra from a tenth to 20 times the calibrated one
+  // A fitted extra from a tenth to 20 times itself; on a model without one, the engine type's shape at -0.9
+  // to 19 times (high_load_term).
+  if (effect == "high_load") return {-0.9, 19.0};
   throw std::invalid_argument("unknown effect '" + std::string(effect) + "'; expected one of " + effect_names());
 }
 

@@ -4,7 +4,7 @@
 //   enrichment: a rich mixture near full power to protect the exhaust valves, catalyst and turbine;
 //   transient:  a fast step up in load beyond what the lagging boost (or the wall film of a port
 //               injector) follows: the extra fuel of the step until the engine's load catches up.
-// fuel = willans fuel · (1 + (1 + high_load_factor)·(knock + enrichment + transient)); each extra is zero
+// fuel = willans fuel · (1 + factor·(knock + enrichment + transient)), factor from high_load_term; each extra is zero
 // below its onset and at most its maximum, so the whole is bounded (docs/model.md, "High load").
 #pragma once
 
@@ -47,9 +47,29 @@ HighLoadExtra high_load_extra(const HighLoadParams& params, double load_fraction
 double next_lagged_load_fraction(const HighLoadParams& params, double lagged_load_fraction, double load_fraction,
                                  double dt_s);
 
-// 1 + (1 + high_load_factor)·extra, the multiplier on the Willans fuel.
-inline double high_load_fuel_multiplier(const HighLoadExtra& extra, double high_load_factor) {
-  return 1.0 + (1.0 + high_load_factor) * extra.total();
+// Whether the params add any extra (a calibration fitted one above zero).
+inline bool adds_high_load(const HighLoadParams& params) {
+  return params.knock_max > 0.0 || params.enrichment_max > 0.0 || params.transient_max > 0.0;
+}
+
+// The extras the model computes, and the factor on them, for a model's own extra (`fitted`, zero unless a
+// calibration fitted one), its engine type's shape and the high_load effect's strength. A model with an
+// extra scales it: factor 1 + strength. A model without one (the generic model, a calibration whose trips
+// showed none) takes the shape at the strength itself: factor `strength`, so strength 0 is the model as
+// it is in both cases and the effect has a penalty to scale on every model (docs/diagnosis.md).
+struct HighLoadTerm {
+  const HighLoadParams* params;
+  double factor;
+};
+inline HighLoadTerm high_load_term(const HighLoadParams& fitted, const HighLoadParams& shape,
+                                   double high_load_factor) {
+  if (adds_high_load(fitted)) return {&fitted, 1.0 + high_load_factor};
+  return {&shape, high_load_factor};
+}
+
+// 1 + factor·extra, the multiplier on the Willans fuel (factor from high_load_term).
+inline double high_load_fuel_multiplier(const HighLoadExtra& extra, double factor) {
+  return 1.0 + factor * extra.total();
 }
 
 }  // namespace lab2road

@@ -103,9 +103,49 @@ TEST(HighLoad, LagDoesNotDependOnTheStepLength) {
 TEST(HighLoad, TheEffectScalesTheExtra) {
   HighLoadExtra extra;
   extra.enrichment = 0.1;
-  EXPECT_DOUBLE_EQ(high_load_fuel_multiplier(extra, 0.0), 1.1);
-  EXPECT_DOUBLE_EQ(high_load_fuel_multiplier(extra, 1.0), 1.2);
-  EXPECT_DOUBLE_EQ(high_load_fuel_multiplier(extra, -1.0), 1.0);
+  const HighLoadParams shape = default_high_load(FuelType::gasoline, false);
+  const auto multiplier = [&](double strength) {
+    return high_load_fuel_multiplier(extra, high_load_term(shape, {}, strength).factor);
+  };
+  EXPECT_DOUBLE_EQ(multiplier(0.0), 1.1);
+  EXPECT_DOUBLE_EQ(multiplier(1.0), 1.2);
+  EXPECT_DOUBLE_EQ(multiplier(-1.0), 1.0);
+}
+
+// A model without an extra of its own takes its engine type's shape, scaled by the strength itself:
+// strength 0 is the model as it is, strength s adds s times the shape.
+TEST(HighLoad, TheEffectTakesTheShapeWhereTheModelHasNoExtra) {
+  const HighLoadParams shape = default_high_load(FuelType::gasoline, true);
+  const HighLoadParams none;
+  EXPECT_FALSE(adds_high_load(none));
+  EXPECT_EQ(high_load_term(none, shape, 0.0).factor, 0.0);
+  EXPECT_EQ(high_load_term(none, shape, 2.0).params, &shape);
+  EXPECT_EQ(high_load_term(none, shape, 2.0).factor, 2.0);
+  EXPECT_EQ(high_load_term(shape, none, 2.0).factor, 3.0) << "a fitted extra: 1 + strength";
+}
+
+// On the generic model (no extra), high_load=s adds s times what the shape would add on US06, and at
+// 0 nothing: the other candidates of a diagnosis do not move.
+TEST(HighLoad, TheEffectActsOnTheGenericModel) {
+  for (const EngineType& type : kTypes) {
+    VehicleSpec spec = test::small_gasoline_spec();
+    spec.fuel = type.fuel;
+    spec.engine.turbo = type.turbo;
+    const VehicleParams generic = generic_calibration(spec).params;
+    VehicleParams with_shape = generic;
+    with_shape.high_load = with_shape.high_load_shape;  // the shape at factor 1
+    const auto co2_g = [](const VehicleParams& p) { return simulate_procedure(p, test::cycle("us06"), {}).co2_g; };
+    const double base_g = co2_g(generic);
+    const double shape_extra_g = co2_g(with_shape) - base_g;
+    ASSERT_GT(shape_extra_g, 0.0) << type.name;
+    for (const double strength : {0.0, 1.0, 2.0}) {
+      VehicleParams with_effect = generic;
+      with_effect.effects.high_load_factor = strength;
+      // The transient extra's lag state follows the load, not the extra: the extra is linear in the factor.
+      EXPECT_NEAR(co2_g(with_effect) - base_g, strength * shape_extra_g, 0.02 * shape_extra_g + 1e-9)
+          << type.name << " " << strength;
+    }
+  }
 }
 
 // In the model: US06's hard driving costs fuel beyond the Willans line; the lab's light cycles, where a
