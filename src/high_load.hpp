@@ -61,8 +61,7 @@ struct HighLoadTerm {
   const HighLoadParams* params;
   double factor;
 };
-inline HighLoadTerm high_load_term(const HighLoadParams& fitted, const HighLoadParams& shape,
-                                   double high_load_factor) {
+inline HighLoadTerm high_load_term(const HighLoadParams& fitted, const HighLoadParams& shape, double high_load_factor) {
   if (adds_high_load(fitted)) return {&fitted, 1.0 + high_load_factor};
   return {&shape, high_load_factor};
 }

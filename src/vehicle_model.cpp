@@ -100,12 +100,10 @@ inline double high_load_multiplier(const VehicleParams& params, VehicleState& st
   const double speed_share =
       (engine_speed_rpm - engine.idle_speed_rpm) / std::max(1.0, engine.rated_speed_rpm - engine.idle_speed_rpm);
   const HighLoadTerm term = high_load_term(params.high_load, params.high_load_shape, params.effects.high_load_factor);
-  const HighLoadExtra extra =
-      high_load_extra(*term.params, load_fraction,
-                      engine.rated_power_kw > 0.0 ? std::max(0.0, engine_kw) / engine.rated_power_kw : 0.0, speed_share,
-                      state.lagged_load_fraction);
-  state.lagged_load_fraction =
-      next_lagged_load_fraction(*term.params, state.lagged_load_fraction, load_fraction, dt_s);
+  const HighLoadExtra extra = high_load_extra(
+      *term.params, load_fraction, engine.rated_power_kw > 0.0 ? std::max(0.0, engine_kw) / engine.rated_power_kw : 0.0,
+      speed_share, state.lagged_load_fraction);
+  state.lagged_load_fraction = next_lagged_load_fraction(*term.params, state.lagged_load_fraction, load_fraction, dt_s);
   return high_load_fuel_multiplier(extra, term.factor);
 }
 
