@@ -478,6 +478,9 @@ TEST(Run, InterruptLeavesCompletePartialOutputs) {
   const auto out = temp_path("run_interrupted");
   const auto log = temp_path("run_interrupted.log");
   std::filesystem::remove_all(out);
+  // A log left by an earlier test process of the same pid would read as stepping before the child
+  // has truncated it, and the signal would come before the run's handler is in place.
+  std::filesystem::remove(log);
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
