@@ -56,7 +56,11 @@ double generic_pack_resistance_ohm(BatteryChemistry chemistry, double capacity_k
 }
 
 double max_terminal_discharge_w(const BatteryParams& battery, double soc, double dt_s) {
-  const double v = open_circuit_voltage_v(battery, soc);
+  return max_terminal_discharge_at_ocv_w(battery, soc, open_circuit_voltage_v(battery, soc), dt_s);
+}
+
+double max_terminal_discharge_at_ocv_w(const BatteryParams& battery, double soc, double open_circuit_v, double dt_s) {
+  const double v = open_circuit_v;
   const double r = battery.resistance_ohm;
   // The cells may give what is left above min_soc within the step, a current of left/V; the terminals
   // get V·I − I²R of it, which no current beyond V/(2R) raises (the matched load's V²/(4R)).
@@ -67,7 +71,11 @@ double max_terminal_discharge_w(const BatteryParams& battery, double soc, double
 }
 
 double max_terminal_charge_w(const BatteryParams& battery, double soc, double dt_s) {
-  const double v = open_circuit_voltage_v(battery, soc);
+  return max_terminal_charge_at_ocv_w(battery, soc, open_circuit_voltage_v(battery, soc), dt_s);
+}
+
+double max_terminal_charge_at_ocv_w(const BatteryParams& battery, double soc, double open_circuit_v, double dt_s) {
+  const double v = open_circuit_v;
   const double r = battery.resistance_ohm;
   double rated_w = 1000.0 * battery.max_charge_kw;
   if (soc > battery.charge_taper_soc) {
@@ -81,7 +89,11 @@ double max_terminal_charge_w(const BatteryParams& battery, double soc, double dt
 }
 
 BatteryFlow battery_flow(const BatteryParams& battery, double soc, double terminal_w) {
-  const double v = open_circuit_voltage_v(battery, soc);
+  return battery_flow_at_ocv(battery, open_circuit_voltage_v(battery, soc), terminal_w);
+}
+
+BatteryFlow battery_flow_at_ocv(const BatteryParams& battery, double open_circuit_v, double terminal_w) {
+  const double v = open_circuit_v;
   const double r = battery.resistance_ohm;
   // V·I − R·I² = P, the root nearer zero, in the form that stays exact for small P.
   const double discriminant = std::max(0.0, v * v - 4.0 * r * terminal_w);

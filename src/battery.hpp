@@ -56,6 +56,10 @@ double generic_pack_resistance_ohm(BatteryChemistry chemistry, double capacity_k
 // The most power (W) the terminals may give over dt, and the most they may take (W, positive), at soc.
 double max_terminal_discharge_w(const BatteryParams& battery, double soc, double dt_s);
 double max_terminal_charge_w(const BatteryParams& battery, double soc, double dt_s);
+// The same, given the pack's open-circuit voltage at soc (open_circuit_voltage_v): a hybrid's step
+// looks it up once for its limits and all its candidates' flows.
+double max_terminal_discharge_at_ocv_w(const BatteryParams& battery, double soc, double open_circuit_v, double dt_s);
+double max_terminal_charge_at_ocv_w(const BatteryParams& battery, double soc, double open_circuit_v, double dt_s);
 
 struct BatteryFlow {
   double terminal_w = 0.0;  // out of the terminals (negative: charging)
@@ -67,6 +71,8 @@ struct BatteryFlow {
 // The flows for a terminal power within the bounds above (the caller bounds it); terminal_w is the
 // power asked, exactly, so that the powertrain's balance closes.
 BatteryFlow battery_flow(const BatteryParams& battery, double soc, double terminal_w);
+// The same, given the pack's open-circuit voltage at the state of charge (open_circuit_voltage_v).
+BatteryFlow battery_flow_at_ocv(const BatteryParams& battery, double open_circuit_v, double terminal_w);
 
 // The state of charge after the cells gave chemical_w for dt_s.
 double next_battery_soc(const BatteryParams& battery, double soc, double chemical_w, double dt_s);

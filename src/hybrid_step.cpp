@@ -32,6 +32,16 @@ struct Demand {
   double max_discharge_w = 0.0, max_charge_w = 0.0;
   double output_nm = 0.0, input_nm = 0.0;
   CouplingPoint coupling{0.0, 0.0};
+  // Found once too, each the same for every candidate that uses it: the cells' open-circuit voltage,
+  // the engine's speed limit; a parallel car's engine-on candidates share the engine's speed, so its
+  // full load and auxiliaries and the motor's speed and torque limit; a power split's engine speeds
+  // are bounded by what its generator can turn at against the ring, its ring needs one torque, and its
+  // motor turns with the ring.
+  double open_circuit_v = 0.0, engine_limit_rpm = 0.0;
+  double coupled_full_load_w = 0.0, coupled_auxiliary_w = 0.0, coupled_motor_radps = 0.0;
+  double coupled_motor_limit_nm = 0.0;
+  double split_low_rpm = 0.0, split_high_rpm = 0.0, ring_demand_nm = 0.0, split_motor_limit_nm = 0.0;
+  bool split_motor_too_fast = false;
 };
 
 // One way to meet the demand: the engine's point, the machines' shafts and losses, the cells.
@@ -50,17 +60,21 @@ double engine_auxiliary_w(const EngineParams& engine, double speed_rpm) {
 }
 
 // The engine's fuel (g/s) at a brake power (W, its auxiliaries included) and speed, as the
-// conventional step's fuel_at_load; false beyond its full load.
-bool engine_fuel(const VehicleParams& p, const Demand& d, double speed_rpm, double brake_w, double& fuel_gps) {
+// conventional step's fuel_at_load; false beyond its full load (full_load_w, at that speed).
+bool engine_fuel_below(const VehicleParams& p, const Demand& d, double speed_rpm, double full_load_w, double brake_w,
+                       double& fuel_gps) {
   const EngineParams& engine = p.engine;
-  if (brake_w > 1000.0 * full_load_power_kw(engine, speed_rpm) || speed_rpm > engine_speed_limit_rpm(engine))
-    return false;
+  if (brake_w > full_load_w || speed_rpm > d.engine_limit_rpm) return false;
   // A brake power between the unfuelled engine's drag and zero takes some fuel: the Willans line says so.
   const double bmep = bmep_bar(brake_w / 1000.0, speed_rpm, engine.capacity_cc);
   const double x_bar = fuel_mep_bar(p.willans, bmep, mean_piston_speed_mps(engine.stroke_mm, speed_rpm), d.cold);
   fuel_gps = fuel_rate_gps(x_bar, speed_rpm, engine.capacity_cc, p.fuel_constants.lower_heating_value_kj_per_kg);
   if (d.altitude_m > 0.0) fuel_gps *= 1.0 + p.effects.altitude_engine_per_km * d.altitude_m / 1000.0;
   return true;
+}
+
+bool engine_fuel(const VehicleParams& p, const Demand& d, double speed_rpm, double brake_w, double& fuel_gps) {
+  return engine_fuel_below(p, d, speed_rpm, 1000.0 * full_load_power_kw(p.engine, speed_rpm), brake_w, fuel_gps);
 }
 
 // The brake power (W, negative) of an unfuelled engine turned at speed_rpm: the Willans line's
@@ -114,7 +128,7 @@ bool close_electric(const HybridParams& h, const Demand& d, Candidate& c, double
   c.machines_dc_w = dc_w;
   const double terminal_w = dc_w + d.auxiliary_dc_w;
   if (terminal_w > d.max_discharge_w || -terminal_w > d.max_charge_w) return false;
-  c.battery = battery_flow(h.battery, d.soc, terminal_w);
+  c.battery = battery_flow_at_ocv(h.battery, d.open_circuit_v, terminal_w);
   return true;
 }
 
@@ -127,6 +141,11 @@ void price(const VehicleParams& p, const Demand& d, Candidate& c) {
              (c.engine_on && !d.engine_was_on ? d.start_cost_w : 0.0);
 }
 
+// The motor's torque limit at a speed, none beyond its top speed.
+double motor_limit_nm(const ElectricMachineParams& motor, double motor_radps) {
+  return motor_radps * kRpmPerRadps > motor.max_speed_rpm ? 0.0 : torque_limit_nm(motor, motor_radps);
+}
+
 // A parallel driveline's candidate: the motor's torque, the engine on or off. The engine's torque is
 // what the gearbox input still needs after the motor (P0–P2) or what the wheels still need through
 // the gearbox (P3, P4).
@@ -137,15 +156,18 @@ Candidate parallel_candidate(const VehicleParams& p, const Demand& d, bool engin
   c.engine_on = engine_on;
   const double output_nm = d.output_nm, input_nm = d.input_nm;
   const CouplingPoint& coupling = d.coupling;
-  DrivelineSpeeds speeds = d.speeds;
-  speeds.crank_radps = engine_on ? rpm_to_radps(coupling.engine_speed_rpm) : 0.0;
-  c.motor_radps = motor_speed_at_position_radps(h.position, speeds, h.motor_ratio);
-  const bool spinning_too_fast = c.motor_radps * kRpmPerRadps > h.motor.max_speed_rpm;
+  double limit_nm = d.coupled_motor_limit_nm;
+  c.motor_radps = d.coupled_motor_radps;
+  if (!engine_on) {
+    DrivelineSpeeds speeds = d.speeds;
+    speeds.crank_radps = 0.0;
+    c.motor_radps = motor_speed_at_position_radps(h.position, speeds, h.motor_ratio);
+    limit_nm = motor_limit_nm(h.motor, c.motor_radps);
+  }
   // The torque the motor's node needs for the whole demand: electric-only means exactly that.
   double node_demand_nm = input_nm;
   if (h.position == MotorPosition::p3) node_demand_nm = output_nm;
   if (h.position == MotorPosition::p4) node_demand_nm = d.wheel_torque_nm;
-  const double limit_nm = spinning_too_fast ? 0.0 : torque_limit_nm(h.motor, c.motor_radps);
   c.motor_torque_nm = electric_only ? motor_torque_for_node_nm(h, node_demand_nm) : motor_level * limit_nm;
   if (std::abs(c.motor_torque_nm) > limit_nm + 1e-9) return c;
   const double motor_node_nm = node_torque_from_motor_nm(h, c.motor_torque_nm);
@@ -162,9 +184,9 @@ Candidate parallel_candidate(const VehicleParams& p, const Demand& d, bool engin
   if (engine_on) {
     if (engine_nm < 0.0) return c;  // assisting beyond the demand: the engine would be dragged
     c.engine_speed_rpm = coupling.engine_speed_rpm;
-    c.engine_auxiliary_w = engine_auxiliary_w(p.engine, c.engine_speed_rpm);
-    c.engine_brake_w = engine_nm * speeds.crank_radps + c.engine_auxiliary_w;
-    if (!engine_fuel(p, d, c.engine_speed_rpm, c.engine_brake_w, c.fuel_gps)) return c;
+    c.engine_auxiliary_w = d.coupled_auxiliary_w;
+    c.engine_brake_w = engine_nm * rpm_to_radps(coupling.engine_speed_rpm) + c.engine_auxiliary_w;
+    if (!engine_fuel_below(p, d, c.engine_speed_rpm, d.coupled_full_load_w, c.engine_brake_w, c.fuel_gps)) return c;
   } else if (std::abs(engine_nm) > 1e-6 * (1.0 + std::abs(input_nm))) {
     return c;
   }
@@ -174,16 +196,28 @@ Candidate parallel_candidate(const VehicleParams& p, const Demand& d, bool engin
 
 // The power split's engine speed on its operating line for a brake power, within the speeds its
 // generator can turn at and the engine's own.
-double operating_line_rpm(const VehicleParams& p, double ring_radps, double brake_w) {
+double operating_line_rpm(const VehicleParams& p, const Demand& d, double brake_w) {
   const EngineParams& engine = p.engine;
+  const double share = brake_w / (1000.0 * p.hybrid.operating_line_load * engine.rated_power_kw);
+  const double rpm =
+      engine.idle_speed_rpm + (engine.rated_speed_rpm - engine.idle_speed_rpm) * std::clamp(share, 0.0, 1.0);
+  return std::clamp(rpm, d.split_low_rpm, d.split_high_rpm);
+}
+
+// The bounds of operating_line_rpm for the step: the engine's speeds at which the generator turns at
+// its top speed either way against the ring, neither below idle.
+void split_speed_bounds(const VehicleParams& p, Demand& d) {
   const HybridParams& h = p.hybrid;
-  const double share = brake_w / (1000.0 * h.operating_line_load * engine.rated_power_kw);
-  double rpm = engine.idle_speed_rpm + (engine.rated_speed_rpm - engine.idle_speed_rpm) * std::clamp(share, 0.0, 1.0);
+  const double ring_radps = d.speeds.gearbox_output_radps;
   const double generator_max_radps = rpm_to_radps(h.generator.max_speed_rpm);
   const double low_rpm = engine_speed_radps(h.split, -generator_max_radps, ring_radps) * kRpmPerRadps;
   const double high_rpm = engine_speed_radps(h.split, generator_max_radps, ring_radps) * kRpmPerRadps;
-  rpm = std::clamp(rpm, std::max(low_rpm, engine.idle_speed_rpm), std::max(high_rpm, engine.idle_speed_rpm));
-  return rpm;
+  d.split_low_rpm = std::max(low_rpm, p.engine.idle_speed_rpm);
+  d.split_high_rpm = std::max(high_rpm, p.engine.idle_speed_rpm);
+  d.ring_demand_nm = final_drive_input_nm(p.drivetrain, d.wheel_torque_nm);
+  const double motor_radps = ring_radps * h.motor_ratio;
+  d.split_motor_too_fast = motor_radps * kRpmPerRadps > h.motor.max_speed_rpm;
+  d.split_motor_limit_nm = torque_limit_nm(h.motor, motor_radps);
 }
 
 // A power split's candidate: the engine off, or on at a brake power on its operating line; the
@@ -193,10 +227,10 @@ Candidate split_candidate(const VehicleParams& p, const Demand& d, bool engine_o
   Candidate c;
   c.engine_on = engine_on;
   const double ring_radps = d.speeds.gearbox_output_radps;
-  const double ring_demand_nm = final_drive_input_nm(p.drivetrain, d.wheel_torque_nm);
+  const double ring_demand_nm = d.ring_demand_nm;
   double engine_radps = 0.0, engine_nm = 0.0;
   if (engine_on) {
-    c.engine_speed_rpm = operating_line_rpm(p, ring_radps, brake_w);
+    c.engine_speed_rpm = operating_line_rpm(p, d, brake_w);
     engine_radps = rpm_to_radps(c.engine_speed_rpm);
     c.engine_auxiliary_w = engine_auxiliary_w(p.engine, c.engine_speed_rpm);
     c.engine_brake_w = std::max(brake_w, c.engine_auxiliary_w);
@@ -209,9 +243,9 @@ Candidate split_candidate(const VehicleParams& p, const Demand& d, bool engine_o
   if (std::abs(generator_nm) > torque_limit_nm(h.generator, std::abs(generator_radps))) return c;
   c.generator_shaft_w = generator_nm * generator_radps;
   c.motor_radps = ring_radps * h.motor_ratio;
-  if (c.motor_radps * kRpmPerRadps > h.motor.max_speed_rpm) return c;
+  if (d.split_motor_too_fast) return c;
   c.motor_torque_nm = motor_torque_for_node_nm(h, ring_demand_nm - ring_torque_from_engine_nm(h.split, engine_nm));
-  if (std::abs(c.motor_torque_nm) > torque_limit_nm(h.motor, c.motor_radps)) return c;
+  if (std::abs(c.motor_torque_nm) > d.split_motor_limit_nm) return c;
   c.feasible = close_electric(h, d, c, electric_w(h.generator, generator_nm, generator_radps));
   return c;
 }
@@ -343,9 +377,23 @@ Candidate braking(const VehicleParams& p, const Demand& d) {
 // one too: the consumers' draw is not the energy management's to refuse).
 Candidate standing(const HybridParams& h, const Demand& d) {
   Candidate c;
-  if (!close_electric(h, d, c, 0.0)) c.battery = battery_flow(h.battery, d.soc, c.machines_dc_w + d.auxiliary_dc_w);
+  if (!close_electric(h, d, c, 0.0))
+    c.battery = battery_flow_at_ocv(h.battery, d.open_circuit_v, c.machines_dc_w + d.auxiliary_dc_w);
   c.feasible = true;
   return c;
+}
+
+// What a parallel car's engine-on candidates share: the engine's speed, so its full load and
+// auxiliaries, and the motor's speed (on the crank at P0/P1) and torque limit.
+void coupled_engine(const VehicleParams& p, Demand& d) {
+  const HybridParams& h = p.hybrid;
+  const double speed_rpm = d.coupling.engine_speed_rpm;
+  d.coupled_full_load_w = 1000.0 * full_load_power_kw(p.engine, speed_rpm);
+  d.coupled_auxiliary_w = engine_auxiliary_w(p.engine, speed_rpm);
+  DrivelineSpeeds speeds = d.speeds;
+  speeds.crank_radps = rpm_to_radps(speed_rpm);
+  d.coupled_motor_radps = motor_speed_at_position_radps(h.position, speeds, h.motor_ratio);
+  d.coupled_motor_limit_nm = motor_limit_nm(h.motor, d.coupled_motor_radps);
 }
 
 // The step's demand: the wheels' force, the consumers on the drive battery, the engine's cold, the
@@ -386,14 +434,18 @@ Demand step_demand(const VehicleParams& p, VehicleState& state, const StepInput&
   d.speeds.wheel_radps = d.wheel_radps;
   d.speeds.gearbox_output_radps = d.wheel_radps * p.drivetrain.final_drive_ratio;
   d.speeds.gearbox_input_radps = rpm_to_radps(d.gear.gearbox_speed_rpm);
-  d.max_discharge_w = max_terminal_discharge_w(h.battery, state.soc, dt_s);
-  d.max_charge_w = max_terminal_charge_w(h.battery, state.soc, dt_s);
+  d.open_circuit_v = open_circuit_voltage_v(h.battery, state.soc);
+  d.max_discharge_w = max_terminal_discharge_at_ocv_w(h.battery, state.soc, d.open_circuit_v, dt_s);
+  d.max_charge_w = max_terminal_charge_at_ocv_w(h.battery, state.soc, d.open_circuit_v, dt_s);
+  d.engine_limit_rpm = engine_speed_limit_rpm(p.engine);
   if (parallel && d.speed_mps >= kStandstillSpeed_mps) {
     d.output_nm = final_drive_input_nm(p.drivetrain, d.wheel_torque_nm);
     d.input_nm = gearbox_input_nm(p, d, d.output_nm);
     d.coupling = couple_engine(p.drivetrain, d.gear.gearbox_speed_rpm, d.input_nm, d.speed_mps, p.engine.idle_speed_rpm,
                                p.engine.max_torque_nm, d.gear.gear);
+    coupled_engine(p, d);
   }
+  if (!parallel) split_speed_bounds(p, d);
   return d;
 }
 
