@@ -227,7 +227,7 @@ namespace {
 
 void check_fitted_keys(const FittedReader& reader, const json& fitted) {
   // The keys fitted_json writes; the message lists them as "a, b, … or z".
-  static constexpr std::array<std::string_view, 11> kKeys = {"willans",
+  static constexpr std::array<std::string_view, 12> kKeys = {"willans",
                                                              "idle_speed_rpm",
                                                              "gears",
                                                              "thermal",
