@@ -31,6 +31,15 @@ constexpr double kPluginMinSoc = 0.15, kPluginMaxSoc = 0.95, kPluginTargetSoc = 
 // stronger (the Prius Prime 68 kW + MG1, the RAV4 Prime 134 kW front motor: about 0.06 kW/kg). Base
 // speed 3000 rpm, top speed 14000 rpm (the Prius's MG2: 207 N·m to 2450 rpm, 13500 rpm).
 constexpr double kHybridMotor_kw_per_kg = 0.035, kPluginMotor_kw_per_kg = 0.06;
+// A full hybrid with a stepped gearbox (P2: Hyundai's, Kia's, Ford's) has a smaller motor beside its
+// engine: Sonata 38 kW for 1650 kg, Sorento 44 kW for 1930 kg, Explorer 35 kW for 2400 kg (about
+// 0.015-0.023 kW/kg); 0.02 chosen on the EPA list's even hybrid rows (docs/validation.md).
+constexpr double kParallelHybridMotor_kw_per_kg = 0.02;
+// A power split's engine is an Atkinson-cycle engine built for it: Toyota's 2ZR-FXE (1.8 l, Prius
+// 2016) and A25A-FXS (2.5 l) reach 40 % and 41 % peak brake efficiency (Toyota's press releases,
+// December 2015 and 2016), where a conventional engine of the list reaches about 36 %: its Willans
+// conversion a scaled by this factor, chosen on the EPA list's even hybrid rows (docs/validation.md).
+constexpr double kAtkinsonConversionFactor = 0.40 / 0.36;
 constexpr double kMotorBaseSpeed_rpm = 3000.0, kMotorMaxSpeed_rpm = 14000.0;
 // The generator (MG1) of a power split: the Prius's 42 kW beside its 53 kW MG2, 10000 rpm.
 constexpr double kGeneratorOverMotorPower = 0.8, kGeneratorBaseSpeed_rpm = 3500.0, kGeneratorMaxSpeed_rpm = 10000.0;
@@ -91,8 +100,11 @@ void set_hybrid_machines(const VehicleSpec& spec, const VehicleParams& p, Hybrid
                          std::vector<std::string>& derived) {
   const bool plug_in = spec.powertrain == Powertrain::plugin_hybrid;
   const MotorSpec& ms = spec.motor;
-  const double motor_kw =
-      ms.rated_power_kw.value_or((plug_in ? kPluginMotor_kw_per_kg : kHybridMotor_kw_per_kg) * p.road_load.mass_kg);
+  const bool parallel = h.architecture == HybridArchitecture::parallel;
+  const double motor_kw_per_kg = plug_in    ? kPluginMotor_kw_per_kg
+                                 : parallel ? kParallelHybridMotor_kw_per_kg
+                                            : kHybridMotor_kw_per_kg;
+  const double motor_kw = ms.rated_power_kw.value_or(motor_kw_per_kg * p.road_load.mass_kg);
   if (!ms.rated_power_kw) derived.push_back(format("motor %.0f kW (from the test mass)", motor_kw));
   h.motor =
       generic_machine(motor_kw, ms.peak_torque_nm, kMotorBaseSpeed_rpm, ms.max_speed_rpm.value_or(kMotorMaxSpeed_rpm));
@@ -119,6 +131,11 @@ void set_hybrid_drive(const VehicleSpec& spec, VehicleParams& p, std::vector<std
     derived.push_back(
         format("hybrid architecture %s (from the transmission)", std::string(to_string(h.architecture)).c_str()));
   h.position = hs.motor_position.value_or(MotorPosition::p2);
+  if (h.architecture == HybridArchitecture::power_split) {
+    p.willans.a *= kAtkinsonConversionFactor;
+    derived.push_back(format("Atkinson-cycle engine: conversion %.2f times a conventional one's (power split)",
+                             kAtkinsonConversionFactor));
+  }
   set_hybrid_machines(spec, p, h, derived);
   set_hybrid_battery(spec, p, h, derived);
   h.engine_start_fuel_g = hs.engine_start_fuel_g.value_or(kStartFuel_g_per_l * p.engine.capacity_cc / 1000.0);
