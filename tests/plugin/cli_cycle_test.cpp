@@ -235,4 +235,30 @@ TEST(CliCycle, AHybridReportsItsChargeBalance) {
   EXPECT_NE(text.out.find("charge-balance corrected"), std::string::npos) << text.out;
 }
 
+// A generic hybrid from an EPA row (the Corolla Hybrid the electrification study uses, as
+// scripts/bench-epa writes it): its charge-balanced CO2 lies below its conventional twin's (the same
+// spec without the drive battery and motor) on both cycles, and above 40 g/km on the FTP-75, a floor
+// well below every hybrid the list measured (its lowest: 68 g/km).
+TEST(CliCycle, AGenericHybridFromAnEpaRowBeatsItsConventionalTwin) {
+  const std::string hybrid =
+      std::string(LAB2ROAD_SOURCE_DIR) + "/scenarios/hilly_town/studies/hybrid_compact.vehicle.json";
+  std::ifstream in(hybrid);
+  auto twin = nlohmann::json::parse(in);
+  twin["powertrain"] = "conventional";
+  twin["transmission"].erase("torque_converter");
+  const auto twin_path = temp_file("cycle_hybrid_twin.vehicle.json", twin.dump());
+  for (const std::string cycle : {"ftp75", "hwfet"}) {
+    const CliRun h = run("cycle --vehicle " + hybrid + " --cycle " + cycle + " --json", false);
+    const CliRun c = run("cycle --vehicle " + twin_path.string() + " --cycle " + cycle + " --json", false);
+    ASSERT_EQ(h.status, 0) << h.out;
+    ASSERT_EQ(c.status, 0) << c.out;
+    const double hybrid_gkm = nlohmann::json::parse(h.out)["charge_balance"]["corrected_co2_gkm"].get<double>();
+    const double conventional_gkm = nlohmann::json::parse(c.out)["co2_gkm"].get<double>();
+    EXPECT_LT(hybrid_gkm, conventional_gkm) << cycle;
+    if (cycle == "ftp75") {
+      EXPECT_GT(hybrid_gkm, 40.0);
+    }
+  }
+}
+
 }  // namespace
