@@ -120,13 +120,14 @@ TEST(Simulation, EveryEffectMovesCo2TheExpectedWay) {
   EXPECT_GT(run("auxiliary_load_constant", 0.5), hot_base);
   EXPECT_GT(run("altitude_engine", 0.05), high_base);
   EXPECT_GT(run("cold_start", 0.5), hot_base);
-  // high_load scales a calibrated extra (the generic model has none): the shape at factor 1, on US06.
+  // high_load scales a calibrated extra (the shape at factor 1, on US06); the generic model has none
+  // of its own, and the effect adds its engine type's shape times the strength.
   VehicleParams calibrated = base;
   calibrated.high_load = calibrated.high_load_shape;
   VehicleParams more = calibrated;
   set_effect(more.effects, "high_load", 0.5);
   EXPECT_GT(co2_gkm(more, "us06", {}), co2_gkm(calibrated, "us06", {}));
-  EXPECT_EQ(run("high_load", 0.5), hot_base) << "no extra to scale in the generic model";
+  EXPECT_GT(run("high_load", 0.5), hot_base) << "the engine type's shape, scaled, in the generic model";
   for (const auto& info : effect_catalogue()) {
     const double base_gkm = info.name == "altitude_engine" ? high_base : hot_base;
     EXPECT_EQ(run(info.name.data(), 0.0), base_gkm) << info.name << " at zero strength changes nothing";
