@@ -24,6 +24,8 @@ set_tests_properties(
   [=[Calibration.StartStopFromEngineOffPeriods]=]
   [=[Calibration.AMeasuredGearGivesTheRatiosAndTheShifts]=]
   [=[Diagnosis.LocatesTheGapWhereTheEffectActs]=]
+  [=[Diagnosis/HighLoadHiddenEffectTest.IsNamedAndShrinksTheGap/"gasoline_automatic"]=]
+  [=[Diagnosis/HighLoadHiddenEffectTest.IsNamedAndShrinksTheGap/"diesel_automatic"]=]
   [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/gasoline_manual_aero_drag  # GetParam() = gasoline_manual/aero_drag]=]
   [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/gasoline_manual_altitude_engine  # GetParam() = gasoline_manual/altitude_engine]=]
   [=[Diagnosis/HiddenEffectTest.IsTheBestCandidateAndIsNamed/gasoline_manual_auxiliary_load_ambient  # GetParam() = gasoline_manual/auxiliary_load_ambient]=]
