@@ -65,6 +65,16 @@ set_tests_properties(
   [=[Diagnosis/ElectricNoHiddenEffectTest.AnswersNone/"bolt_like"]=]
   [=[Diagnosis/ElectricNoHiddenEffectTest.AnswersNone/"model3_like"]=]
   [=[Diagnose.AnElectricCarsTripsAreComparedInBatteryEnergy]=]
+  # The slowest of the normal instrumented run on the clean clone of 2026-12-18 (CTestCostData): the
+  # winter diagnoses 132 and 54 s, the hybrid calibrations 11-17 s each, the high-load fit 25 s; with
+  # them the CI took 31 minutes here.
+  [=[Diagnosis/WinterColdStartTest.IsNamed/"gasoline_manual"]=]
+  [=[Diagnosis/WinterColdStartTest.IsNamed/"diesel_automatic"]=]
+  [=[Calibration.ScalesTheHighLoadExtraWhereTheTripReachesHighLoad]=]
+  [=[HybridDemoCalibration.FitsTheBatteryTheMotorTheEcmsAndTheEngine]=]
+  [=[HybridDemoCalibration.ReproducesEachPhasesCo2Within8PercentNotThe2PercentGoal]=]
+  [=[HybridDemoCalibration.FollowsTheStateOfChargeWithin35PointsRmsNotThe3PointGoal]=]
+  [=[CalibrateHybrid.WritesAModelWhoseCycleReproducesTheDemosPhases]=]
   PROPERTIES LABELS heavy_calibration)
 
 # The SUMO runs that take longest instrumented (CTestCostData of build-sanitize on a clean clone:
