@@ -150,13 +150,25 @@ std::optional<double> mean_absolute_error(const std::vector<double>& simulated, 
   return sum / static_cast<double>(n);
 }
 
+std::vector<std::size_t> step_samples(const Trip& trip, const TripResult& simulation) {
+  std::vector<std::size_t> samples;
+  samples.reserve(simulation.history.size());
+  std::size_t k = 0;
+  for (const StepRecord& record : simulation.history) {
+    while (k + 1 < trip.size() && record.time_s >= trip.time_s[k + 1] - 1e-9) ++k;
+    samples.push_back(k);
+  }
+  return samples;
+}
+
 SimulatedSignals simulated_per_sample(const Trip& trip, const TripResult& simulation) {
   const std::size_t n = trip.size();
   SimulatedSignals out{std::vector<double>(n, kNaN), std::vector<double>(n, kNaN), std::vector<double>(n, kNaN)};
   std::vector<double> weight(n, 0.0);
-  std::size_t k = 0;
-  for (const StepRecord& record : simulation.history) {
-    while (k + 1 < n && record.time_s >= trip.time_s[k + 1] - 1e-9) ++k;
+  const std::vector<std::size_t> at = step_samples(trip, simulation);
+  for (std::size_t s = 0; s < at.size(); ++s) {
+    const StepRecord& record = simulation.history[s];
+    const std::size_t k = at[s];
     if (weight[k] == 0.0) out.co2_gps[k] = out.engine_speed_rpm[k] = out.coolant_c[k] = 0.0;
     out.co2_gps[k] += record.output.co2_gps;
     out.engine_speed_rpm[k] += record.output.engine_speed_rpm;

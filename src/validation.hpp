@@ -93,6 +93,10 @@ ValidationSummary summarize(std::span<const TripValidation> trips);
 // Mean absolute difference over the trip samples where both are finite; none if there are none.
 std::optional<double> mean_absolute_error(const std::vector<double>& simulated, const std::vector<double>& measured);
 
+// For each simulated step of `simulation` (its history), the trip sample it falls in: the last sample
+// at or before the step's start (steps start at samples; a sample longer than a step holds several).
+std::vector<std::size_t> step_samples(const Trip& trip, const TripResult& simulation);
+
 // A trip's simulated signals per trip sample (the history is per step; steps start at samples).
 struct SimulatedSignals {
   std::vector<double> co2_gps, engine_speed_rpm, coolant_c;

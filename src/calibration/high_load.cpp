@@ -7,6 +7,7 @@
 #include "calibration/fits.hpp"
 #include "calibration/residuals.hpp"
 #include "io/text_format.hpp"
+#include "validation.hpp"
 
 namespace lab2road::calibration {
 
@@ -37,9 +38,10 @@ std::vector<HighLoadSample> high_load_samples(const Context& ctx) {
   for (const PreparedTrip& p : ctx.prepared) {
     if (!p.co2_usable) continue;
     const TripResult sim = simulate(model, p.trip, ctx.options.simulation, true);
-    std::size_t k = 0;
-    for (const StepRecord& r : sim.history) {
-      while (k + 1 < p.trip.size() && r.time_s >= p.trip.time_s[k + 1] - 1e-9) ++k;
+    const std::vector<std::size_t> at = step_samples(p.trip, sim);
+    for (std::size_t s = 0; s < at.size(); ++s) {
+      const StepRecord& r = sim.history[s];
+      const std::size_t k = at[s];
       const double extra = (r.output.high_load_multiplier - 1.0) / effect;
       if (!r.output.engine_on || r.output.fuel_cut || extra < kMinHighLoadExtra || !std::isfinite(p.co2_gps[k]))
         continue;

@@ -11,6 +11,7 @@
 
 #include "calibration/fits.hpp"
 #include "io/text_format.hpp"
+#include "validation.hpp"
 
 namespace lab2road::calibration {
 

@@ -13,6 +13,7 @@
 #include "electric_machine.hpp"
 #include "io/text_format.hpp"
 #include "units.hpp"
+#include "validation.hpp"
 
 namespace lab2road::calibration {
 

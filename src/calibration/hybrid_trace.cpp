@@ -48,15 +48,4 @@ HybridTrace hybrid_trace(const Trip& trip, const HybridParams& hybrid) {
   return trace;
 }
 
-std::vector<std::size_t> step_samples(const Trip& trip, const TripResult& result) {
-  std::vector<std::size_t> samples;
-  samples.reserve(result.history.size());
-  std::size_t k = 0;
-  for (const StepRecord& record : result.history) {
-    while (k + 1 < trip.size() && trip.time_s[k + 1] <= record.time_s + 1e-9) ++k;
-    samples.push_back(k);
-  }
-  return samples;
-}
-
 }  // namespace lab2road::calibration

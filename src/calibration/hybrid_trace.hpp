@@ -3,11 +3,9 @@
 // runs. Internal to the calibration.
 #pragma once
 
-#include <cstddef>
 #include <vector>
 
 #include "hybrid_drive.hpp"
-#include "simulation.hpp"
 #include "trip.hpp"
 
 namespace lab2road::calibration {
@@ -32,8 +30,5 @@ double pack_capacity_ah(const BatteryParams& battery);
 // has no drive_battery_current_a or no drive_battery_voltage_v (CO2MPAS: drive_battery_currents_A,
 // drive_battery_voltages_V).
 HybridTrace hybrid_trace(const Trip& trip, const HybridParams& hybrid);
-
-// For each simulated step of `result` (its history), the trip sample it starts at.
-std::vector<std::size_t> step_samples(const Trip& trip, const TripResult& result);
 
 }  // namespace lab2road::calibration

@@ -10,6 +10,7 @@
 #include "io/text_format.hpp"
 #include "signal_quality.hpp"
 #include "units.hpp"
+#include "validation.hpp"
 
 namespace lab2road::calibration {
 
@@ -34,10 +35,10 @@ FuelSteps fuel_steps(const Context& ctx, const PreparedTrip& p, const TripResult
   const Trip& t = p.trip;
   FuelSteps steps;
   const double co2_per_fuel = ctx.params.fuel_constants.co2_g_per_fuel_g;
-  std::size_t k = 0;
+  const std::vector<std::size_t> at = step_samples(t, sim);
   for (std::size_t s = 0; s < sim.history.size(); ++s) {
     const StepRecord& r = sim.history[s];
-    while (k + 1 < t.size() && r.time_s >= t.time_s[k + 1] - 1e-9) ++k;
+    const std::size_t k = at[s];
     const double next_s = s + 1 < sim.history.size() ? sim.history[s + 1].time_s : t.time_s.back();
     // The coolant at the step's start, as the step uses it.
     const double coolant_c = s == 0 ? sim.start_coolant_c : sim.history[s - 1].output.coolant_c;

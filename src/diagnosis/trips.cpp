@@ -28,9 +28,10 @@ void per_sample_inputs(const Simulated& s, const Trip& trip, double rated_power_
   const std::size_t n = trip.size();
   for (auto* v : {&t.accel_mps2, &t.grade_pct, &t.altitude_m, &t.ambient_c, &t.coolant_c, &t.engine_load})
     v->assign(n, kNaN);
-  std::size_t k = 0;
-  for (const StepRecord& r : s.result.history) {
-    while (k + 1 < n && r.time_s >= trip.time_s[k + 1] - 1e-9) ++k;
+  const std::vector<std::size_t> at = step_samples(trip, s.result);
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const StepRecord& r = s.result.history[i];
+    const std::size_t k = at[i];
     if (std::isfinite(t.accel_mps2[k])) continue;  // the first step of the interval stands for it
     t.accel_mps2[k] = r.input.accel_mps2;
     t.grade_pct[k] = r.input.grade_pct;
@@ -44,11 +45,10 @@ void per_sample_inputs(const Simulated& s, const Trip& trip, double rated_power_
 std::vector<double> simulated_battery_terminal_kw(const Trip& trip, const TripResult& simulation) {
   const std::size_t n = trip.size();
   std::vector<double> kw(n, 0.0), steps(n, 0.0);
-  std::size_t k = 0;
-  for (const StepRecord& r : simulation.history) {
-    while (k + 1 < n && r.time_s >= trip.time_s[k + 1] - 1e-9) ++k;
-    kw[k] += r.output.battery_terminal_kw;
-    steps[k] += 1.0;
+  const std::vector<std::size_t> at = step_samples(trip, simulation);
+  for (std::size_t s = 0; s < at.size(); ++s) {
+    kw[at[s]] += simulation.history[s].output.battery_terminal_kw;
+    steps[at[s]] += 1.0;
   }
   for (std::size_t i = 0; i < n; ++i) kw[i] = steps[i] > 0.0 ? kw[i] / steps[i] : kNaN;
   return kw;

@@ -90,6 +90,23 @@ TEST(Summary, IsThePapersTable5) {
   EXPECT_EQ(summarize(trips).trips, 2u);
 }
 
+TEST(StepSamples, EachStepFallsInTheLastSampleAtOrBeforeItsStart) {
+  // Samples at 0, 1 and 3 s; steps of 0.5 s, one a rounding short of the sample at 1 s.
+  Trip trip = constant_trip(3, 20.0);
+  trip.time_s = {0.0, 1.0, 3.0};
+  TripResult simulation;
+  for (const double t_s : {0.0, 0.5, 1.0 - 1e-12, 1.5, 2.0, 2.5, 3.0}) simulation.history.push_back({t_s, {}, {}});
+  const std::vector<std::size_t> expected = {0, 0, 1, 1, 1, 1, 2};
+  EXPECT_EQ(step_samples(trip, simulation), expected);
+  // The per-sample signals average the steps a sample holds.
+  for (std::size_t s = 0; s < simulation.history.size(); ++s)
+    simulation.history[s].output.co2_gps = static_cast<double>(s);
+  const SimulatedSignals signals = simulated_per_sample(trip, simulation);
+  EXPECT_DOUBLE_EQ(signals.co2_gps[0], 0.5);
+  EXPECT_DOUBLE_EQ(signals.co2_gps[1], 3.5);
+  EXPECT_DOUBLE_EQ(signals.co2_gps[2], 6.0);
+}
+
 TEST(ValidateTrip, AModelAgainstItsOwnSimulationHasNoError) {
   const VehicleParams car = test::small_gasoline();
   Trip trip = test::cycle("wltc3b").segments.front().trip;

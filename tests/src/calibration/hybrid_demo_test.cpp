@@ -16,6 +16,7 @@
 #include "calibration/hybrid_trace.hpp"
 #include "io/bags_csv.hpp"
 #include "io/trip_csv.hpp"
+#include "validation.hpp"
 
 namespace lab2road {
 namespace {
@@ -74,7 +75,7 @@ TEST(HybridDemoCalibration, FollowsTheStateOfChargeWithin35PointsRmsNotThe3Point
   options.record_history = true;
   VehicleState state = initial_state(d.result.params, start_coolant_c(d.measured.trip, options));
   const TripResult sim = simulate_trip(d.result.params, state, d.measured.trip, options);
-  const std::vector<std::size_t> at = calibration::step_samples(d.measured.trip, sim);
+  const std::vector<std::size_t> at = step_samples(d.measured.trip, sim);
   double worst = 0.0, sum_sq = 0.0;
   for (std::size_t j = 0; j < sim.history.size(); ++j) {
     const std::size_t next = std::min(at[j] + 1, trace.soc.size() - 1);
