@@ -182,6 +182,8 @@ void replay_timestep(ReplayState& replay, const pugi::xml_node timestep, double 
     input.grade_pct = std::clamp(100.0 * std::tan(slope_rad), -kMaxGrade_pct, kMaxGrade_pct);
     input.altitude_m = vehicle.attribute("z").as_double() + environment.altitude_offset_m;
     input.ambient_c = environment.ambient_c;
+    input.air_conditioning = environment.air_conditioning;
+    input.relative_humidity = environment.relative_humidity;
     const std::string lane = vehicle.attribute("lane").value();
     // Junction-internal lanes (":…") count to the edge the vehicle came from.
     if (lane.empty() || lane[0] != ':' || running.edge(*i) == kNoEdge) {

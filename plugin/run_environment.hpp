@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "air_conditioning.hpp"
 #include "effects.hpp"
 #include "fleet.hpp"
 #include "road_load.hpp"
@@ -18,6 +19,11 @@ struct RunEnvironment {
   double ambient_c = 20.0;
   double altitude_offset_m = 0.0;         // added to the network's heights
   std::optional<double> start_coolant_c;  // default: the ambient (every trip a cold start)
+  // The A/C of every car (docs/model.md, "Air conditioning"): off, on from the car's automatic
+  // threshold (25 °C), or on whenever the ambient is above the cabin's set point; the humidity sets
+  // its latent load.
+  AcMode air_conditioning = AcMode::off;
+  double relative_humidity = kDefaultRelativeHumidity;
   Effects effects;
   std::vector<std::string> effect_assignments;  // as given, for the summary
   std::filesystem::path fleet_file;

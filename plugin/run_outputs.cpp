@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "enum_names.hpp"
 #include "io/atomic_file.hpp"
 #include "io/output_text.hpp"
 #include "io/text_format.hpp"
@@ -243,6 +244,8 @@ nlohmann::json environment_json(const RunEnvironment& environment) {
           {"mass_kg_override", mass ? nlohmann::json(*mass) : nlohmann::json(nullptr)},
           {"road_load_override", road_load},
           {"ambient_c", environment.ambient_c},
+          {"ac", enum_name(kAcModeNames, environment.air_conditioning)},
+          {"humidity_pct", 100.0 * environment.relative_humidity},
           {"altitude_offset_m", environment.altitude_offset_m},
           {"start_coolant_c", environment.departure_coolant_c()},
           {"effects", environment.effect_assignments},

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "effects.hpp"
+#include "enum_names.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
 #include "io/json_text.hpp"
@@ -65,17 +66,50 @@ std::map<std::string, double> read_speed_limits(const json& limits, const std::s
   return speed_limits_kmh;
 }
 
+std::map<std::string, double> read_effects(const json& effects, const std::string& prefix, const std::string& source) {
+  if (!effects.is_object()) throw InputError(source, "key '" + prefix + "effects'", "expected {effect: strength}");
+  std::map<std::string, double> strengths;
+  for (const auto& [name, value] : effects.items()) {
+    if (find_effect(name) == nullptr) {
+      throw InputError(source, "key '" + prefix + "effects." + name + "'",
+                       "unknown effect; expected one of: " + effect_names());
+    }
+    if (!value.is_number() || !std::isfinite(value.get<double>())) {
+      throw InputError(source, "key '" + prefix + "effects." + name + "'", "expected a number (the strength)");
+    }
+    try {
+      Effects checked;  // the strength's range, as a run checks it, said with the key
+      set_effect(checked, name, value.get<double>());
+    } catch (const std::invalid_argument& error) {
+      throw InputError(source, "key '" + prefix + "effects." + name + "'", error.what());
+    }
+    strengths[name] = value.get<double>();
+  }
+  return strengths;
+}
+
+// As run's --ac and --humidity-pct (plugin/cli/environment_options.hpp).
+void read_climate(const json& obj, const std::string& prefix, const std::string& source, RunChanges& c) {
+  if (obj.contains("ac")) {
+    const json& ac = obj.at("ac");
+    c.ac = ac.is_string() ? enum_from_name<AcMode>(kAcModeNames, ac.get<std::string>()) : std::nullopt;
+    if (!c.ac) throw InputError(source, "key '" + prefix + "ac'", "expected \"off\", \"automatic\" or \"on\"");
+  }
+  if (obj.contains("humidity_pct")) c.humidity_pct = number(obj, prefix, "humidity_pct", 0, 100, source);
+}
+
 RunChanges read_changes(const json& obj, const std::string& where, const std::filesystem::path& file) {
   const std::string source = file.string();
   if (!obj.is_object()) throw InputError(source, "key '" + where + "'", "expected an object of changes");
   static const std::set<std::string> kKeys = {
-      "name",    "ambient_c", "altitude_offset_m", "start_coolant_c",   "demand_scale",
-      "effects", "fleet",     "speed_limits",      "grid_co2_g_per_kwh"};
+      "name",        "ambient_c", "altitude_offset_m", "start_coolant_c",    "demand_scale",
+      "effects",     "fleet",     "speed_limits",      "grid_co2_g_per_kwh", "ac",
+      "humidity_pct"};
   for (const auto& [key, value] : obj.items()) {
     if (!kKeys.count(key)) {
       throw InputError(source, "key '" + where + "." + key + "'",
                        "unknown; expected name, ambient_c, altitude_offset_m, start_coolant_c, demand_scale, effects, "
-                       "fleet, speed_limits or grid_co2_g_per_kwh");
+                       "fleet, speed_limits, grid_co2_g_per_kwh, ac or humidity_pct");
     }
   }
   RunChanges c;
@@ -88,26 +122,8 @@ RunChanges read_changes(const json& obj, const std::string& where, const std::fi
   // As run's --grid-co2-g-per-kwh (plugin/cli/option_ranges.hpp, kGridCo2Option).
   if (obj.contains("grid_co2_g_per_kwh"))
     c.grid_co2_g_per_kwh = number(obj, prefix, "grid_co2_g_per_kwh", 0, 2000, source);
-  if (obj.contains("effects")) {
-    const json& effects = obj.at("effects");
-    if (!effects.is_object()) throw InputError(source, "key '" + prefix + "effects'", "expected {effect: strength}");
-    for (const auto& [name, value] : effects.items()) {
-      if (find_effect(name) == nullptr) {
-        throw InputError(source, "key '" + prefix + "effects." + name + "'",
-                         "unknown effect; expected one of: " + effect_names());
-      }
-      if (!value.is_number() || !std::isfinite(value.get<double>())) {
-        throw InputError(source, "key '" + prefix + "effects." + name + "'", "expected a number (the strength)");
-      }
-      try {
-        Effects checked;  // the strength's range, as a run checks it, said with the key
-        set_effect(checked, name, value.get<double>());
-      } catch (const std::invalid_argument& error) {
-        throw InputError(source, "key '" + prefix + "effects." + name + "'", error.what());
-      }
-      c.effects[name] = value.get<double>();
-    }
-  }
+  read_climate(obj, prefix, source, c);
+  if (obj.contains("effects")) c.effects = read_effects(obj.at("effects"), prefix, source);
   if (obj.contains("speed_limits")) c.speed_limits_kmh = read_speed_limits(obj.at("speed_limits"), prefix, source);
   if (obj.contains("fleet")) {
     if (!obj.at("fleet").is_string()) throw InputError(source, "key '" + prefix + "fleet'", "expected a file name");
@@ -128,6 +144,8 @@ RunChanges on_top(RunChanges base, const RunChanges& variant) {
   if (variant.start_coolant_c) base.start_coolant_c = variant.start_coolant_c;
   if (variant.demand_scale) base.demand_scale = variant.demand_scale;
   if (variant.grid_co2_g_per_kwh) base.grid_co2_g_per_kwh = variant.grid_co2_g_per_kwh;
+  if (variant.ac) base.ac = variant.ac;
+  if (variant.humidity_pct) base.humidity_pct = variant.humidity_pct;
   for (const auto& [name, strength] : variant.effects) base.effects[name] = strength;
   if (variant.fleet) base.fleet = variant.fleet;
   for (const auto& [target, kmh] : variant.speed_limits_kmh) base.speed_limits_kmh[target] = kmh;
@@ -137,8 +155,8 @@ RunChanges on_top(RunChanges base, const RunChanges& variant) {
 bool same(const RunChanges& a, const RunChanges& b) {
   return a.ambient_c == b.ambient_c && a.altitude_offset_m == b.altitude_offset_m &&
          a.start_coolant_c == b.start_coolant_c && a.demand_scale == b.demand_scale &&
-         a.grid_co2_g_per_kwh == b.grid_co2_g_per_kwh && a.effects == b.effects && a.fleet == b.fleet &&
-         a.speed_limits_kmh == b.speed_limits_kmh;
+         a.grid_co2_g_per_kwh == b.grid_co2_g_per_kwh && a.ac == b.ac && a.humidity_pct == b.humidity_pct &&
+         a.effects == b.effects && a.fleet == b.fleet && a.speed_limits_kmh == b.speed_limits_kmh;
 }
 
 // A variant's name is a directory under --out and a field of comparison.csv and of diff_NAME.xml:
@@ -159,6 +177,38 @@ std::string number_text(double x) {
   out.precision(10);
   out << x;
   return out.str();
+}
+
+std::vector<int> read_seeds(const json& seeds, const std::string& source) {
+  if (!seeds.is_array() || seeds.empty()) throw InputError(source, "key 'seeds'", "expected a list of integers");
+  std::vector<int> out;
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const json& s = seeds[k];
+    const std::string key = "key 'seeds[" + std::to_string(k) + "]'";
+    if (!s.is_number_integer()) throw InputError(source, key, "expected integers, got " + describe_json(s));
+    // SUMO's --seed is an int: a larger one would wrap to a negative seed.
+    const bool in_range = s.is_number_unsigned() ? s.get<std::uint64_t>() <= kMaxSeed : s.get<std::int64_t>() >= 0;
+    if (!in_range) throw InputError(source, key, "seed " + s.dump() + " is outside 0.." + std::to_string(kMaxSeed));
+    out.push_back(static_cast<int>(s.get<std::int64_t>()));
+  }
+  if (std::set<int>(out.begin(), out.end()).size() != out.size())
+    throw InputError(source, "key 'seeds'", "a seed appears twice");
+  return out;
+}
+
+// What run refuses of --ac (plugin/cli/environment_options.hpp), said with the key: of a run (the
+// baseline, or a variant with the baseline's changes), a humidity_pct without an A/C that is on (it
+// acts only through the A/C), and the A/C beside the auxiliary_load_ambient effect (the same compressor
+// twice).
+void check_climate(const RunChanges& changes, const std::string& where, const std::string& source) {
+  if (changes.humidity_pct && changes.ac.value_or(AcMode::off) == AcMode::off) {
+    throw InputError(source, "key '" + where + ".humidity_pct'",
+                     "takes effect only through the A/C; expected \"ac\": \"automatic\" or \"on\" with it");
+  }
+  if (changes.ac.value_or(AcMode::off) != AcMode::off && changes.effects.count("auxiliary_load_ambient")) {
+    throw InputError(source, "key '" + where + ".effects.auxiliary_load_ambient'",
+                     "the A/C is modelled by \"ac\"; both would count the compressor twice");
+  }
 }
 
 }  // namespace
@@ -185,29 +235,11 @@ Study parse_study(const std::string& text, const std::filesystem::path& path) {
         source, "key 'scenario'",
         "no such SUMO configuration: " + study.scenario.string() + (error ? " (" + error.message() + ")" : ""));
   }
-  if (root.contains("seeds")) {
-    const json& seeds = root.at("seeds");
-    if (!seeds.is_array() || seeds.empty()) throw InputError(source, "key 'seeds'", "expected a list of integers");
-    for (std::size_t k = 0; k < seeds.size(); ++k) {
-      const json& s = seeds[k];
-      const std::string key = "key 'seeds[" + std::to_string(k) + "]'";
-      if (!s.is_number_integer()) throw InputError(source, key, "expected integers, got " + describe_json(s));
-      // SUMO's --seed is an int: a larger one would wrap to a negative seed.
-      const bool in_range = s.is_number_unsigned() ? s.get<std::uint64_t>() <= kMaxSeed : s.get<std::int64_t>() >= 0;
-      if (!in_range) {
-        throw InputError(source, key, "seed " + s.dump() + " is outside 0.." + std::to_string(kMaxSeed));
-      }
-      study.seeds.push_back(static_cast<int>(s.get<std::int64_t>()));
-    }
-    if (std::set<int>(study.seeds.begin(), study.seeds.end()).size() != study.seeds.size()) {
-      throw InputError(source, "key 'seeds'", "a seed appears twice");
-    }
-  } else {
-    study.seeds = {1};
-  }
+  study.seeds = root.contains("seeds") ? read_seeds(root.at("seeds"), source) : std::vector<int>{1};
   if (root.contains("end_s")) study.end_s = number(root, "", "end_s", 1, 1e7, source);
   const RunChanges baseline =
       root.contains("baseline") ? read_changes(root.at("baseline"), "baseline", study.file) : RunChanges{};
+  check_climate(baseline, "baseline", source);
   study.variants.push_back({"baseline", baseline});
   if (!root.contains("variants") || !root.at("variants").is_array() || root.at("variants").empty()) {
     throw InputError(source, "key 'variants'", "missing; expected a list of variants, each with a name and changes");
@@ -224,6 +256,7 @@ Study parse_study(const std::string& text, const std::filesystem::path& path) {
     if (!names.insert(name).second)
       throw InputError(source, "key '" + where + ".name'", "'" + name + "' appears twice");
     const RunChanges changes = on_top(baseline, read_changes(v, where, study.file));
+    check_climate(changes, where, source);
     if (same(changes, baseline)) {
       throw InputError(source, "key '" + where + "'", "variant '" + name + "' changes nothing against the baseline");
     }
@@ -258,6 +291,8 @@ std::vector<StudyRun> study_runs(const Study& study, const std::filesystem::path
       if (c.start_coolant_c) a.insert(a.end(), {"--start-coolant-c", number_text(*c.start_coolant_c)});
       if (c.demand_scale) a.insert(a.end(), {"--demand-scale", number_text(*c.demand_scale)});
       if (c.grid_co2_g_per_kwh) a.insert(a.end(), {"--grid-co2-g-per-kwh", number_text(*c.grid_co2_g_per_kwh)});
+      if (c.ac) a.insert(a.end(), {"--ac", std::string(enum_name(kAcModeNames, *c.ac))});
+      if (c.humidity_pct) a.insert(a.end(), {"--humidity-pct", number_text(*c.humidity_pct)});
       for (const auto& [name, strength] : c.effects)
         a.insert(a.end(), {"--effect", name + "=" + number_text(strength)});
       if (c.fleet) a.push_back("--fleet=" + c.fleet->string());

@@ -9,18 +9,22 @@
 #include <string>
 #include <vector>
 
+#include "air_conditioning.hpp"
+
 namespace lab2road {
 
 // What a variant changes in the run; unset keeps the baseline's.
 struct RunChanges {
   std::optional<double> ambient_c, altitude_offset_m, start_coolant_c, demand_scale;
   std::optional<double> grid_co2_g_per_kwh;        // --grid-co2-g-per-kwh: the electricity's CO2
+  std::optional<AcMode> ac;                        // --ac: every car's A/C
+  std::optional<double> humidity_pct;              // --humidity-pct: the A/C's latent load (with ac)
   std::map<std::string, double> effects;           // catalogue id → strength
   std::optional<std::filesystem::path> fleet;      // a --fleet mapping file (absolute)
   std::map<std::string, double> speed_limits_kmh;  // "edge:ID", "type:TYPE" or "all" → km/h
   bool empty() const {
-    return !ambient_c && !altitude_offset_m && !start_coolant_c && !demand_scale && !grid_co2_g_per_kwh &&
-           effects.empty() && !fleet && speed_limits_kmh.empty();
+    return !ambient_c && !altitude_offset_m && !start_coolant_c && !demand_scale && !grid_co2_g_per_kwh && !ac &&
+           !humidity_pct && effects.empty() && !fleet && speed_limits_kmh.empty();
   }
 };
 

@@ -6,6 +6,8 @@
 // steady state: the pull-down of a hot-soaked cabin is not modelled.
 #pragma once
 
+#include <array>
+
 namespace lab2road {
 
 // The A/C of one car. generic_air_conditioning() has the generic values of a mid-size passenger car;
@@ -30,6 +32,7 @@ AirConditioningParams generic_air_conditioning();
 // Whether the A/C runs: `automatic` turns it on when the ambient reaches auto_on_ambient_c (a climate
 // control asked to cool), `on` whenever the ambient is above the cabin set point, `off` never.
 enum class AcMode { off, automatic, on };
+inline constexpr std::array<const char*, 3> kAcModeNames = {"off", "automatic", "on"};  // enum_names.hpp
 
 inline constexpr double kDefaultRelativeHumidity = 0.40;
 

@@ -215,16 +215,6 @@ void print_charge_balance(const ChargeBalance& b) {
               b.corrected_co2_gkm, b.k_co2_g_per_wh);
 }
 
-// --humidity-pct: dry to saturated air.
-constexpr Range kHumidityOption{0, 100, "%"};
-
-AcMode ac_mode(const std::string& name) {
-  if (name == "off") return AcMode::off;
-  if (name == "automatic") return AcMode::automatic;
-  if (name == "on") return AcMode::on;
-  throw std::invalid_argument("--ac: unknown mode '" + name + "'; expected one of: off, automatic, on");
-}
-
 // The run's options from the command line; the test cell it names (ambient, humidity, A/C) overrides
 // the procedure's (SC03's 35 °C, 40 %, A/C on).
 SimulationOptions simulation_options(const po::variables_map& vm, double step_s, bool history) {
@@ -233,7 +223,7 @@ SimulationOptions simulation_options(const po::variables_map& vm, double step_s,
   sim.ambient_c = checked_option(vm, "ambient-c", kAmbientOption);
   sim.start_coolant_c = checked_option(vm, "start-coolant-c", kStartCoolantOption);
   if (const auto pct = checked_option(vm, "humidity-pct", kHumidityOption)) sim.relative_humidity = *pct / 100.0;
-  if (vm.count("ac")) sim.air_conditioning = ac_mode(vm["ac"].as<std::string>());
+  if (vm.count("ac")) sim.air_conditioning = ac_mode_option(vm["ac"].as<std::string>());
   sim.record_history = history;
   return sim;
 }

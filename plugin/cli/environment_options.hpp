@@ -12,7 +12,7 @@
 namespace lab2road::cli {
 
 struct EnvironmentArguments {
-  std::string fleet_file, on_missing = "error";
+  std::string fleet_file, on_missing = "error", ac = "off";
   std::vector<std::string> effects;
   RoadLoadArguments road_load;
 };
@@ -26,6 +26,9 @@ inline void add_environment_options(boost::program_options::options_description&
       "altitude-offset-m", po::value(&environment.altitude_offset_m)->default_value(0.0),
       "added to the network's heights, m (a town at altitude)")(
       "start-coolant-c", po::value<double>(), "coolant temperature at departure, °C (default: ambient, a cold start)")(
+      "ac", po::value(&arguments.ac)->default_value("off"),
+      "every car's A/C: off, automatic (on from 25 °C) or on (whenever the ambient is above the cabin's 22 °C)")(
+      "humidity-pct", po::value<double>(), "relative humidity, %, for the A/C's latent load (default 40; with --ac)")(
       "effect", po::value(&arguments.effects)->composing(),
       ("an effect for the whole fleet, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())(
       "fleet", po::value(&arguments.fleet_file),
@@ -38,6 +41,21 @@ inline void add_environment_options(boost::program_options::options_description&
       "the grid's CO2 per kWh at the wall, g/kWh: electric vehicles' electricity_co2_g beside the tailpipe co2_g "
       "(never added into it); 0: none (tank-to-wheel only)");
   add_road_load_options(options, arguments.road_load);
+}
+
+// --ac and --humidity-pct. The humidity acts only through the A/C: without it, an error.
+inline void apply_climate_options(const boost::program_options::variables_map& vm,
+                                  const EnvironmentArguments& arguments, RunEnvironment& environment) {
+  environment.air_conditioning = ac_mode_option(arguments.ac);
+  if (const auto pct = checked_option(vm, "humidity-pct", kHumidityOption)) {
+    if (environment.air_conditioning == AcMode::off)
+      throw std::invalid_argument("--humidity-pct: takes effect only through the A/C; add --ac automatic or --ac on");
+    environment.relative_humidity = *pct / 100.0;
+  }
+  // The catalogue's stand-in for the A/C beside the A/C itself would count the compressor twice.
+  if (environment.air_conditioning != AcMode::off && environment.effects.auxiliary_load_ambient_kw_per_k != 0.0)
+    throw std::invalid_argument(
+        "--effect auxiliary_load_ambient: the A/C is modelled by --ac; both would count the compressor twice");
 }
 
 // After notify(): checks and converts what the strings say. Throws std::invalid_argument.
@@ -57,6 +75,7 @@ inline void apply_environment_options(const boost::program_options::variables_ma
   environment.fleet_file = arguments.fleet_file;
   for (const std::string& effect : arguments.effects) set_effect_from_assignment(environment.effects, effect);
   environment.effect_assignments = arguments.effects;
+  apply_climate_options(vm, arguments, environment);
   environment.road_load_override = road_load_override(vm, arguments.road_load);
 }
 

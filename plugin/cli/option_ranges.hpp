@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "air_conditioning.hpp"
+#include "enum_names.hpp"
 #include "io/range.hpp"
 
 namespace lab2road::cli {
@@ -25,6 +27,7 @@ inline constexpr Range kJobsOption{1, 256, "-"};                // study --jobs:
 // --grid-co2-g-per-kwh: a grid's CO2 per kWh at the socket, from none (hydro, nuclear: 0, as the
 // default asks for none) past a coal-fired grid's ~1100 g/kWh.
 inline constexpr Range kGridCo2Option{0, 2000, "g/kWh"};
+inline constexpr Range kHumidityOption{0, 100, "%"};  // --humidity-pct: dry to saturated air
 // --mass-kg and --road-load as a car's spec keys (src/io/vehicle_json.cpp, kCarRanges): they set a
 // car's test conditions (a PEMS trip's mass, a coast-down's coefficients).
 inline constexpr Range kMassOption{300, 6000, "kg"};
@@ -56,6 +59,12 @@ inline std::optional<double> checked_option(const boost::program_options::variab
                                             const Range& range) {
   if (!vm.count(name)) return std::nullopt;
   return checked_option(name, vm[name].as<double>(), range);
+}
+
+// --ac: the A/C's mode by its name. Throws std::invalid_argument naming the option and the modes.
+inline AcMode ac_mode_option(const std::string& name) {
+  if (const auto mode = enum_from_name<AcMode>(kAcModeNames, name)) return *mode;
+  throw std::invalid_argument("--ac: unknown mode '" + name + "'; expected one of: off, automatic, on");
 }
 
 }  // namespace lab2road::cli

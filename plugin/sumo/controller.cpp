@@ -384,6 +384,8 @@ void read_vehicle_input(ScenarioRun& run, std::size_t i, const libsumo::Subscrip
   input.altitude_m = edge.height_m(track.edge_position_m) + run.environment.altitude_offset_m;
   run.climb_m += input.grade_pct / 100.0 * input.speed_mps * dt_s;
   input.ambient_c = run.environment.ambient_c;
+  input.air_conditioning = run.environment.air_conditioning;
+  input.relative_humidity = run.environment.relative_humidity;
 }
 
 // SUMO's own CO2 where it is asked for: the rate of a vehicle on SUMO's model (--on-missing sumo),

@@ -102,6 +102,22 @@ TEST(RunElectric, ElectricVehiclesDrawElectricityAndCombustionCarsNone) {
   EXPECT_EQ(classes["passenger"]["electricity_wh"].get<double>(), 0.0);
 }
 
+TEST(RunElectric, TheAcOfAnElectricCarDrawsFromItsBattery) {
+  // On a hot day the electric compressor's load comes out of the drive battery: more kWh for every
+  // electric class, more CO2 for the combustion cars, whose compressor is on the crankshaft.
+  const ElectricRun hot = run_into("hot", "--end 240 --interval 60 --ambient-c 35");
+  const ElectricRun ac = run_into("hot_ac", "--end 240 --interval 60 --ambient-c 35 --ac on");
+  ASSERT_EQ(hot.cli.status, 0) << hot.cli.out;
+  ASSERT_EQ(ac.cli.status, 0) << ac.cli.out;
+  for (const char* name : {"electric_passenger", "electric_delivery", "electric_bus"}) {
+    EXPECT_GT(ac.summary["classes"][name]["electricity_wh"].get<double>(),
+              hot.summary["classes"][name]["electricity_wh"].get<double>())
+        << name;
+  }
+  EXPECT_GT(ac.summary["classes"]["passenger"]["co2_g"].get<double>(),
+            hot.summary["classes"]["passenger"]["co2_g"].get<double>());
+}
+
 TEST(RunElectric, SumosBatteryCapacityIsTheModelsPack) {
   const ElectricRun& run = tank_to_wheel();
   ASSERT_EQ(run.cli.status, 0) << run.cli.out;

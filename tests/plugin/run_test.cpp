@@ -139,6 +139,21 @@ TEST(Run, FleetEffectsChangeTheTotalsTheExpectedWay) {
   EXPECT_LT(summary(run_scenario("warm", kHill + " --start-coolant-c 85"))["totals"]["co2_g"].get<double>(), base);
 }
 
+TEST(Run, TheAcTakesItsLoadFromTheAmbientAndTheHumidity) {
+  auto co2_g = [](const std::filesystem::path& out) { return summary(out)["totals"]["co2_g"].get<double>(); };
+  const double hot = co2_g(run_scenario("hot_no_ac", kHill + " --ambient-c 35"));
+  const auto ac = run_scenario("hot_ac", kHill + " --ambient-c 35 --ac automatic");
+  EXPECT_GT(co2_g(ac), hot * 1.01);  // the compressor's kilowatt on a small car's light load
+  EXPECT_EQ(summary(ac)["parameters"]["ac"], "automatic");
+  EXPECT_DOUBLE_EQ(summary(ac)["parameters"]["humidity_pct"].get<double>(), 40.0);
+  // Wetter air condenses on the coil: more latent heat, more compressor work.
+  EXPECT_GT(co2_g(run_scenario("hot_ac_humid", kHill + " --ambient-c 35 --ac automatic --humidity-pct 80")), co2_g(ac));
+  // Automatic waits for 25 °C; on runs whenever the ambient is above the cabin's set point.
+  const double mild = co2_g(run_scenario("mild_no_ac", kHill + " --ambient-c 24"));
+  EXPECT_DOUBLE_EQ(co2_g(run_scenario("mild_ac_auto", kHill + " --ambient-c 24 --ac automatic")), mild);
+  EXPECT_GT(co2_g(run_scenario("mild_ac_on", kHill + " --ambient-c 24 --ac on")), mild);
+}
+
 TEST(Run, OptionsFromAConfigFileEqualTheCommandLine) {
   const auto config =
       temp_file("hot_day.cfg", "ambient-c = 35\neffect = auxiliary_load_ambient=0.1\neffect = payload_mass=100\n");
@@ -452,6 +467,10 @@ TEST(Run, BadInputFailsClearly) {
                .string(),
        "typo_fleet.csv: line 1: vType 'unmaped' is not in the scenario"},
       {"run " + kHill + " --out " + out + " --on-missing maybe", "--on-missing"},
+      {"run " + kHill + " --out " + out + " --ac sometimes", "--ac: unknown mode 'sometimes'"},
+      {"run " + kHill + " --out " + out + " --ambient-c 35 --humidity-pct 60", "--humidity-pct: takes effect only"},
+      {"run " + kHill + " --out " + out + " --ac on --humidity-pct 120", "--humidity-pct: 120"},
+      {"run " + kHill + " --out " + out + " --ac on --effect auxiliary_load_ambient=0.1", "count the compressor twice"},
   };
   for (const auto& c : cases) {
     const CliRun r = run_cli(c.arguments);

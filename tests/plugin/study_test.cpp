@@ -86,6 +86,41 @@ TEST(Study, TheGridIntensityIsARunArgumentAndOutOfRangeNamesTheKey) {
   }
 }
 
+TEST(Study, TheAcAndTheHumidityAreRunArgumentsAndTheHumidityNeedsTheAc) {
+  const Study study = parse_study(R"({"scenario": "hill.sumocfg", "baseline": {"ambient_c": 32, "ac": "automatic"},
+      "variants": [{"name": "humid", "humidity_pct": 80}, {"name": "off", "ac": "off"}]})",
+                                  kStudy);
+  const std::vector<StudyRun> runs = study_runs(study, "/tmp/out");
+  ASSERT_EQ(runs.size(), 3u);
+  auto after = [](const StudyRun& run, const char* option) {
+    const auto at = std::find(run.arguments.begin(), run.arguments.end(), option);
+    return at == run.arguments.end() || at + 1 == run.arguments.end() ? std::string("(none)") : *(at + 1);
+  };
+  EXPECT_EQ(after(runs[0], "--ac"), "automatic");
+  EXPECT_EQ(after(runs[0], "--humidity-pct"), "(none)");
+  EXPECT_EQ(after(runs[1], "--ac"), "automatic");  // the baseline's, under the variant's humidity
+  EXPECT_EQ(after(runs[1], "--humidity-pct"), "80");
+  EXPECT_EQ(after(runs[2], "--ac"), "off");
+  const struct {
+    const char* study;
+    const char* key;
+  } bad[] = {
+      {R"("variants": [{"name": "x", "ac": "sometimes"}])", "variants[0].ac"},
+      {R"("variants": [{"name": "x", "ac": true}])", "variants[0].ac"},
+      {R"("variants": [{"name": "x", "humidity_pct": 60}])", "variants[0].humidity_pct"},
+      {R"("baseline": {"humidity_pct": 60}, "variants": [{"name": "x", "ac": "on"}])", "baseline.humidity_pct"},
+      {R"("baseline": {"ac": "on"}, "variants": [{"name": "x", "humidity_pct": 60, "ac": "off"}])",
+       "variants[0].humidity_pct"},
+      {R"("variants": [{"name": "x", "ac": "on", "humidity_pct": 101}])", "variants[0].humidity_pct"},
+      {R"("baseline": {"effects": {"auxiliary_load_ambient": 0.1}}, "variants": [{"name": "x", "ac": "on"}])",
+       "variants[0].effects.auxiliary_load_ambient"},
+  };
+  for (const auto& c : bad) {
+    const std::string error = error_of(std::string(R"({"scenario": "hill.sumocfg", )") + c.study + "}");
+    EXPECT_NE(error.find(c.key), std::string::npos) << c.study << ": " << error;
+  }
+}
+
 // The fuzzer's finding (tests/fuzz/corpus/fuzz_study/file_name_too_long.json): a file name longer
 // than the file system allows made std::filesystem::exists throw, not an InputError naming the key.
 TEST(Study, AFileNameTooLongIsAnInputErrorNamingTheKey) {
