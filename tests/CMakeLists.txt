@@ -106,7 +106,9 @@ gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 60)
 # The plotting script of `validate --report`, on a synthetic report directory.
 add_test(NAME PlotValidation.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_validation_test.py)
 add_test(NAME PlotDiagnosis.Script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_diagnosis_test.py)
-add_test(NAME BenchEpa.HybridSpecs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bench_epa_test.py)
+# scripts/bench-epa's hybrid specs and its --markdown output (this one runs the real lab2road).
+add_test(NAME BenchEpa.HybridSpecsAndMarkdown COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bench_epa_test.py)
+set_tests_properties(BenchEpa.HybridSpecsAndMarkdown PROPERTIES ENVIRONMENT "LAB2ROAD=$<TARGET_FILE:lab2road>")
 
 # The command line's unit-testable parts (the executable itself is tested by running it, above).
 add_executable(cli_unit_tests plugin/cli/install_paths_test.cpp ${CMAKE_SOURCE_DIR}/plugin/cli/install_paths.cpp)

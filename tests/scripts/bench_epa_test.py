@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Tests scripts/bench-epa's hybrid specs: each hybrid row of the EPA table becomes a spec of its
-powertrain, with what the table gives and nothing it could not take (docs/validation.md).
+powertrain, with what the table gives and nothing it could not take (docs/validation.md); and its
+--markdown output: a section for every key its JSON scores, conventional, hybrid and battery-electric.
 
-Run: /usr/bin/python3 tests/scripts/bench_epa_test.py
+Run: LAB2ROAD=build/lab2road /usr/bin/python3 tests/scripts/bench_epa_test.py (the markdown test runs
+the real lab2road; ctest passes it)
 """
-import csv, importlib.machinery, importlib.util, os, subprocess, sys, unittest
+import csv, importlib.machinery, importlib.util, json, os, subprocess, sys, tempfile, unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.join(HERE, "..", "..", "scripts", "bench-epa")
@@ -53,6 +55,60 @@ class HybridSpecs(unittest.TestCase):
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("hybrid_us06", p.stderr)
         self.assertIn("hybrid_ftp75", p.stderr)
+
+
+def markdown_sections(text):
+    """### key -> the markdown table's rows under it: group name -> its cells (n, bias, std, MAE, p90)."""
+    sections, key = {}, None
+    for line in text.splitlines():
+        if line.startswith("### "):
+            key = line[4:].strip()
+            sections[key] = {}
+        elif key and line.startswith("| ") and not line.startswith("| group"):
+            cells = [c.strip() for c in line.strip("|").split("|")]
+            sections[key].setdefault(cells[0], cells[1:])
+    return sections
+
+
+@unittest.skipUnless(os.environ.get("LAB2ROAD"), "needs LAB2ROAD, the lab2road binary (ctest sets it)")
+class MarkdownOutput(unittest.TestCase):
+    def test_markdown_has_a_section_per_scored_key_with_the_json_figures(self):
+        # A small table of every kind the bench scores: two conventional, four hybrid (two plug-ins),
+        # two battery-electric rows, the columns of both tables.
+        with open(bench.DEFAULT_TABLE, newline="") as f:
+            main = list(csv.DictReader(f))
+        electric_table = os.path.join(os.path.dirname(bench.DEFAULT_TABLE), "epa_electric_cars_2022_dev.csv")
+        with open(electric_table, newline="") as f:
+            electric = list(csv.DictReader(f))
+        pick = lambda rows, pt, k: [r for r in rows if r["powertrain"] == pt][:k]
+        rows = pick(main, "conventional", 2) + pick(main, "hybrid", 2) + pick(main, "plugin_hybrid", 2) + \
+            pick(electric, "bev", 2)
+        columns = list(dict.fromkeys(list(main[0]) + list(electric[0])))
+        with tempfile.TemporaryDirectory() as tmp:
+            table, md_path = os.path.join(tmp, "table.csv"), os.path.join(tmp, "bench.md")
+            with open(table, "w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=columns, restval="")
+                w.writeheader()
+                w.writerows(rows)
+            p = subprocess.run([sys.executable, SCRIPT, "--table", table, "--jobs", "2", "--markdown", md_path,
+                                "--cycles", "ftp75,hwfet,hybrid_ftp75,hybrid_hwfet"],
+                               capture_output=True, text=True, timeout=600)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            summary = json.loads(p.stdout.strip().splitlines()[-1])
+            with open(md_path) as f:
+                sections = markdown_sections(f.read())
+        keys = ("ftp75", "hwfet", "hybrid_ftp75", "hybrid_hwfet", "bev_udds", "bev_hwfet")
+        for key in keys:
+            self.assertIn(key, summary)
+            self.assertIn(key, sections, f"--markdown has no section for {key}")
+            n, bias, _, mae, _ = sections[key]["all"]
+            self.assertGreater(summary[key]["n"], 0, key)
+            self.assertEqual(int(n), summary[key]["n"], key)
+            self.assertAlmostEqual(float(mae), summary[key]["mae_pct"], delta=0.051, msg=key)
+            self.assertAlmostEqual(float(bias), summary[key]["bias_pct"], delta=0.051, msg=key)
+        for key in ("hybrid_ftp75", "hybrid_hwfet"):  # split by powertrain, as the JSON is
+            for powertrain, figures in summary[key]["by_powertrain"].items():
+                self.assertEqual(int(sections[key][powertrain][0]), figures["n"], (key, powertrain))
 
 
 if __name__ == "__main__":
