@@ -40,6 +40,21 @@ constexpr double kParallelHybridMotor_kw_per_kg = 0.02;
 // December 2015 and 2016), where a conventional engine of the list reaches about 36 %: its Willans
 // conversion a scaled by this factor, chosen on the EPA list's even hybrid rows (docs/validation.md).
 constexpr double kAtkinsonConversionFactor = 0.40 / 0.36;
+// Those 40 % engines are four-cylinder ones; Toyota gives no such figure for the V6 of its large
+// power splits (the Lexus RX 450h's and LC 500h's 3.5 l), which came out 11 and 26 % below their
+// FTP-75 with the factor: more than four cylinders keep the conventional conversion (1.0, 1.04, 1.08
+// tried on the even rows: FTP MAE 8.3, 8.5, 8.7 %; docs/validation.md).
+constexpr int kAtkinsonMaxCylinders = 4;
+// Hyundai's and Kia's P2 hybrids (Ioniq, Niro, Elantra) have the Kappa 1.6 GDi built for them, an
+// Atkinson engine of 40 % (Hyundai, 2016), 48 kW per litre; their turbo 1.6 (Santa Fe, Sorento:
+// 82 kW/l) and the Sonata's 2.0 (56 kW/l) are not such engines. A parallel hybrid's engine of at most
+// this specific power has the factor too (50 and 60 tried on the even rows, FTP MAE 6.8, 7.0 %).
+constexpr double kAtkinsonMaxSpecificPower_kw_per_l = 50.0;
+// A stepped parallel hybrid with an engine of this much power per test mass or more (the Audi A7
+// 55 TFSIe's 0.082 kW/kg, the Panamera 4S E-Hybrid's 0.13, where Hyundai's and Kia's reach 0.066)
+// measures as the converter automatics do, 30 % above the P2 model: engine-coupled (P1) without a
+// word, as they are. Chosen on the even rows between those two (0.07 and 0.08 score the same).
+constexpr double kPerformanceEngine_kw_per_kg = 0.075;
 constexpr double kMotorBaseSpeed_rpm = 3000.0, kMotorMaxSpeed_rpm = 14000.0;
 // The generator (MG1) of a power split: the Prius's 42 kW beside its 53 kW MG2, 10000 rpm.
 constexpr double kGeneratorOverMotorPower = 0.8, kGeneratorBaseSpeed_rpm = 3500.0, kGeneratorMaxSpeed_rpm = 10000.0;
@@ -50,6 +65,13 @@ constexpr double kSplitMotorRatio = 2.636;
 // A warm restart's fuel: the engine's spin-up and its first firing cycles, about a second of idling
 // (0.2–0.4 g for 1.5–2.5 l engines; Argonne's and Toyota's restart figures).
 constexpr double kStartFuel_g_per_l = 0.15;
+// The 12 V consumers of a hybrid that drives electrically (P2–P4, power split): a conventional car's
+// generic load (590 W + 60 W per litre, chosen on the list's conventional rows) holds the engine's
+// electrics, its fuel pump, ignition, injection and fan, which run only while the engine does, about
+// a quarter of an FTP-75 here (docs/validation.md); what stays is an electric car's, whose generic
+// value, chosen on the list's battery-electric even rows (generic_electric.cpp), is taken as it is.
+// An engine-coupled hybrid (P0, P1) runs its engine whenever it moves and keeps the conventional load.
+constexpr double kElectricDrivingLowVoltageLoad_w = 600.0;
 constexpr double kChargePathEfficiency = 0.88;
 
 void set_hybrid_battery(const VehicleSpec& spec, const VehicleParams& p, HybridParams& h,
@@ -123,6 +145,15 @@ void set_hybrid_machines(const VehicleSpec& spec, const VehicleParams& p, Hybrid
       (!split && (h.position == MotorPosition::p1 || h.position == MotorPosition::p2)) ? 1.0 : 0.97;
 }
 
+// Whether the engine is one built for a hybrid, of Toyota's, Honda's or Hyundai's 40 %: a power
+// split's four-cylinder, or a parallel hybrid's low-specific-power engine that drives electrically.
+bool atkinson_engine(const VehicleSpec& spec, const HybridParams& h) {
+  if (spec.engine.cylinders.value_or(kAtkinsonMaxCylinders) > kAtkinsonMaxCylinders) return false;
+  if (h.architecture == HybridArchitecture::power_split) return true;
+  const double specific_power_kw_per_l = spec.engine.rated_power_kw / (spec.engine.capacity_cc / 1000.0);
+  return h.position == MotorPosition::p2 && specific_power_kw_per_l <= kAtkinsonMaxSpecificPower_kw_per_l;
+}
+
 }  // namespace
 
 void set_hybrid_drive(const VehicleSpec& spec, VehicleParams& p, std::vector<std::string>& derived) {
@@ -142,18 +173,28 @@ void set_hybrid_drive(const VehicleSpec& spec, VehicleParams& p, std::vector<std
   // list's even hybrid rows (docs/validation.md). Why they drive so (a converter kept behind the
   // motor, a strategy that keeps the engine running) the list does not say.
   const bool converter_automatic = stepped && spec.transmission.type == TransmissionType::automatic;
-  h.position = hs.motor_position.value_or(converter_automatic ? MotorPosition::p1 : MotorPosition::p2);
+  const bool performance_engine =
+      stepped && spec.engine.rated_power_kw >= kPerformanceEngine_kw_per_kg * p.road_load.mass_kg;
+  h.position =
+      hs.motor_position.value_or(converter_automatic || performance_engine ? MotorPosition::p1 : MotorPosition::p2);
   if (!hs.motor_position && h.architecture == HybridArchitecture::parallel)
-    derived.push_back(format("motor position %s (from the transmission)", std::string(to_string(h.position)).c_str()));
-  if (h.architecture == HybridArchitecture::power_split) {
+    derived.push_back(format("motor position %s (from the transmission and the engine's power per mass)",
+                             std::string(to_string(h.position)).c_str()));
+  if (atkinson_engine(spec, h)) {
     p.willans.a *= kAtkinsonConversionFactor;
-    derived.push_back(format("Atkinson-cycle engine: conversion %.2f times a conventional one's (power split)",
-                             kAtkinsonConversionFactor));
+    derived.push_back(
+        format("Atkinson-cycle engine: conversion %.2f times a conventional one's", kAtkinsonConversionFactor));
   }
   set_hybrid_machines(spec, p, h, derived);
   set_hybrid_battery(spec, p, h, derived);
   h.engine_start_fuel_g = hs.engine_start_fuel_g.value_or(kStartFuel_g_per_l * p.engine.capacity_cc / 1000.0);
   if (hs.min_engine_on_s) h.min_engine_on_s = *hs.min_engine_on_s;
+  const bool engine_coupled = h.architecture == HybridArchitecture::parallel && turns_with_engine(h.position);
+  if (!spec.vehicle.electric_load_w && !engine_coupled) {
+    p.electrics.electric_load_w = kElectricDrivingLowVoltageLoad_w;
+    derived.push_back(format("12 V load %.0f W (an electric car's: the engine's electrics run only while it does)",
+                             kElectricDrivingLowVoltageLoad_w));
+  }
   if (spec.charger.efficiency) h.charger.efficiency = *spec.charger.efficiency;
   if (spec.charger.power_kw) h.charger.power_kw = *spec.charger.power_kw;
   // The launch is electric or through a clutch: no torque converter (hybrid_step.cpp).

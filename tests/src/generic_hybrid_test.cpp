@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 
 #include "charge_balance.hpp"
@@ -119,6 +120,59 @@ TEST(GenericHybrid, PluginOnAConverterAutomaticStaysNearItsConventionalTwin) {
   const double conventional_gkm = ftp75_gkm(epa_row(with(""), "", ""));
   EXPECT_LT(plug_gkm, conventional_gkm);
   EXPECT_GT(plug_gkm, 0.75 * conventional_gkm) << plug_gkm << " against " << conventional_gkm;
+}
+
+// The Atkinson factor goes with the engine, not only the architecture: a power split's V6 (the Lexus
+// LC 500h's 3.5 l) keeps the conventional conversion, its four-cylinder has Toyota's 40 %; a P2's
+// low-specific-power engine (Hyundai's Kappa 1.6, 48 kW/l) has it, a turbo's (82 kW/l) not.
+TEST(GenericHybrid, AtkinsonFactorOnlyForFourCylinderOrLowSpecificPowerEngines) {
+  auto conversion = [](Powertrain powertrain, TransmissionType type, double cc, double kw, int cylinders) {
+    VehicleSpec spec = hybrid_spec(powertrain, type);
+    spec.engine.capacity_cc = cc;
+    spec.engine.rated_power_kw = kw;
+    spec.engine.cylinders = cylinders;
+    return generic_calibration(spec).params.willans.a;
+  };
+  const auto hybrid = Powertrain::hybrid, conventional = Powertrain::conventional;
+  const auto cvt = TransmissionType::cvt, dct = TransmissionType::dct;
+  EXPECT_DOUBLE_EQ(conversion(hybrid, cvt, 3456, 120, 6), conversion(conventional, cvt, 3456, 120, 6));
+  EXPECT_GT(conversion(hybrid, cvt, 2487, 120, 4), 1.05 * conversion(conventional, cvt, 2487, 120, 4));
+  EXPECT_GT(conversion(hybrid, dct, 1580, 77, 4), 1.05 * conversion(conventional, dct, 1580, 77, 4));
+  EXPECT_DOUBLE_EQ(conversion(hybrid, dct, 1598, 132, 4), conversion(conventional, dct, 1598, 132, 4));
+}
+
+// A dual-clutch parallel hybrid with a performance engine (the Audi A7 55 TFSIe: 185 kW for 2268 kg)
+// is engine-coupled without a word, as the converter automatics are; Hyundai's 132 kW for 2041 kg
+// stays a P2 that drives electrically; a motor position the spec gives stands.
+TEST(GenericHybrid, PerformanceEngineMakesAStepParallelHybridEngineCoupled) {
+  auto position = [](double kw, double mass_kg, std::optional<MotorPosition> given) {
+    VehicleSpec spec = hybrid_spec(Powertrain::plugin_hybrid, TransmissionType::dct);
+    spec.engine.rated_power_kw = kw;
+    spec.vehicle.test_mass_kg = mass_kg;
+    spec.hybrid.motor_position = given;
+    return generic_calibration(spec).params.hybrid.position;
+  };
+  EXPECT_EQ(position(185, 2268, std::nullopt), MotorPosition::p1);
+  EXPECT_EQ(position(132, 2041, std::nullopt), MotorPosition::p2);
+  EXPECT_EQ(position(185, 2268, MotorPosition::p2), MotorPosition::p2);
+}
+
+// The 12 V load of a hybrid that drives electrically is an electric car's, below a conventional car's
+// (whose generic load holds the engine's electrics); an engine-coupled hybrid's (P1 on a converter
+// automatic) keeps its conventional twin's; a load the spec gives stands.
+TEST(GenericHybrid, LowVoltageLoadOfElectricDrivingHybridLeavesOutTheEngineElectrics) {
+  auto load_w = [](Powertrain powertrain, TransmissionType type, std::optional<double> given_w) {
+    VehicleSpec spec = hybrid_spec(powertrain, type);
+    spec.vehicle.electric_load_w = given_w;
+    return generic_calibration(spec).params.electrics.electric_load_w;
+  };
+  const auto cvt = TransmissionType::cvt, automatic = TransmissionType::automatic;
+  const double conventional_w = load_w(Powertrain::conventional, cvt, std::nullopt);
+  EXPECT_LT(load_w(Powertrain::hybrid, cvt, std::nullopt), conventional_w - 50.0);
+  EXPECT_LT(load_w(Powertrain::hybrid, TransmissionType::dct, std::nullopt), conventional_w - 50.0);
+  EXPECT_DOUBLE_EQ(load_w(Powertrain::hybrid, automatic, std::nullopt),
+                   load_w(Powertrain::conventional, automatic, std::nullopt));
+  EXPECT_DOUBLE_EQ(load_w(Powertrain::hybrid, cvt, 420.0), 420.0);
 }
 
 }  // namespace
