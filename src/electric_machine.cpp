@@ -5,12 +5,12 @@
 namespace lab2road {
 
 using machine_map::copper_coefficient;
-using machine_map::speed_loss_w;
+using machine_map::no_load_loss_w;
 
 double machine_torque_for_electric_nm(const ElectricMachineParams& machine, double electric_w, double speed_radps) {
   // a·T² + ω·T + (b − P) = 0, the root nearer zero: T = 2(P − b) / (ω + √(ω² + 4a(P − b))).
   const double a = copper_coefficient(machine);
-  const double net_w = electric_w - speed_loss_w(machine, speed_radps);
+  const double net_w = electric_w - no_load_loss_w(machine, speed_radps);
   const double omega = std::abs(speed_radps);
   const double discriminant = omega * omega + 4.0 * a * net_w;
   if (omega <= 0.0) return 0.0;

@@ -18,6 +18,10 @@ constexpr double kMotorLossScale = 1.5;  // the generic map's losses times this
 // three times the size.
 constexpr double kSpinLossReference_kw = 0.2, kSpinLossReferencePower_kw = 150.0;
 constexpr double kSpinLossPowerExponent = 0.55;
+// The machines' constant loss while energised (inverter switching, excitation): 0. Fitted with the
+// rest on the even rows it was 0.27 kW·(P/150 kW)^0.6, which scored worse on the odd rows
+// (docs/validation.md); the term stays for a car whose drive is known.
+constexpr double kConstantLoss_kw = 0.0;
 constexpr double kChargerEfficiency = 0.89;  // socket to terminals, the charge's own overheads included
 
 // Generic sizes of a car's pack and motor when the spec does not give them (EPA 2022 electric cars:
@@ -59,8 +63,12 @@ void set_motor(const VehicleSpec& spec, const VehicleParams& p, ElectricDrivePar
     derived.push_back(format("motor torque %.0f N·m (base speed %.0f rpm)", machine.peak_torque_nm, kBaseSpeed_rpm));
   machine.max_speed_rpm = ms.max_speed_rpm.value_or(kMaxOverBaseSpeed * base_speed_radps(machine) * kRpmPerRadps);
   machine.loss_scale = kMotorLossScale;
-  machine.spin_loss_kw =
-      kSpinLossReference_kw * std::pow(machine.rated_power_kw / kSpinLossReferencePower_kw, kSpinLossPowerExponent);
+  // Each machine's spinning loss is that of its share of the rated power; one machine unless the
+  // spec says more (an AWD car with a machine per axle as two was tried: docs/validation.md).
+  machine.machine_count = ms.motor_count.value_or(1);
+  const double share = machine.rated_power_kw / machine.machine_count / kSpinLossReferencePower_kw;
+  machine.spin_loss_kw = kSpinLossReference_kw * std::pow(share, kSpinLossPowerExponent);
+  machine.constant_loss_kw = kConstantLoss_kw;
   if (ms.reduction_ratio) {
     drive.reduction_ratio = *ms.reduction_ratio;
   } else if (spec.vehicle.n_v_ratio_rpm_per_kmh) {

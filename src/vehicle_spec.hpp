@@ -116,6 +116,7 @@ struct MotorSpec {
   std::optional<double> peak_torque_nm;
   std::optional<double> max_speed_rpm;
   std::optional<double> reduction_ratio;  // motor over wheel speed (the EPA list's axle ratio)
+  std::optional<int> motor_count;         // electric only: machines sharing the rated power (one per driven axle)
 };
 
 // A hybrid's own keys (the section "hybrid"): its architecture, where its motor sits, the energy

@@ -348,7 +348,13 @@ void parse_motor_and_charger(SpecReader& reader, const json& root, VehicleSpec& 
   spec.motor.peak_torque_nm = reader.number(motor, m, "peak_torque_nm", kMotorTorque);
   spec.motor.max_speed_rpm = reader.number(motor, m, "max_speed_rpm", kMotorSpeed);
   spec.motor.reduction_ratio = reader.number(motor, m, "reduction_ratio", kReduction);
-  reader.note_unknown_keys(motor, m, {"rated_power_kw", "peak_torque_nm", "max_speed_rpm", "reduction_ratio"});
+  spec.motor.motor_count = reader.integer(motor, m, "motor_count", 1, 4);
+  if (spec.motor.motor_count && spec.powertrain != Powertrain::electric)
+    reader.fail("motor.motor_count",
+                "expected only with \"powertrain\": \"electric\" (a hybrid's machines are set by its "
+                "architecture); remove it");
+  reader.note_unknown_keys(motor, m,
+                           {"rated_power_kw", "peak_torque_nm", "max_speed_rpm", "reduction_ratio", "motor_count"});
   const json& charger = reader.section(root, "charger", false);
   const std::string c = "charger.";
   spec.charger.efficiency = reader.number(charger, c, "efficiency", kChargerEfficiency);

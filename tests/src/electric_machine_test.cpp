@@ -107,5 +107,65 @@ TEST(ElectricMachine, TorqueForElectricPowerInvertsTheMap) {
   EXPECT_EQ(machine_torque_for_electric_nm(machine, 1000.0, 0.0), 0.0);
 }
 
+// The constant part (the inverter's switching, a wound rotor's excitation): the loss at zero torque
+// and at rest is it, per machine, and it adds the same at every point.
+TEST(ElectricMachine, TheConstantLossIsTheZeroTorqueLossAtRest) {
+  ElectricMachineParams machine;
+  const double base_radps = base_speed_radps(machine);
+  const double without_w = machine_loss_w(machine, 100.0, base_radps);
+  machine.constant_loss_kw = 0.3;
+  EXPECT_NEAR(machine_loss_w(machine, 0.0, 0.0), 300.0, 1e-9);
+  EXPECT_NEAR(machine_loss_w(machine, 100.0, base_radps) - without_w, 300.0, 1e-9);
+  machine.machine_count = 2;
+  EXPECT_NEAR(machine_loss_w(machine, 0.0, 0.0), 600.0, 1e-9);
+}
+
+// The losses are monotone in |torque| and speed, and bounded: at the rated point they stay below a
+// fifth of the rated power, one machine or two.
+TEST(ElectricMachine, LossesAreMonotoneAndBoundedWithTheConstantPart) {
+  for (const int count : {1, 2}) {
+    ElectricMachineParams machine;
+    machine.constant_loss_kw = 0.4;
+    machine.machine_count = count;
+    const double base_radps = base_speed_radps(machine);
+    double last_w = 0.0;
+    for (double w = 0.0; w <= 3.0; w += 0.25) {
+      const double loss_w = machine_loss_w(machine, 50.0, w * base_radps);
+      EXPECT_GT(loss_w, last_w) << w;
+      last_w = loss_w;
+    }
+    last_w = 0.0;
+    for (double t = 0.0; t <= 1.0; t += 0.1) {
+      const double loss_w = machine_loss_w(machine, t * machine.peak_torque_nm, base_radps);
+      EXPECT_GT(loss_w, last_w) << t;
+      last_w = loss_w;
+    }
+    EXPECT_LT(machine_loss_w(machine, machine.peak_torque_nm, base_radps), 200.0 * machine.rated_power_kw);
+  }
+}
+
+// Two machines of half the power each (an AWD car's), their torque-free losses each those of a half
+// as large machine (less than in proportion to the power, as the generic values grow): the copper
+// loss is the same, so at light load the pair costs more than one machine, and the inverse still
+// holds.
+TEST(ElectricMachine, TwoHalvesCostMoreThanOneMachineAtLightLoad) {
+  ElectricMachineParams one;
+  one.constant_loss_kw = 0.3;
+  one.spin_loss_kw = 0.2;
+  ElectricMachineParams two = one;
+  two.machine_count = 2;
+  two.constant_loss_kw = 0.3 * std::pow(0.5, 0.5);
+  two.spin_loss_kw = 0.2 * std::pow(0.5, 0.5);
+  const double speed_radps = 0.5 * base_speed_radps(one);
+  for (const double torque_nm : {5.0, 20.0, 60.0}) {
+    EXPECT_GT(machine_loss_w(two, torque_nm, speed_radps), machine_loss_w(one, torque_nm, speed_radps)) << torque_nm;
+    EXPECT_LT(machine_efficiency(two, torque_nm, speed_radps), machine_efficiency(one, torque_nm, speed_radps));
+  }
+  EXPECT_NEAR(machine_loss_w(two, 300.0, speed_radps) - machine_loss_w(two, 0.0, speed_radps),
+              machine_loss_w(one, 300.0, speed_radps) - machine_loss_w(one, 0.0, speed_radps), 1e-9);
+  const double electric_w = machine_electric_w(two, 120.0, speed_radps);
+  EXPECT_NEAR(machine_torque_for_electric_nm(two, electric_w, speed_radps), 120.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace lab2road

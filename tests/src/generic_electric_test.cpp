@@ -64,5 +64,27 @@ TEST(GenericElectric, TheSpecsValuesWinOverTheGenericOnes) {
               1e-12);
 }
 
+// motor_count machines each of their share of the rated power: their torque-free losses together
+// exceed one machine's (each grows less than its power), so at light load two lose more, at the
+// same copper loss. An AWD car without the key stays one machine (docs/validation.md).
+TEST(GenericElectric, TwoMachinesLoseMoreThanOneAtLightLoad) {
+  VehicleSpec spec = electric_car(2200.0);
+  spec.motor.rated_power_kw = 300.0;
+  spec.vehicle.driven_axles = DrivenAxles::awd;
+  const ElectricMachineParams one = generic_calibration(spec).params.electric_drive.machine;
+  spec.motor.motor_count = 2;
+  const ElectricMachineParams two = generic_calibration(spec).params.electric_drive.machine;
+  EXPECT_EQ(one.machine_count, 1);
+  EXPECT_EQ(two.machine_count, 2);
+  EXPECT_EQ(two.rated_power_kw, one.rated_power_kw);
+  const double speed_radps = 0.5 * base_speed_radps(one);
+  EXPECT_GT(machine_loss_w(two, 20.0, speed_radps), machine_loss_w(one, 20.0, speed_radps));
+  EXPECT_LT(machine_loss_w(two, 20.0, speed_radps), 2.0 * machine_loss_w(one, 20.0, speed_radps));
+  const double copper_w = machine_loss_w(one, 300.0, speed_radps) - machine_loss_w(one, 0.0, speed_radps);
+  EXPECT_NEAR(machine_loss_w(two, 300.0, speed_radps) - machine_loss_w(two, 0.0, speed_radps), copper_w, 1e-9);
+  // At rest only the constant part is left, every machine's.
+  EXPECT_NEAR(machine_loss_w(two, 0.0, 0.0), 2000.0 * two.loss_scale * two.constant_loss_kw, 1e-9);
+}
+
 }  // namespace
 }  // namespace lab2road

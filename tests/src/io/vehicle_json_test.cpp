@@ -285,6 +285,27 @@ TEST(VehicleJsonPowertrain, AnElectricSpecsBatteryMotorAndChargerAreRead) {
   EXPECT_EQ(params.electric_drive.charger.efficiency, 0.9);
 }
 
+// motor_count: an integer 1–4, in an electric spec only (a hybrid's machines are its architecture's).
+TEST(VehicleJsonPowertrain, AnElectricSpecsMotorCountIsReadAndChecked) {
+  json spec = electric_json();
+  spec["motor"] = {{"motor_count", 2}};
+  const VehicleSpecFile file = parse_vehicle_spec(spec.dump(), kSource);
+  EXPECT_EQ(*file.spec.motor.motor_count, 2);
+  EXPECT_EQ(generic_calibration(file.spec).params.electric_drive.machine.machine_count, 2);
+  for (const json& bad : {json(0), json(5), json(1.5)}) {
+    spec["motor"] = {{"motor_count", bad}};
+    const std::string message = error_of(spec);
+    EXPECT_TRUE(contains(message, "motor.motor_count")) << message;
+    EXPECT_TRUE(contains(message, "integer")) << message;
+  }
+  json hybrid = minimal_json();
+  hybrid["powertrain"] = "hybrid";
+  hybrid["motor"] = {{"motor_count", 2}};
+  const std::string message = error_of(hybrid);
+  EXPECT_TRUE(contains(message, "motor.motor_count")) << message;
+  EXPECT_TRUE(contains(message, "electric")) << message;
+}
+
 TEST(VehicleJsonPowertrain, AnElectricSpecsCabinHeatingIsReadAndChecked) {
   json spec = electric_json();
   EXPECT_EQ(
