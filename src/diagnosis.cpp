@@ -412,7 +412,7 @@ std::string driving_signal(std::string_view effect, bool electric) {
 bool is_candidate(std::string_view effect, Powertrain powertrain) {
   const EffectInfo* info = find_effect(effect);
   if (info == nullptr) return false;
-  return effect_acts_on(*info, powertrain == Powertrain::electric);
+  return effect_acts_on(*info, powertrain);  // effects.hpp, EffectScope
 }
 
 DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips,

@@ -7,6 +7,7 @@
 
 #include "io/range.hpp"
 #include "io/text_format.hpp"
+#include "vehicle_spec.hpp"
 
 namespace lab2road {
 
@@ -19,10 +20,10 @@ const std::array<EffectInfo, 10>& effect_catalogue() {
        &Effects::auxiliary_load_ambient_kw_per_k, -1, 2},
       {"auxiliary_load_constant", "kW", "constant electric consumers", &Effects::auxiliary_load_constant_kw, -5, 50},
       {"altitude_engine", "1/km", "fractional fuel penalty per km of altitude under load",
-       &Effects::altitude_engine_per_km, -1, 2, kActsOnCombustion},
-      {"cold_start", "-", "factor on the cold-engine penalty", &Effects::cold_start_factor, -1, 20, kActsOnCombustion},
+       &Effects::altitude_engine_per_km, -1, 2, kActsOnEngines},
+      {"cold_start", "-", "factor on the cold-engine penalty", &Effects::cold_start_factor, -1, 20, kActsOnEngines},
       {"high_load", "-", "factor on the high-load fuel extra (knock, enrichment, transient)",
-       &Effects::high_load_factor, -1, 20, kActsOnCombustion},
+       &Effects::high_load_factor, -1, 20, kActsOnConventional},
       {"battery_cold", "-", "factor on the drive battery's cold effects (resistance rise, charge and power derating)",
        &Effects::battery_cold_factor, -1, 20, kActsOnElectric},
       {"cabin_heating", "-", "factor on an electric car's cabin heating power", &Effects::cabin_heating_factor, -1, 20,
@@ -62,13 +63,24 @@ void set_effect(Effects& effects, std::string_view name, double strength) {
   effects.*(info->strength) = strength;
 }
 
-void require_effects_act(const Effects& effects, bool electric) {
+unsigned effect_scope(Powertrain powertrain) {
+  if (powertrain == Powertrain::electric) return kActsOnElectric;
+  return is_hybrid(powertrain) ? kActsOnHybrid : kActsOnConventional;
+}
+
+bool effect_acts_on(const EffectInfo& info, Powertrain powertrain) {
+  return (info.acts_on & effect_scope(powertrain)) != 0;
+}
+
+void require_effects_act(const Effects& effects, Powertrain powertrain) {
   for (const auto& info : effect_catalogue()) {
-    if (effects.*(info.strength) == 0.0 || effect_acts_on(info, electric)) continue;
-    throw std::invalid_argument("effect '" + std::string(info.name) + "': cannot act on " +
-                                (electric ? "an electric car (it acts on an engine)"
-                                          : "a car with an engine (it acts on an electric car's battery or cabin)") +
-                                "; remove it");
+    if (effects.*(info.strength) == 0.0 || effect_acts_on(info, powertrain)) continue;
+    const char* why = powertrain == Powertrain::electric ? "an electric car (it acts on an engine)"
+                      : is_hybrid(powertrain)
+                          ? "a hybrid (its step has no high-load extra, no drive-battery "
+                            "temperature and no electric cabin heater)"
+                          : "a car with an engine alone (it acts on an electric car's battery or cabin)";
+    throw std::invalid_argument("effect '" + std::string(info.name) + "': cannot act on " + why + "; remove it");
   }
 }
 

@@ -22,9 +22,19 @@ struct Effects {
   double cabin_heating_factor = 0.0;  // the cabin's electric heating power *= 1 + factor
 };
 
-// The powertrains an effect acts on: an engine's effects (cold start, altitude, high load) cannot act
-// on an electric car, a battery's cold not on a combustion car's 12 V battery.
-enum EffectScope : unsigned { kActsOnCombustion = 1u, kActsOnElectric = 2u, kActsOnBoth = 3u };
+// The powertrains an effect acts on: an engine's effects (cold start, altitude) cannot act on an
+// electric car, a battery's cold not on a combustion car's 12 V battery; a hybrid's step (hybrid_step)
+// has no high-load extra (its energy management keeps the engine off full load), no thermal state of
+// its drive battery and no electric cabin heater (its cabin heats from the coolant).
+enum EffectScope : unsigned {
+  kActsOnConventional = 1u,
+  kActsOnElectric = 2u,
+  kActsOnHybrid = 4u,  // hybrid and plug-in hybrid
+  kActsOnEngines = kActsOnConventional | kActsOnHybrid,
+  kActsOnAll = kActsOnConventional | kActsOnElectric | kActsOnHybrid,
+};
+
+enum class Powertrain;  // vehicle_spec.hpp
 
 struct EffectInfo {
   std::string_view name;  // the catalogue id used on command lines and in reports
@@ -34,7 +44,7 @@ struct EffectInfo {
   // The strengths a run may ask for: a factor's 1 + strength stays >= 0; the rest beyond any plausible
   // cause (the diagnosis searches within narrower ranges, strength_range in diagnosis.cpp).
   double min_strength, max_strength;
-  unsigned acts_on = kActsOnBoth;  // EffectScope bits
+  unsigned acts_on = kActsOnAll;  // EffectScope bits
 };
 
 inline constexpr double kAuxiliaryAmbientThreshold_c = 20.0;
@@ -53,13 +63,11 @@ void set_effect_from_assignment(Effects& effects, std::string_view assignment);
 
 // Whether the effect can act on a car with (`electric` false) or without an engine: the one test the
 // diagnosis's candidates and a run's requested effects share.
-inline bool effect_acts_on(const EffectInfo& info, bool electric) {
-  return (info.acts_on & (electric ? kActsOnElectric : kActsOnCombustion)) != 0;
-}
+bool effect_acts_on(const EffectInfo& info, Powertrain powertrain);
 
 // Throws std::invalid_argument naming the first effect in `effects` (non-zero strength) that cannot
-// act on a car with (`electric` false) or without an engine: an argument that cannot take effect.
-void require_effects_act(const Effects& effects, bool electric);
+// act on a car of `powertrain`: an argument that cannot take effect.
+void require_effects_act(const Effects& effects, Powertrain powertrain);
 
 // The strengths of both, added: a run's effects on top of those a model file carries (a diagnosis).
 Effects combined(const Effects& model, const Effects& run);

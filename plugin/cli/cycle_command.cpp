@@ -270,7 +270,7 @@ int cycle_command(int argc, const char* const* argv) {
   apply_road_load_override(vehicle.params.road_load, road_load);
   Effects asked;
   for (const std::string& effect : effects) set_effect_from_assignment(asked, effect);
-  require_effects_act(asked, vehicle.params.powertrain == Powertrain::electric);
+  require_effects_act(asked, vehicle.params.powertrain);
   vehicle.params.effects = combined(vehicle.params.effects, asked);  // on top of a diagnosed model's
   const TestProcedure procedure =
       load_procedure(cycle, cycles_dir.empty() ? cli::cycles_dir() : std::filesystem::path(cycles_dir));

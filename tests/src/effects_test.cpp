@@ -1,4 +1,5 @@
 #include "effects.hpp"
+#include "vehicle_spec.hpp"
 
 #include <gtest/gtest.h>
 
@@ -155,28 +156,43 @@ TEST(Effects, FailedAssignmentLeavesEffectsUnchanged) {
   EXPECT_DOUBLE_EQ(effects.payload_mass_kg, 75.0);
 }
 
-// Every catalogue effect acts on some car: with an engine, without, or both; asking one where it cannot
-// act is an error naming it, and the effects for every car pass either way.
+// Every catalogue effect acts on some car; asking one where it cannot act is an error naming it, and
+// the effects for every car pass on each powertrain.
 TEST(Effects, AnEffectThatCannotActOnThePowertrainIsAnError) {
+  const Powertrain all[] = {Powertrain::conventional, Powertrain::electric, Powertrain::hybrid,
+                            Powertrain::plugin_hybrid};
   for (const auto& info : effect_catalogue()) {
-    ASSERT_NE(info.acts_on & kActsOnBoth, 0u) << info.name;
+    ASSERT_NE(info.acts_on & kActsOnAll, 0u) << info.name;
     Effects one;
     one.*(info.strength) = info.max_strength;
-    for (const bool electric : {false, true}) {
-      const bool acts = (info.acts_on & (electric ? kActsOnElectric : kActsOnCombustion)) != 0;
-      if (acts) {
-        EXPECT_NO_THROW(require_effects_act(one, electric)) << info.name;
+    for (const Powertrain powertrain : all) {
+      if (effect_acts_on(info, powertrain)) {
+        EXPECT_NO_THROW(require_effects_act(one, powertrain)) << info.name;
         continue;
       }
       try {
-        require_effects_act(one, electric);
-        ADD_FAILURE() << info.name << " accepted on electric=" << electric;
+        require_effects_act(one, powertrain);
+        ADD_FAILURE() << info.name << " accepted on powertrain " << static_cast<int>(powertrain);
       } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find(info.name), std::string::npos) << e.what();
       }
     }
   }
-  EXPECT_NO_THROW(require_effects_act(Effects{}, true));
+  for (const Powertrain powertrain : all) EXPECT_NO_THROW(require_effects_act(Effects{}, powertrain));
+}
+
+// The scopes as the steps read the effects: an engine's for both engines, the high-load extra only in
+// the conventional step, the drive battery's cold and the electric cabin heater only in the electric.
+TEST(Effects, AHybridTakesTheEnginesEffectsButNotTheHighLoadExtra) {
+  auto acts = [](const char* name, Powertrain powertrain) { return effect_acts_on(*find_effect(name), powertrain); };
+  for (const Powertrain hybrid : {Powertrain::hybrid, Powertrain::plugin_hybrid}) {
+    for (const char* name : {"payload_mass", "auxiliary_load_constant", "cold_start", "altitude_engine"})
+      EXPECT_TRUE(acts(name, hybrid)) << name;
+    for (const char* name : {"high_load", "battery_cold", "cabin_heating"}) EXPECT_FALSE(acts(name, hybrid)) << name;
+  }
+  EXPECT_TRUE(acts("high_load", Powertrain::conventional));
+  EXPECT_FALSE(acts("cold_start", Powertrain::electric));
+  EXPECT_TRUE(acts("battery_cold", Powertrain::electric));
 }
 
 }  // namespace
