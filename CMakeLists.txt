@@ -221,6 +221,9 @@ if(LAB2ROAD_BUILD_BENCHMARKS)
   # Where a hidden high-load effect's gap sits against the model's high_load shape (docs/validation.md).
   add_executable(high_load_gap tests/bench/high_load_gap.cpp)
   target_link_libraries(high_load_gap PRIVATE lab2road_model)
+  # A model's fuel against a measured per-second fuel, binned by load, speeds and gear (docs/validation.md).
+  add_executable(fuel_gap tests/bench/fuel_gap.cpp)
+  target_link_libraries(fuel_gap PRIVATE lab2road_model)
   foreach(target diagnose_bench diagnosis_goals diagnosis_base_error high_load_gap)
     target_include_directories(${target} PRIVATE tests/src)
     target_compile_definitions(${target} PRIVATE LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}")
