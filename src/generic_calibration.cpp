@@ -186,7 +186,8 @@ void set_willans_and_thermal(const VehicleSpec& spec, bool turbo, VehicleParams&
   const bool diesel = spec.fuel == FuelType::diesel;
   const EngineSpec& es = spec.engine;
   p.willans = default_willans(spec.fuel, turbo);
-  p.high_load_shape = default_high_load(spec.fuel, turbo);  // p.high_load stays zero: VehicleParams
+  p.high_load_shape = default_high_load(spec.fuel, turbo);
+  p.high_load = generic_high_load(spec.fuel, turbo);
   if (!diesel) {
     // Gasoline engines of high specific power run with more friction and convert a little better;
     // large ones have less friction per displacement (cylinder deactivation, long strokes).

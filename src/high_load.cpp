@@ -7,6 +7,11 @@ namespace lab2road {
 namespace {
 // (x − onset)/(1 − onset), clamped to 0..1.
 inline double ramp(double x, double onset) { return std::clamp((x - onset) / (1.0 - onset), 0.0, 1.0); }
+// The generic model's knock-and-enrichment at full load and idle speed (chosen on the even EPA US06 rows:
+// docs/validation.md, "US06"), and the speed share where it fades to none: the Camry's measured fuel
+// lacked 15–25 % at 70–90 % load up to 3000 rpm and 5–9 % above (docs/validation.md), a fade slower
+// than the shape's.
+constexpr double kGenericKnock = 0.3, kGenericKnockSpeedShare = 1.0;
 }  // namespace
 
 // The generic values. The shapes (onsets, knock's speed range, lags) from the physics and the literature
@@ -45,6 +50,17 @@ HighLoadParams default_high_load(FuelType fuel, bool turbo) {
   params.enrichment_onset_power = 0.65;
   params.transient_max = 0.2;
   params.turbo_lag_s = 1.0;  // the wall film of port injection, not a turbo
+  return params;
+}
+
+// The sizes: chosen on the even EPA US06 rows within the physical bounds above (docs/validation.md,
+// "US06"); onsets and the knock's speed range as the shape's, so nothing below half load changes.
+HighLoadParams generic_high_load(FuelType fuel, bool turbo) {
+  HighLoadParams params = default_high_load(fuel, turbo);
+  params.transient_max = 0.0;
+  if (fuel == FuelType::diesel) return params;  // lean: no knock, no enrichment
+  params.knock_max = kGenericKnock;
+  params.knock_speed_share = kGenericKnockSpeedShare;
   return params;
 }
 

@@ -28,8 +28,14 @@ struct HighLoadParams {
   double turbo_lag_s = 1.0;           // time constant of the load's response to a step
 };
 
-// The generic values by engine type (docs/validation.md: chosen on the even EPA US06 rows).
+// The extras' shape by engine type: what a calibration scales where its trips reach high load and the
+// high_load effect scales on a model without an extra (docs/model.md, "High load").
 HighLoadParams default_high_load(FuelType fuel, bool turbo);
+
+// The extra the generic model carries (and a calibration keeps where its trips do not reach high load):
+// the shape's knock and enrichment, sized on the even EPA US06 rows (docs/validation.md, "US06"); no
+// transient, which fires on every drive-off of the light cycles. Diesel: none (no diesel US06 row).
+HighLoadParams generic_high_load(FuelType fuel, bool turbo);
 
 // The three extras and their sum, fractions of the Willans fuel.
 struct HighLoadExtra {

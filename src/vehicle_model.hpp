@@ -36,10 +36,11 @@ struct VehicleParams {
   GearboxParams gearbox;
   EngineParams engine;
   WillansParams willans;
-  HighLoadParams high_load;  // the extras the model adds: none unless a calibration fitted them
+  // The extras the model adds: the generic model's (generic_high_load: knock and enrichment above half
+  // load), or what a calibration fitted where its trips reach high load.
+  HighLoadParams high_load;
   // The extras' shape by engine type (default_high_load), which a calibration scales where its trips reach
-  // high load; the generic model adds none (docs/model.md, "High load": on the EPA US06 rows they added
-  // at most 0.3 points, on the CO2MPAS demo car's WLTP-L 1.1).
+  // high load and the high_load effect takes on a model without an extra (docs/model.md, "High load").
   HighLoadParams high_load_shape;
   ThermalParams thermal;
   ElectricsParams electrics;  // electric: only the 12 V consumers' load (fed by the DC/DC)

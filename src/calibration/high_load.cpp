@@ -52,8 +52,9 @@ std::vector<HighLoadSample> high_load_samples(const Context& ctx) {
 }  // namespace
 
 // One factor on the generic extras' maxima (the extra is linear in them), by least squares on the
-// per-second fuel at high load with the Willans line held; refused, keeping the generic values, where
-// the data do not reach high load or measure no per-second rate.
+// per-second fuel at high load with the Willans line held; refused where the data do not reach high load
+// or measure no per-second rate: the model keeps the generic extra (generic_high_load), which the Willans
+// fit of the same calibration already ran with.
 void fit_high_load(Context& ctx) {
   const HighLoadParams& generic = ctx.generic.high_load_shape;
   if (generic.knock_max + generic.enrichment_max + generic.transient_max <= 0.0) {
@@ -66,10 +67,11 @@ void fit_high_load(Context& ctx) {
   }
   const std::vector<HighLoadSample> samples = high_load_samples(ctx);
   if (samples.size() < kMinFuelSamples) {
-    ctx.refuse("high_load",
-               format("the trips reach high load (a generic extra of at least 5 %% of the fuel) in %zu "
-                      "samples; at least %zu are needed, so the model keeps no high-load extra (the generic one)",
-                      samples.size(), kMinFuelSamples));
+    ctx.refuse("high_load", format("the trips reach high load (a generic extra of at least 5 %% of the fuel) in %zu "
+                                   "samples; at least %zu are needed, so the model keeps the generic high-load extra "
+                                   "(knock %.2f, enrichment %.2f at full load: docs/model.md)",
+                                   samples.size(), kMinFuelSamples, ctx.generic.high_load.knock_max,
+                                   ctx.generic.high_load.enrichment_max));
     return;
   }
   double scale[1] = {1.0};

@@ -7,8 +7,11 @@
 #include <cmath>
 
 #include "generic_calibration.hpp"
+#include "io/trip_csv.hpp"
+#include "io/vehicle_json.hpp"
 #include "simulation.hpp"
 #include "test_vehicles.hpp"
+#include "validation.hpp"
 #include "vehicle_model.hpp"
 
 namespace lab2road {
@@ -141,27 +144,61 @@ TEST(HighLoad, TheEffectTakesTheShapeWhereTheModelHasNoExtra) {
   EXPECT_EQ(high_load_term(shape, none, 2.0).factor, 3.0) << "a fitted extra: 1 + strength";
 }
 
-// On the generic model (no extra), high_load=s adds s times what the shape would add on US06, and at
-// 0 nothing: the other candidates of a diagnosis do not move.
+// The effect on the generic model: a gasoline car carries the generic extra, which high_load=s scales by
+// 1 + s; a diesel carries none and takes s times its engine type's shape. At 0 the model is as it is.
 TEST(HighLoad, TheEffectActsOnTheGenericModel) {
   for (const EngineType& type : kTypes) {
     VehicleSpec spec = test::small_gasoline_spec();
     spec.fuel = type.fuel;
     spec.engine.turbo = type.turbo;
     const VehicleParams generic = generic_calibration(spec).params;
-    VehicleParams with_shape = generic;
+    const bool own_extra = adds_high_load(generic.high_load);
+    EXPECT_EQ(own_extra, type.fuel == FuelType::gasoline) << type.name;
+    VehicleParams bare = generic;
+    bare.high_load = {};  // no extra of its own, the effect at 0: the Willans line alone
+    VehicleParams with_shape = bare;
     with_shape.high_load = with_shape.high_load_shape;  // the shape at factor 1
     const auto co2_g = [](const VehicleParams& p) { return simulate_procedure(p, test::cycle("us06"), {}).co2_g; };
-    const double base_g = co2_g(generic);
-    const double shape_extra_g = co2_g(with_shape) - base_g;
-    ASSERT_GT(shape_extra_g, 0.0) << type.name;
+    const double bare_g = co2_g(bare);
+    const double unit_extra_g = (own_extra ? co2_g(generic) : co2_g(with_shape)) - bare_g;
+    ASSERT_GT(unit_extra_g, 0.0) << type.name;
     for (const double strength : {0.0, 1.0, 2.0}) {
       VehicleParams with_effect = generic;
       with_effect.effects.high_load_factor = strength;
       // The transient extra's lag state follows the load, not the extra: the extra is linear in the factor.
-      EXPECT_NEAR(co2_g(with_effect) - base_g, strength * shape_extra_g, 0.02 * shape_extra_g + 1e-9)
+      const double factor = own_extra ? 1.0 + strength : strength;
+      EXPECT_NEAR(co2_g(with_effect) - bare_g, factor * unit_extra_g, 0.02 * unit_extra_g + 1e-9)
           << type.name << " " << strength;
     }
+  }
+}
+
+// The generic extra (issue 15: the Camry's measured US06 lacked its fuel at 50–90 % load, docs/validation.md):
+// zero at and below half load at any speed and on any load step, where the light cycles spend nearly all of
+// their time; growing with the load, falling with the speed; bounded by its maxima (at most 45 % of the fuel
+// at full load and idle speed, the sum of 20° of spark retard and λ ≈ 0.85).
+TEST(HighLoad, GenericExtraOnlyAboveHalfLoad) {
+  for (const EngineType& type : kTypes) {
+    const HighLoadParams params = generic_high_load(type.fuel, type.turbo);
+    EXPECT_EQ(params.transient_max, 0.0) << type.name << ": no transient on the light cycles' drive-offs";
+    const double bound = params.knock_max + params.enrichment_max;
+    EXPECT_LE(bound, 0.45) << type.name;
+    for (double speed_share = 0.0; speed_share <= 1.2; speed_share += 0.1) {
+      double previous = 0.0;
+      for (double load = 0.0; load <= 1.2001; load += 0.02) {
+        const HighLoadExtra steady = steady_extra(params, load, speed_share);
+        if (load <= 0.5) EXPECT_EQ(steady.total(), 0.0) << type.name << " load " << load;
+        EXPECT_EQ(high_load_extra(params, load, 0.4, speed_share, 0.0).transient, 0.0) << type.name;
+        EXPECT_GE(steady.total(), previous - 1e-12) << type.name << " load " << load << " share " << speed_share;
+        EXPECT_LE(steady.total(), bound + 1e-12) << type.name;
+        EXPECT_LE(steady_extra(params, load, speed_share + 0.1).knock, steady.knock + 1e-12) << type.name;
+        previous = steady.total();
+      }
+    }
+    if (type.fuel == FuelType::gasoline)
+      EXPECT_GT(steady_extra(params, 0.8, 0.2).knock, 0.05) << type.name;
+    else
+      EXPECT_FALSE(adds_high_load(params)) << "a diesel runs lean and does not knock";
   }
 }
 
@@ -175,8 +212,7 @@ TEST(HighLoad, TheModelBurnsMoreOnHardDrivingOnly) {
     spec.fuel = type.fuel;
     spec.engine.turbo = type.turbo;
     VehicleParams without = generic_calibration(spec).params;
-    ASSERT_EQ(without.high_load.knock_max + without.high_load.enrichment_max + without.high_load.transient_max, 0.0)
-        << type.name << ": the generic model adds no extra";
+    without.high_load = {};  // the Willans line alone
     VehicleParams with = without;
     with.high_load = with.high_load_shape;  // as a calibration with factor 1 would
     const auto extra = [&](const std::string& cycle) {
@@ -190,6 +226,51 @@ TEST(HighLoad, TheModelBurnsMoreOnHardDrivingOnly) {
       EXPECT_LE(extra(light), hard / 3.0) << type.name << " " << light;
     }
     EXPECT_LT(hard, 0.3) << type.name;
+  }
+}
+
+// The generic model's own extra on the generic small car: US06 burns more, the light cycles at most a
+// fifth as much (their few seconds above half load: drive-offs, top gear at motorway speed).
+TEST(HighLoad, TheGenericExtraActsOnHardDriving) {
+  for (const EngineType& type : kTypes) {
+    if (type.fuel == FuelType::diesel) continue;
+    VehicleSpec spec = test::small_gasoline_spec();
+    spec.engine.turbo = type.turbo;
+    const VehicleParams with = generic_calibration(spec).params;
+    VehicleParams without = with;
+    without.high_load = {};
+    const auto extra = [&](const std::string& cycle) {
+      return simulate_procedure(with, test::cycle(cycle), {}).co2_g /
+                 simulate_procedure(without, test::cycle(cycle), {}).co2_g -
+             1.0;
+    };
+    const double hard = extra("us06");
+    EXPECT_GT(hard, 0.005) << type.name;
+    EXPECT_LT(hard, 0.1) << type.name;
+    for (const char* light : {"udds", "hwfet"}) {
+      EXPECT_GE(extra(light), 0.0) << type.name << " " << light;
+      EXPECT_LE(extra(light), hard / 5.0) << type.name << " " << light;
+    }
+  }
+}
+
+// The Camry calibrated on its warm UDDS (or HWFET), which reach high load too rarely to fit the extra,
+// keeps the generic one; on its measured warm US06 ×2 it is closer than without it, and within what the
+// generic extra reaches (docs/validation.md, "US06": −8.6 %; −10.5 % without; the goal ±5 % is not met).
+TEST(HighLoad, TheCalibratedCamryKeepsTheGenericExtraOnItsUs06) {
+  const MeasuredTrip us06{read_trip_csv(test::shared_data("real/anl_d3_2018_toyota_camry/61811014_us06_x2.trip.csv")),
+                          {}};
+  for (const char* model :
+       {"calibrations/camry_2018_xle_udds.model.json", "calibrations/camry_2018_xle_hwfet.model.json"}) {
+    const VehicleParams with = load_vehicle(test::source_file(model)).params;
+    ASSERT_TRUE(adds_high_load(with.high_load)) << model;
+    VehicleParams without = with;
+    without.high_load = {};
+    const double with_pct = *validate_trip(with, us06, {}).error_pct;
+    const double without_pct = *validate_trip(without, us06, {}).error_pct;
+    EXPECT_GT(with_pct, without_pct + 1.0) << model << ": the extra closes at least a point";
+    EXPECT_LT(with_pct, 0.0) << model << ": the measured car burns more still";
+    EXPECT_GT(with_pct, -9.5) << model;
   }
 }
 

@@ -56,9 +56,10 @@ TEST(Calibration, KeepsTheGenericHighLoadWhereTheTripStaysLight) {
   const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
   const NotFitted* refusal = find_refusal(result, "high_load");
   ASSERT_NE(refusal, nullptr);
-  EXPECT_NE(refusal->reason.find("keeps no high-load extra"), std::string::npos) << refusal->reason;
-  EXPECT_FALSE(result.values.high_load);
-  EXPECT_EQ(result.params.high_load.enrichment_max, 0.0) << "the generic model adds no high-load extra";
+  EXPECT_NE(refusal->reason.find("keeps the generic high-load extra"), std::string::npos) << refusal->reason;
+  EXPECT_FALSE(result.values.high_load) << "nothing fitted: the model file stores no high_load";
+  EXPECT_EQ(result.params.high_load.knock_max, small_gasoline().high_load.knock_max) << "the generic extra";
+  EXPECT_GT(result.params.high_load.knock_max, 0.0);
 }
 
 }  // namespace
