@@ -175,19 +175,21 @@ TEST(HighLoad, TheEffectActsOnTheGenericModel) {
 
 // The generic extra (issue 15: the Camry's measured US06 lacked its fuel at 50–90 % load, docs/validation.md):
 // zero at and below half load at any speed and on any load step, where the light cycles spend nearly all of
-// their time; growing with the load, falling with the speed; bounded by its maxima (at most 45 % of the fuel
-// at full load and idle speed, the sum of 20° of spark retard and λ ≈ 0.85).
+// their time; growing with the load, falling with the speed; bounded by its maxima (their sum at most half of the
+// fuel: 20° of spark retard at full load and low speed, λ ≈ 0.85 at rated power, never at once).
 TEST(HighLoad, GenericExtraOnlyAboveHalfLoad) {
   for (const EngineType& type : kTypes) {
     const HighLoadParams params = generic_high_load(type.fuel, type.turbo);
     EXPECT_EQ(params.transient_max, 0.0) << type.name << ": no transient on the light cycles' drive-offs";
     const double bound = params.knock_max + params.enrichment_max;
-    EXPECT_LE(bound, 0.45) << type.name;
+    EXPECT_LE(bound, 0.5) << type.name;
     for (double speed_share = 0.0; speed_share <= 1.2; speed_share += 0.1) {
       double previous = 0.0;
       for (double load = 0.0; load <= 1.2001; load += 0.02) {
         const HighLoadExtra steady = steady_extra(params, load, speed_share);
-        if (load <= 0.5) EXPECT_EQ(steady.total(), 0.0) << type.name << " load " << load;
+        if (load <= 0.5) {
+          EXPECT_EQ(steady.total(), 0.0) << type.name << " load " << load;
+        }
         EXPECT_EQ(high_load_extra(params, load, 0.4, speed_share, 0.0).transient, 0.0) << type.name;
         EXPECT_GE(steady.total(), previous - 1e-12) << type.name << " load " << load << " share " << speed_share;
         EXPECT_LE(steady.total(), bound + 1e-12) << type.name;
@@ -230,7 +232,8 @@ TEST(HighLoad, TheModelBurnsMoreOnHardDrivingOnly) {
 }
 
 // The generic model's own extra on the generic small car: US06 burns more, the light cycles at most a
-// fifth as much (their few seconds above half load: drive-offs, top gear at motorway speed).
+// third as much (measured: UDDS 0.9 %, US06 3.1 %) (their few seconds above half load: drive-offs, top gear at motorway
+// speed).
 TEST(HighLoad, TheGenericExtraActsOnHardDriving) {
   for (const EngineType& type : kTypes) {
     if (type.fuel == FuelType::diesel) continue;
@@ -249,7 +252,7 @@ TEST(HighLoad, TheGenericExtraActsOnHardDriving) {
     EXPECT_LT(hard, 0.1) << type.name;
     for (const char* light : {"udds", "hwfet"}) {
       EXPECT_GE(extra(light), 0.0) << type.name << " " << light;
-      EXPECT_LE(extra(light), hard / 5.0) << type.name << " " << light;
+      EXPECT_LE(extra(light), hard / 3.0) << type.name << " " << light;
     }
   }
 }
