@@ -22,6 +22,12 @@ constexpr double kMinScale = 0.0, kMaxScale = 4.0;
 // The per-second noise: 5 % of the rate (analyser, alignment), at least 0.1 g/s of fuel.
 constexpr double kRelativeNoise = 0.05, kMinNoise_gps = 0.1;
 
+// What the fit scales: the generic model's own extra where it has one (so that a fit of a car with just
+// that extra recovers it), else the engine type's shape.
+const HighLoadParams& fit_base(const VehicleParams& generic) {
+  return adds_high_load(generic.high_load) ? generic.high_load : generic.high_load_shape;
+}
+
 struct HighLoadSample {
   double willans_fuel_gps, extra, measured_fuel_gps;
 };
@@ -31,7 +37,7 @@ struct HighLoadSample {
 std::vector<HighLoadSample> high_load_samples(const Context& ctx) {
   std::vector<HighLoadSample> samples;
   VehicleParams model = ctx.params;
-  model.high_load = ctx.generic.high_load_shape;
+  model.high_load = fit_base(ctx.generic);
   const double co2_per_fuel = ctx.params.fuel_constants.co2_g_per_fuel_g;
   const double effect = 1.0 + model.effects.high_load_factor;
   for (const PreparedTrip& p : ctx.prepared) {
@@ -56,7 +62,7 @@ std::vector<HighLoadSample> high_load_samples(const Context& ctx) {
 // or measure no per-second rate: the model keeps the generic extra (generic_high_load), which the Willans
 // fit of the same calibration already ran with.
 void fit_high_load(Context& ctx) {
-  const HighLoadParams& generic = ctx.generic.high_load_shape;
+  const HighLoadParams& generic = fit_base(ctx.generic);
   if (generic.knock_max + generic.enrichment_max + generic.transient_max <= 0.0) {
     ctx.refuse("high_load", "the engine type has no high-load extra to scale (all maxima are 0)");
     return;

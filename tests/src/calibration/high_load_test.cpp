@@ -14,6 +14,7 @@ using namespace test;
 // generic shape's enrichment (from 60–65 % of rated power) and transients (from half of full load) are
 // above most of what the WLTC asks of this car.
 VehicleParams with_low_onsets(VehicleParams params) {
+  params.high_load = {};  // no extra of its own: the fit scales the shape
   params.high_load_shape.knock_onset_load = 0.5;
   params.high_load_shape.enrichment_onset_power = 0.4;
   params.high_load_shape.transient_onset_load = 0.3;
