@@ -53,32 +53,50 @@ double lagged_co2_rate_mae(const Context& ctx) {
   return std::isfinite(best) ? best : 0.0;
 }
 
-// The model's CO2 against the measured in consecutive windows of `window_s`, mean absolute error of
-// the windows' grams per second: the analyser's lag and a time shift move CO2 within a window, not
-// between windows, so what differs is how much the model burns over each stretch of driving.
-double window_co2_mae(const Context& ctx, double window_s) {
-  double sum = 0.0;
-  std::size_t n = 0;
-  for (const PreparedTrip& p : ctx.prepared) {
-    if (!p.co2_usable) continue;
-    const SimulatedSignals simulated =
-        simulated_per_sample(p.trip, simulate(ctx.params, p.trip, ctx.options.simulation, true));
-    double model_g = 0.0, measured_g = 0.0, start_s = p.trip.time_s.front();
-    for (std::size_t i = 0; i + 1 < p.trip.size(); ++i) {
-      const double dt_s = p.trip.time_s[i + 1] - p.trip.time_s[i];
-      if (std::isfinite(simulated.co2_gps[i]) && std::isfinite(p.co2_gps[i])) {
-        model_g += simulated.co2_gps[i] * dt_s;
-        measured_g += p.co2_gps[i] * dt_s;
-      }
-      if (p.trip.time_s[i + 1] - start_s >= window_s) {
-        sum += std::abs(model_g - measured_g) / (p.trip.time_s[i + 1] - start_s);
-        ++n;
-        model_g = measured_g = 0.0;
-        start_s = p.trip.time_s[i + 1];
-      }
+// The grams per second of consecutive windows of `window_s`, mean absolute error of the model's (`model_gps`)
+// against the measured; n counts the windows.
+void add_window_errors(const PreparedTrip& p, const std::vector<double>& model_gps, double window_s, double& sum,
+                       std::size_t& n) {
+  double model_g = 0.0, measured_g = 0.0, start_s = p.trip.time_s.front();
+  for (std::size_t i = 0; i + 1 < p.trip.size(); ++i) {
+    const double dt_s = p.trip.time_s[i + 1] - p.trip.time_s[i];
+    if (std::isfinite(model_gps[i]) && std::isfinite(p.co2_gps[i])) {
+      model_g += model_gps[i] * dt_s;
+      measured_g += p.co2_gps[i] * dt_s;
+    }
+    if (p.trip.time_s[i + 1] - start_s >= window_s) {
+      sum += std::abs(model_g - measured_g) / (p.trip.time_s[i + 1] - start_s);
+      ++n;
+      model_g = measured_g = 0.0;
+      start_s = p.trip.time_s[i + 1];
     }
   }
-  return n > 0 ? sum / static_cast<double>(n) : 0.0;
+}
+
+// The model's CO2 against the measured in consecutive windows of `window_s`, mean absolute error of
+// the windows' grams per second, the model seen through the analyser's lag that fits best: a time shift
+// moves CO2 within a window, not between windows, so what differs is how much the model burns over each
+// stretch of driving. Without the lag, a 1.5-s analyser moved the sharp fuel peaks of the high-load extra
+// across the windows' edges and a smoothing of 1 won on a car driven with none.
+double window_co2_mae(const Context& ctx, double window_s) {
+  std::vector<SimulatedSignals> simulated;
+  for (const PreparedTrip& p : ctx.prepared) {
+    simulated.push_back(p.co2_usable
+                            ? simulated_per_sample(p.trip, simulate(ctx.params, p.trip, ctx.options.simulation, true))
+                            : SimulatedSignals{});
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (const double lag_s : kAnalyserLagsTried_s) {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t t = 0; t < ctx.prepared.size(); ++t) {
+      const PreparedTrip& p = ctx.prepared[t];
+      if (!p.co2_usable) continue;
+      add_window_errors(p, first_order_lag(p.trip.time_s, simulated[t].co2_gps, lag_s), window_s, sum, n);
+    }
+    if (n > 0) best = std::min(best, sum / static_cast<double>(n));
+  }
+  return std::isfinite(best) ? best : 0.0;
 }
 
 struct RateChoice {
