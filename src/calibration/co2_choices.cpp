@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <limits>
 #include <numeric>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ namespace {
 
 // Analyser + transport time constants (s) tried when a delay is told from a lag: none to a slow bench.
 constexpr double kAnalyserLagsTried_s[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
+constexpr double kNoLag_s[] = {0.0};
 constexpr double kSmoothingWindow_s = 5.0;  // the trace smoothing is told on CO2 over windows this long
 
 // The model's CO2 rate against the measured, mean absolute error, seen through the first-order lag
@@ -78,7 +80,7 @@ void add_window_errors(const PreparedTrip& p, const std::vector<double>& model_g
 // moves CO2 within a window, not between windows, so what differs is how much the model burns over each
 // stretch of driving. Without the lag, a 1.5-s analyser moved the sharp fuel peaks of the high-load extra
 // across the windows' edges and a smoothing of 1 won on a car driven with none.
-double window_co2_mae(const Context& ctx, double window_s) {
+double window_co2_mae(const Context& ctx, double window_s, std::span<const double> lags_s) {
   std::vector<SimulatedSignals> simulated;
   for (const PreparedTrip& p : ctx.prepared) {
     simulated.push_back(p.co2_usable
@@ -86,7 +88,7 @@ double window_co2_mae(const Context& ctx, double window_s) {
                             : SimulatedSignals{});
   }
   double best = std::numeric_limits<double>::infinity();
-  for (const double lag_s : kAnalyserLagsTried_s) {
+  for (const double lag_s : lags_s) {
     double sum = 0.0;
     std::size_t n = 0;
     for (std::size_t t = 0; t < ctx.prepared.size(); ++t) {
@@ -152,7 +154,7 @@ void fit_trace_smoothing(Context& ctx) {
   }
   const RateChoice choice = choose_by_co2(
       ctx, {0.0, 0.5, 1.0}, [&ctx](double smoothing) { ctx.params.trace_acceleration_smoothing = smoothing; },
-      [&ctx] { return window_co2_mae(ctx, kSmoothingWindow_s); });
+      [&ctx] { return window_co2_mae(ctx, kSmoothingWindow_s, kAnalyserLagsTried_s); });
   ctx.result.values.trace_acceleration_smoothing = choice.value;
   ctx.result.fitted.push_back(
       {"speed_trace", "trace_acceleration_smoothing", "the measured CO2 rate",
@@ -183,7 +185,7 @@ void fit_converter_drag(Context& ctx) {
   const RateChoice choice = choose_by_co2(
       ctx, {1.0, 0.75, 0.5, 0.25, 0.0},
       [&ctx, generic_nm](double share) { ctx.params.drivetrain.converter_standstill_torque_nm = share * generic_nm; },
-      [&ctx] { return window_co2_mae(ctx, kSmoothingWindow_s); }, kConverterMinGain);
+      [&ctx] { return window_co2_mae(ctx, kSmoothingWindow_s, kNoLag_s); }, kConverterMinGain);
   const double drag_nm = choice.value * generic_nm;
   ctx.result.values.converter_standstill_torque_nm = drag_nm;
   ctx.result.fitted.push_back(
