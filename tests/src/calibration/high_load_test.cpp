@@ -14,6 +14,7 @@ using namespace test;
 // generic shape's enrichment (from 60–65 % of rated power) and transients (from half of full load) are
 // above most of what the WLTC asks of this car.
 VehicleParams with_low_onsets(VehicleParams params) {
+  params.high_load = {};  // no extra of its own: the fit scales the shape
   params.high_load_shape.knock_onset_load = 0.5;
   params.high_load_shape.enrichment_onset_power = 0.4;
   params.high_load_shape.transient_onset_load = 0.3;
@@ -56,9 +57,10 @@ TEST(Calibration, KeepsTheGenericHighLoadWhereTheTripStaysLight) {
   const CalibrationResult result = calibrate(small_gasoline(), trips, with_gear_count());
   const NotFitted* refusal = find_refusal(result, "high_load");
   ASSERT_NE(refusal, nullptr);
-  EXPECT_NE(refusal->reason.find("keeps no high-load extra"), std::string::npos) << refusal->reason;
-  EXPECT_FALSE(result.values.high_load);
-  EXPECT_EQ(result.params.high_load.enrichment_max, 0.0) << "the generic model adds no high-load extra";
+  EXPECT_NE(refusal->reason.find("keeps the generic high-load extra"), std::string::npos) << refusal->reason;
+  EXPECT_FALSE(result.values.high_load) << "nothing fitted: the model file stores no high_load";
+  EXPECT_EQ(result.params.high_load.knock_max, small_gasoline().high_load.knock_max) << "the generic extra";
+  EXPECT_GT(result.params.high_load.knock_max, 0.0);
 }
 
 }  // namespace
