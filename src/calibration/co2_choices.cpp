@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <limits>
 #include <numeric>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -23,12 +22,12 @@ namespace {
 
 // Analyser + transport time constants (s) tried when a delay is told from a lag: none to a slow bench.
 constexpr double kAnalyserLagsTried_s[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
-constexpr double kNoLag_s[] = {0.0};
-constexpr double kSmoothingWindow_s = 5.0;  // the trace smoothing is told on CO2 over windows this long
+constexpr double kDragWindow_s = 5.0;  // the converter's drag is told on CO2 over windows this long
 
 // The model's CO2 rate against the measured, mean absolute error, seen through the first-order lag
 // that fits best: an analyser's lag smears a fuel cut-off over seconds, as a delay would, but keeps
-// the mass; a delay (or a smoothing) wins only by what the measurement really holds.
+// the mass; a delay (or a smoothing) wins only by what the measurement really holds. The lag is a
+// first-order response, late and one-sided; a smoothing spreads a second's power over both neighbours.
 double lagged_co2_rate_mae(const Context& ctx) {
   std::vector<SimulatedSignals> simulated;
   for (const PreparedTrip& p : ctx.prepared) {
@@ -55,50 +54,32 @@ double lagged_co2_rate_mae(const Context& ctx) {
   return std::isfinite(best) ? best : 0.0;
 }
 
-// The grams per second of consecutive windows of `window_s`, mean absolute error of the model's (`model_gps`)
-// against the measured; n counts the windows.
-void add_window_errors(const PreparedTrip& p, const std::vector<double>& model_gps, double window_s, double& sum,
-                       std::size_t& n) {
-  double model_g = 0.0, measured_g = 0.0, start_s = p.trip.time_s.front();
-  for (std::size_t i = 0; i + 1 < p.trip.size(); ++i) {
-    const double dt_s = p.trip.time_s[i + 1] - p.trip.time_s[i];
-    if (std::isfinite(model_gps[i]) && std::isfinite(p.co2_gps[i])) {
-      model_g += model_gps[i] * dt_s;
-      measured_g += p.co2_gps[i] * dt_s;
-    }
-    if (p.trip.time_s[i + 1] - start_s >= window_s) {
-      sum += std::abs(model_g - measured_g) / (p.trip.time_s[i + 1] - start_s);
-      ++n;
-      model_g = measured_g = 0.0;
-      start_s = p.trip.time_s[i + 1];
-    }
-  }
-}
-
 // The model's CO2 against the measured in consecutive windows of `window_s`, mean absolute error of
-// the windows' grams per second, the model seen through the analyser's lag that fits best: a time shift
-// moves CO2 within a window, not between windows, so what differs is how much the model burns over each
-// stretch of driving. Without the lag, a 1.5-s analyser moved the sharp fuel peaks of the high-load extra
-// across the windows' edges and a smoothing of 1 won on a car driven with none.
-double window_co2_mae(const Context& ctx, double window_s, std::span<const double> lags_s) {
-  std::vector<SimulatedSignals> simulated;
+// the windows' grams per second: the analyser's lag and a time shift move CO2 within a window, not
+// between windows, so what differs is how much the model burns over each stretch of driving.
+double window_co2_mae(const Context& ctx, double window_s) {
+  double sum = 0.0;
+  std::size_t n = 0;
   for (const PreparedTrip& p : ctx.prepared) {
-    simulated.push_back(p.co2_usable
-                            ? simulated_per_sample(p.trip, simulate(ctx.params, p.trip, ctx.options.simulation, true))
-                            : SimulatedSignals{});
-  }
-  double best = std::numeric_limits<double>::infinity();
-  for (const double lag_s : lags_s) {
-    double sum = 0.0;
-    std::size_t n = 0;
-    for (std::size_t t = 0; t < ctx.prepared.size(); ++t) {
-      const PreparedTrip& p = ctx.prepared[t];
-      if (!p.co2_usable) continue;
-      add_window_errors(p, first_order_lag(p.trip.time_s, simulated[t].co2_gps, lag_s), window_s, sum, n);
+    if (!p.co2_usable) continue;
+    const SimulatedSignals simulated =
+        simulated_per_sample(p.trip, simulate(ctx.params, p.trip, ctx.options.simulation, true));
+    double model_g = 0.0, measured_g = 0.0, start_s = p.trip.time_s.front();
+    for (std::size_t i = 0; i + 1 < p.trip.size(); ++i) {
+      const double dt_s = p.trip.time_s[i + 1] - p.trip.time_s[i];
+      if (std::isfinite(simulated.co2_gps[i]) && std::isfinite(p.co2_gps[i])) {
+        model_g += simulated.co2_gps[i] * dt_s;
+        measured_g += p.co2_gps[i] * dt_s;
+      }
+      if (p.trip.time_s[i + 1] - start_s >= window_s) {
+        sum += std::abs(model_g - measured_g) / (p.trip.time_s[i + 1] - start_s);
+        ++n;
+        model_g = measured_g = 0.0;
+        start_s = p.trip.time_s[i + 1];
+      }
     }
-    if (n > 0) best = std::min(best, sum / static_cast<double>(n));
   }
-  return std::isfinite(best) ? best : 0.0;
+  return n > 0 ? sum / static_cast<double>(n) : 0.0;
 }
 
 struct RateChoice {
@@ -142,11 +123,14 @@ RateChoice choose_by_co2(Context& ctx, std::initializer_list<double> candidates,
 }  // namespace
 
 // How the car's power follows the 1 Hz speed trace: each second's own acceleration, or smoothed
-// over the neighbouring seconds (vehicle_model.hpp), whichever reproduces the measured CO2 of 5-s
-// windows best. A dyno's measured speed is followed second by second; a trace with jitter, or a
-// speed signal of its own, may be followed smoothly. Per second, the analyser's lag after a time
-// shift smears like a smoothing would (on data made without one, it chose one): over 5 s it moves
-// nothing. Bags cannot tell it.
+// over the neighbouring seconds (vehicle_model.hpp), whichever reproduces the measured CO2 rate best,
+// the model seen through the analyser's lag that fits it best (as the cut-off's delay is told). A
+// dyno's measured speed is followed second by second; a trace with jitter, or a speed signal of its
+// own, may be followed smoothly. The unlagged per-second rate chose a smoothing on data made without
+// one (the lag smears like one); so did 5-s windows once the generic knock extra was in the model, a
+// 1.5-s lag moving its sharp fuel peaks across the windows' edges. Through the lag, a car driven with
+// none is told 0 and one driven with 1 is told 1 (tests/src/calibration/co2_choices_test.cpp). Bags
+// cannot tell it.
 void fit_trace_smoothing(Context& ctx) {
   if (!ctx.result.values.willans || !ctx.any_co2_rate()) {
     ctx.refuse("speed_trace", "no per-second co2_gps, fuel_gps or fuel_ccps: the smoothing needs the rate");
@@ -154,12 +138,13 @@ void fit_trace_smoothing(Context& ctx) {
   }
   const RateChoice choice = choose_by_co2(
       ctx, {0.0, 0.5, 1.0}, [&ctx](double smoothing) { ctx.params.trace_acceleration_smoothing = smoothing; },
-      [&ctx] { return window_co2_mae(ctx, kSmoothingWindow_s, kAnalyserLagsTried_s); });
+      [&ctx] { return lagged_co2_rate_mae(ctx); });
   ctx.result.values.trace_acceleration_smoothing = choice.value;
   ctx.result.fitted.push_back(
       {"speed_trace", "trace_acceleration_smoothing", "the measured CO2 rate",
-       format("%.1f (0: each second's own acceleration; CO2 of 5-s windows, MAE %.4f g/s, %.4f g/s at 0)", choice.value,
-              choice.mae, choice.first_mae)});
+       format(
+           "%.1f (0: each second's own acceleration; CO2 rate through the analyser's lag, MAE %.4f g/s, %.4f g/s at 0)",
+           choice.value, choice.mae, choice.first_mae)});
 }
 
 // A torque converter's drag at rest (the car standing in Drive), from the CO2 of 5-s windows with the
@@ -185,7 +170,7 @@ void fit_converter_drag(Context& ctx) {
   const RateChoice choice = choose_by_co2(
       ctx, {1.0, 0.75, 0.5, 0.25, 0.0},
       [&ctx, generic_nm](double share) { ctx.params.drivetrain.converter_standstill_torque_nm = share * generic_nm; },
-      [&ctx] { return window_co2_mae(ctx, kSmoothingWindow_s, kNoLag_s); }, kConverterMinGain);
+      [&ctx] { return window_co2_mae(ctx, kDragWindow_s); }, kConverterMinGain);
   const double drag_nm = choice.value * generic_nm;
   ctx.result.values.converter_standstill_torque_nm = drag_nm;
   ctx.result.fitted.push_back(
