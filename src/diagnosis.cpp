@@ -389,8 +389,7 @@ StrengthRange strength_range(std::string_view effect) {
   if (effect == "auxiliary_load_constant") return {-0.5, 5.0};
   if (effect == "altitude_engine") return {-0.2, 0.5};
   if (effect == "cold_start") return {-0.9, 6.0};
-  // A fitted extra from a tenth to 20 times itself; on a model without one, the engine type's shape at -0.9
-  // to 19 times (high_load_term).
+  // The engine type's shape at -0.9 to 19 times, on top of the model's own extra (high_load_fuel_multiplier).
   if (effect == "high_load") return {-0.9, 19.0};
   // The cold's effects on the cells from a tenth to 5 times (the derated limits reach zero before);
   // the cabin's heating from a tenth (a heat pump where a heater was assumed) to 5 times.

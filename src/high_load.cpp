@@ -78,6 +78,20 @@ HighLoadExtra high_load_extra(const HighLoadParams& params, double load_fraction
   return extra;
 }
 
+double high_load_fuel_multiplier(const HighLoadParams& own, const HighLoadParams& shape, double strength,
+                                 double load_fraction, double power_fraction, double speed_share,
+                                 double lagged_load_fraction) {
+  double multiplier = 1.0;
+  if (adds_high_load(own)) {
+    multiplier += high_load_extra(own, load_fraction, power_fraction, speed_share, lagged_load_fraction).total();
+  }
+  if (strength != 0.0) {
+    multiplier +=
+        strength * high_load_extra(shape, load_fraction, power_fraction, speed_share, lagged_load_fraction).total();
+  }
+  return multiplier;
+}
+
 double next_lagged_load_fraction(const HighLoadParams& params, double lagged_load_fraction, double load_fraction,
                                  double dt_s) {
   const double weight = dt_s / (params.turbo_lag_s + dt_s);

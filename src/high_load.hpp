@@ -4,8 +4,9 @@
 //   enrichment: a rich mixture near full power to protect the exhaust valves, catalyst and turbine;
 //   transient:  a fast step up in load beyond what the lagging boost (or the wall film of a port
 //               injector) follows: the extra fuel of the step until the engine's load catches up.
-// fuel = willans fuel · (1 + factor·(knock + enrichment + transient)), factor from high_load_term; each extra is zero
-// below its onset and at most its maximum, so the whole is bounded (docs/model.md, "High load").
+// fuel = willans fuel · (1 + own extra + strength·shape extra), each the sum knock + enrichment + transient
+// (high_load_fuel_multiplier); each extra is zero below its onset and at most its maximum, so the whole is
+// bounded (docs/model.md, "High load").
 #pragma once
 
 #include "fuel.hpp"
@@ -58,23 +59,20 @@ inline bool adds_high_load(const HighLoadParams& params) {
   return params.knock_max > 0.0 || params.enrichment_max > 0.0 || params.transient_max > 0.0;
 }
 
-// The extras the model computes, and the factor on them, for a model's own extra (`fitted`, zero unless a
-// calibration fitted one), its engine type's shape and the high_load effect's strength. A model with an
-// extra scales it: factor 1 + strength. A model without one (the generic model, a calibration whose trips
-// showed none) takes the shape at the strength itself: factor `strength`, so strength 0 is the model as
-// it is in both cases and the effect has a penalty to scale on every model (docs/diagnosis.md).
-struct HighLoadTerm {
-  const HighLoadParams* params;
-  double factor;
-};
-inline HighLoadTerm high_load_term(const HighLoadParams& fitted, const HighLoadParams& shape, double high_load_factor) {
-  if (adds_high_load(fitted)) return {&fitted, 1.0 + high_load_factor};
-  return {&shape, high_load_factor};
-}
+// The multiplier on the Willans fuel: 1 + the model's own extra (`own`: the generic model's, or what a
+// calibration fitted; none where all its maxima are 0) + strength·its engine type's shape (`shape`), the
+// high_load effect's strength. Strength 0 is the model as it is; every model, with an extra of its own
+// or without, takes the same shape on top, the transient of fast load steps included, which the generic
+// extra leaves out (docs/diagnosis.md). Scaling the generic extra instead (factor 1 + strength, as
+// first written) left the generator's gasoline manual 69 % of its hidden high-load gap closed, 79 % with
+// the shape (docs/validation.md).
+double high_load_fuel_multiplier(const HighLoadParams& own, const HighLoadParams& shape, double strength,
+                                 double load_fraction, double power_fraction, double speed_share,
+                                 double lagged_load_fraction);
 
-// 1 + factor·extra, the multiplier on the Willans fuel (factor from high_load_term).
-inline double high_load_fuel_multiplier(const HighLoadExtra& extra, double factor) {
-  return 1.0 + factor * extra.total();
+// The params whose lag the engine's lagged load follows: the model's own extra's, else the shape's.
+inline const HighLoadParams& high_load_lag_params(const HighLoadParams& own, const HighLoadParams& shape) {
+  return adds_high_load(own) ? own : shape;
 }
 
 }  // namespace lab2road

@@ -99,12 +99,13 @@ inline double high_load_multiplier(const VehicleParams& params, VehicleState& st
   const double load_fraction = full_load_kw > 0.0 ? std::max(0.0, engine_kw) / full_load_kw : 0.0;
   const double speed_share =
       (engine_speed_rpm - engine.idle_speed_rpm) / std::max(1.0, engine.rated_speed_rpm - engine.idle_speed_rpm);
-  const HighLoadTerm term = high_load_term(params.high_load, params.high_load_shape, params.effects.high_load_factor);
-  const HighLoadExtra extra = high_load_extra(
-      *term.params, load_fraction, engine.rated_power_kw > 0.0 ? std::max(0.0, engine_kw) / engine.rated_power_kw : 0.0,
-      speed_share, state.lagged_load_fraction);
-  state.lagged_load_fraction = next_lagged_load_fraction(*term.params, state.lagged_load_fraction, load_fraction, dt_s);
-  return high_load_fuel_multiplier(extra, term.factor);
+  const double power_fraction = engine.rated_power_kw > 0.0 ? std::max(0.0, engine_kw) / engine.rated_power_kw : 0.0;
+  const double multiplier =
+      high_load_fuel_multiplier(params.high_load, params.high_load_shape, params.effects.high_load_factor,
+                                load_fraction, power_fraction, speed_share, state.lagged_load_fraction);
+  state.lagged_load_fraction = next_lagged_load_fraction(high_load_lag_params(params.high_load, params.high_load_shape),
+                                                         state.lagged_load_fraction, load_fraction, dt_s);
+  return multiplier;
 }
 
 // The fuel of a fuelled engine (not in overrun cut-off) at engine_kw, capped at full load.
@@ -148,8 +149,8 @@ inline double run_engine(const VehicleParams& params, VehicleState& state, const
     // Overrun: the wheels drive the engine; the alternator recuperates at full power.
     alternator_w = alternator_power_w(params.electrics, state.soc, electric_load_w, true, true);
     out.engine_power_kw = mechanical_kw + alternator_w / params.electrics.alternator_efficiency / 1000.0;
-    const HighLoadTerm term = high_load_term(params.high_load, params.high_load_shape, params.effects.high_load_factor);
-    state.lagged_load_fraction = next_lagged_load_fraction(*term.params, state.lagged_load_fraction, 0.0, dt_s);
+    state.lagged_load_fraction = next_lagged_load_fraction(
+        high_load_lag_params(params.high_load, params.high_load_shape), state.lagged_load_fraction, 0.0, dt_s);
   } else {
     fuel_at_load(params, state, input, point, engine_kw, dt_s, out);
   }

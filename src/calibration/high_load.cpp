@@ -39,8 +39,8 @@ std::vector<HighLoadSample> high_load_samples(const Context& ctx) {
   std::vector<HighLoadSample> samples;
   VehicleParams model = ctx.params;
   model.high_load = fit_base(ctx.generic);
+  model.effects.high_load_factor = 0.0;  // the extra alone, at the generic size
   const double co2_per_fuel = ctx.params.fuel_constants.co2_g_per_fuel_g;
-  const double effect = 1.0 + model.effects.high_load_factor;
   for (const PreparedTrip& p : ctx.prepared) {
     if (!p.co2_usable) continue;
     const TripResult sim = simulate(model, p.trip, ctx.options.simulation, true);
@@ -48,7 +48,7 @@ std::vector<HighLoadSample> high_load_samples(const Context& ctx) {
     for (std::size_t s = 0; s < at.size(); ++s) {
       const StepRecord& r = sim.history[s];
       const std::size_t k = at[s];
-      const double extra = (r.output.high_load_multiplier - 1.0) / effect;
+      const double extra = r.output.high_load_multiplier - 1.0;
       if (!r.output.engine_on || r.output.fuel_cut || extra < kMinHighLoadExtra || !std::isfinite(p.co2_gps[k]))
         continue;
       samples.push_back({r.output.fuel_gps / r.output.high_load_multiplier, extra, p.co2_gps[k] / co2_per_fuel});

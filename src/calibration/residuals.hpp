@@ -31,7 +31,6 @@ struct FuelSample {
   int bag = -1;                       // index of the bag the step falls in, −1 for none
   double winter_scale = 1.0;          // winter_cold_scale of the trip's start (1 from the lab's 23 °C up)
   double high_load_multiplier = 1.0;  // the step's high-load factor on the Willans fuel (high_load.hpp)
-  double high_load_extra = 0.0;       // its extra before the high_load effect: (multiplier − 1)/factor
 };
 
 // The fuel rate of a sample for the blocks: the model's Willans equation, x·n·V/(LHV·1200).

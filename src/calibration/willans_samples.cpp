@@ -57,9 +57,6 @@ FuelSteps fuel_steps(const Context& ctx, const PreparedTrip& p, const TripResult
     f.duration_s = next_s - r.time_s;
     f.measured_fuel_gps = p.co2_usable ? p.co2_gps[k] / co2_per_fuel : kNaN;
     f.high_load_multiplier = r.output.high_load_multiplier;
-    const double factor =
-        high_load_term(ctx.params.high_load, ctx.params.high_load_shape, ctx.params.effects.high_load_factor).factor;
-    f.high_load_extra = factor != 0.0 ? (f.high_load_multiplier - 1.0) / factor : 0.0;
     for (std::size_t b = 0; b < p.source->bags.size(); ++b) {
       if (r.time_s >= p.source->bags[b].start_s && r.time_s < p.source->bags[b].end_s) f.bag = static_cast<int>(b);
     }

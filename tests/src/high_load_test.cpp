@@ -120,54 +120,60 @@ TEST(HighLoad, LagDoesNotDependOnTheStepLength) {
   EXPECT_NEAR(coarse, exact, 0.1);
 }
 
-TEST(HighLoad, TheEffectScalesTheExtra) {
-  HighLoadExtra extra;
-  extra.enrichment = 0.1;
-  const HighLoadParams shape = default_high_load(FuelType::gasoline, false);
-  const auto multiplier = [&](double strength) {
-    return high_load_fuel_multiplier(extra, high_load_term(shape, {}, strength).factor);
-  };
-  EXPECT_DOUBLE_EQ(multiplier(0.0), 1.1);
-  EXPECT_DOUBLE_EQ(multiplier(1.0), 1.2);
-  EXPECT_DOUBLE_EQ(multiplier(-1.0), 1.0);
+// The effect adds its strength times the engine type's shape on top of the model's own extra: strength 0 is
+// the model as it is, and the multiplier is linear in the strength.
+TEST(HighLoad, TheEffectAddsTheShapeOnTopOfTheModelsExtra) {
+  for (const EngineType& type : kTypes) {
+    const HighLoadParams own = generic_high_load(type.fuel, type.turbo);
+    const HighLoadParams shape = default_high_load(type.fuel, type.turbo);
+    for (const double load : {0.3, 0.8, 1.0}) {
+      const double own_extra = high_load_extra(own, load, load, 0.2, 0.1).total();
+      const double shape_extra = high_load_extra(shape, load, load, 0.2, 0.1).total();
+      for (const double strength : {-0.9, 0.0, 1.0, 2.5}) {
+        EXPECT_DOUBLE_EQ(high_load_fuel_multiplier(own, shape, strength, load, load, 0.2, 0.1),
+                         1.0 + own_extra + strength * shape_extra)
+            << type.name << " load " << load << " strength " << strength;
+      }
+    }
+  }
 }
 
-// A model without an extra of its own takes its engine type's shape, scaled by the strength itself:
-// strength 0 is the model as it is, strength s adds s times the shape.
+// A model without an extra of its own takes the same shape: strength 0 is the model as it is, strength s adds
+// s times the shape; the lagged load follows the model's own extra where it has one, else the shape.
 TEST(HighLoad, TheEffectTakesTheShapeWhereTheModelHasNoExtra) {
   const HighLoadParams shape = default_high_load(FuelType::gasoline, true);
   const HighLoadParams none;
   EXPECT_FALSE(adds_high_load(none));
-  EXPECT_EQ(high_load_term(none, shape, 0.0).factor, 0.0);
-  EXPECT_EQ(high_load_term(none, shape, 2.0).params, &shape);
-  EXPECT_EQ(high_load_term(none, shape, 2.0).factor, 2.0);
-  EXPECT_EQ(high_load_term(shape, none, 2.0).factor, 3.0) << "a fitted extra: 1 + strength";
+  const double shape_extra = high_load_extra(shape, 0.9, 0.9, 0.1, 0.2).total();
+  ASSERT_GT(shape_extra, 0.0);
+  EXPECT_EQ(high_load_fuel_multiplier(none, shape, 0.0, 0.9, 0.9, 0.1, 0.2), 1.0);
+  EXPECT_DOUBLE_EQ(high_load_fuel_multiplier(none, shape, 2.0, 0.9, 0.9, 0.1, 0.2), 1.0 + 2.0 * shape_extra);
+  EXPECT_EQ(&high_load_lag_params(none, shape), &shape);
+  EXPECT_EQ(&high_load_lag_params(shape, none), &shape);
 }
 
-// The effect on the generic model: a gasoline car carries the generic extra, which high_load=s scales by
-// 1 + s; a diesel carries none and takes s times its engine type's shape. At 0 the model is as it is.
+// The effect on the generic model: a gasoline car carries the generic extra, a diesel none; high_load=s adds s
+// times the engine type's shape to either. At 0 the model is as it is.
 TEST(HighLoad, TheEffectActsOnTheGenericModel) {
   for (const EngineType& type : kTypes) {
     VehicleSpec spec = test::small_gasoline_spec();
     spec.fuel = type.fuel;
     spec.engine.turbo = type.turbo;
     const VehicleParams generic = generic_calibration(spec).params;
-    const bool own_extra = adds_high_load(generic.high_load);
-    EXPECT_EQ(own_extra, type.fuel == FuelType::gasoline) << type.name;
+    EXPECT_EQ(adds_high_load(generic.high_load), type.fuel == FuelType::gasoline) << type.name;
     VehicleParams bare = generic;
     bare.high_load = {};  // no extra of its own, the effect at 0: the Willans line alone
     VehicleParams with_shape = bare;
     with_shape.high_load = with_shape.high_load_shape;  // the shape at factor 1
     const auto co2_g = [](const VehicleParams& p) { return simulate_procedure(p, test::cycle("us06"), {}).co2_g; };
-    const double bare_g = co2_g(bare);
-    const double unit_extra_g = (own_extra ? co2_g(generic) : co2_g(with_shape)) - bare_g;
-    ASSERT_GT(unit_extra_g, 0.0) << type.name;
+    const double generic_g = co2_g(generic);
+    const double unit_shape_g = co2_g(with_shape) - co2_g(bare);
+    ASSERT_GT(unit_shape_g, 0.0) << type.name;
     for (const double strength : {0.0, 1.0, 2.0}) {
       VehicleParams with_effect = generic;
       with_effect.effects.high_load_factor = strength;
-      // The transient extra's lag state follows the load, not the extra: the extra is linear in the factor.
-      const double factor = own_extra ? 1.0 + strength : strength;
-      EXPECT_NEAR(co2_g(with_effect) - bare_g, factor * unit_extra_g, 0.02 * unit_extra_g + 1e-9)
+      // Linear in the strength but for the warm-up, which follows the fuel burnt.
+      EXPECT_NEAR(co2_g(with_effect) - generic_g, strength * unit_shape_g, 0.02 * unit_shape_g + 1e-9)
           << type.name << " " << strength;
     }
   }
