@@ -60,9 +60,10 @@ INSTANTIATE_TEST_SUITE_P(Diagnosis, HiddenEffectTest, ::testing::ValuesIn(all_ca
 
 // High load (issue 15): the generator's own high-load extra (diagnosis_generator.hpp: a steady extra above
 // half of full load, larger at low speed, and one on load steps beyond its boost) on road trips with hard
-// driving (two with a US06). The lab calibration saw no high load in the WLTC, so `high_load` scales the
-// engine type's shape; the truth is of another shape, so its strength is not compared. Named on all three
-// cars, the gap down 82 % (gasoline manual), 70 % (gasoline automatic) and 76 % (diesel automatic)
+// driving (two with a US06). The lab calibration saw too little high load in the WLTC to fit an extra, so
+// `high_load` adds the engine type's shape to the model's own (the generic gasoline extra; none on the diesel);
+// the truth is of another shape, so its strength is not compared. Named on all three cars, the gap down 79 %
+// (gasoline manual), 70 % (gasoline automatic) and 76 % (diesel automatic)
 // (`build/diagnosis_goals`, docs/validation.md); the issue's goal, named with the gap down at least 70 %,
 // held on the two with a margin.
 class HighLoadHiddenEffectTest : public ::testing::TestWithParam<std::string> {};
