@@ -93,7 +93,7 @@ void read_climate(const json& obj, const std::string& prefix, const std::string&
   if (obj.contains("ac")) {
     const json& ac = obj.at("ac");
     c.ac = ac.is_string() ? enum_from_name<AcMode>(kAcModeNames, ac.get<std::string>()) : std::nullopt;
-    if (!c.ac) throw InputError(source, "key '" + prefix + "ac'", "expected \"off\", \"automatic\" or \"on\"");
+    if (!c.ac) throw InputError(source, "key '" + prefix + "ac'", "expected one of: " + names_list(kAcModeNames));
   }
   if (obj.contains("humidity_pct")) c.humidity_pct = number(obj, prefix, "humidity_pct", 0, 100, source);
 }
@@ -196,19 +196,17 @@ std::vector<int> read_seeds(const json& seeds, const std::string& source) {
   return out;
 }
 
-// What run refuses of --ac (plugin/cli/environment_options.hpp), said with the key: of a run (the
-// baseline, or a variant with the baseline's changes), a humidity_pct without an A/C that is on (it
-// acts only through the A/C), and the A/C beside the auxiliary_load_ambient effect (the same compressor
-// twice).
+// What run refuses of --ac and --humidity-pct, by the same rule (climate_conflict()), said with the key
+// of a run: the baseline, or a variant with the baseline's changes.
 void check_climate(const RunChanges& changes, const std::string& where, const std::string& source) {
-  if (changes.humidity_pct && changes.ac.value_or(AcMode::off) == AcMode::off) {
-    throw InputError(source, "key '" + where + ".humidity_pct'",
-                     "takes effect only through the A/C; expected \"ac\": \"automatic\" or \"on\" with it");
-  }
-  if (changes.ac.value_or(AcMode::off) != AcMode::off && changes.effects.count("auxiliary_load_ambient")) {
+  const ClimateConflict conflict = climate_conflict(changes.ac.value_or(AcMode::off), changes.humidity_pct.has_value(),
+                                                    changes.effects.count("auxiliary_load_ambient") > 0);
+  const std::string reason(climate_conflict_reason(conflict));
+  if (conflict == ClimateConflict::humidity_without_ac)
+    throw InputError(source, "key '" + where + ".humidity_pct'", reason + "; expected \"ac\": \"automatic\" or \"on\"");
+  if (conflict == ClimateConflict::ac_beside_ambient_effect)
     throw InputError(source, "key '" + where + ".effects.auxiliary_load_ambient'",
-                     "the A/C is modelled by \"ac\"; both would count the compressor twice");
-  }
+                     reason + " (\"ac\"); give one of them");
 }
 
 }  // namespace

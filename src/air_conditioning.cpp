@@ -57,4 +57,23 @@ AcLoad ac_load(const AirConditioningParams& ac, double ambient_c, double relativ
   return load;
 }
 
+ClimateConflict climate_conflict(AcMode mode, bool humidity_given, bool ambient_effect_given) {
+  if (humidity_given && mode == AcMode::off) return ClimateConflict::humidity_without_ac;
+  // Both would count the compressor: the stand-in in kW per K and the A/C's own load.
+  if (ambient_effect_given && mode != AcMode::off) return ClimateConflict::ac_beside_ambient_effect;
+  return ClimateConflict::none;
+}
+
+std::string_view climate_conflict_reason(ClimateConflict conflict) {
+  switch (conflict) {
+    case ClimateConflict::humidity_without_ac:
+      return "takes effect only through the A/C, which is off";
+    case ClimateConflict::ac_beside_ambient_effect:
+      return "stands in for the A/C, which is modelled; both would count the compressor twice";
+    case ClimateConflict::none:
+      break;
+  }
+  return "";
+}
+
 }  // namespace lab2road

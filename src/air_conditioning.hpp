@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <string_view>
 
 namespace lab2road {
 
@@ -50,5 +51,15 @@ double humidity_ratio(double temperature_c, double relative_humidity);
 // The A/C's load at an ambient temperature and relative humidity (0..1). Zero when `mode` is off, in
 // automatic mode below auto_on_ambient_c, and whenever the ambient is not above the set point.
 AcLoad ac_load(const AirConditioningParams& ac, double ambient_c, double relative_humidity, AcMode mode);
+
+// Why a run's A/C settings cannot take effect as given. One rule for run's options and a study's keys,
+// which each say it in their own words (an option or a key) with climate_conflict_reason().
+enum class ClimateConflict {
+  none,
+  humidity_without_ac,       // the humidity acts only through the A/C's latent load
+  ac_beside_ambient_effect,  // the catalogue's auxiliary_load_ambient stands in for the A/C
+};
+ClimateConflict climate_conflict(AcMode mode, bool humidity_given, bool ambient_effect_given);
+std::string_view climate_conflict_reason(ClimateConflict conflict);
 
 }  // namespace lab2road

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace lab2road {
@@ -22,6 +23,14 @@ std::optional<E> enum_from_name(const std::array<const char*, N>& names, std::st
     if (name == names[i]) return static_cast<E>(i);
   }
   return std::nullopt;
+}
+
+// "a, b, c": the names as an error message lists what it expected, so that no message spells them again.
+template <std::size_t N>
+std::string names_list(const std::array<const char*, N>& names) {
+  std::string list;
+  for (const char* name : names) list += std::string(list.empty() ? "" : ", ") + name;
+  return list;
 }
 
 }  // namespace lab2road

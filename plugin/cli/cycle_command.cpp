@@ -216,79 +216,65 @@ void print_charge_balance(const ChargeBalance& b) {
 }
 
 // The run's options from the command line; the test cell it names (ambient, humidity, A/C) overrides
-// the procedure's (SC03's 35 °C, 40 %, A/C on).
-SimulationOptions simulation_options(const po::variables_map& vm, double step_s, bool history) {
+// the procedure's (SC03's 35 °C, 40 %, A/C on). The A/C settings are refused where they cannot take
+// effect, by run's rule (climate_conflict()), on the mode the cycle will run with.
+SimulationOptions simulation_options(const po::variables_map& vm, const TestProcedure& procedure, const Effects& asked,
+                                     double step_s, bool history) {
   SimulationOptions sim;
   sim.step_s = step_s;
   sim.ambient_c = checked_option(vm, "ambient-c", kAmbientOption);
   sim.start_coolant_c = checked_option(vm, "start-coolant-c", kStartCoolantOption);
-  if (const auto pct = checked_option(vm, "humidity-pct", kHumidityOption)) sim.relative_humidity = *pct / 100.0;
+  const auto pct = checked_option(vm, "humidity-pct", kHumidityOption);
+  if (pct) sim.relative_humidity = *pct / 100.0;
   if (vm.count("ac")) sim.air_conditioning = ac_mode_option(vm["ac"].as<std::string>());
+  const AcMode mode = sim.air_conditioning.value_or(procedure.air_conditioning.value_or(AcMode::off));
+  const ClimateConflict conflict =
+      climate_conflict(mode, pct.has_value(), asked.auxiliary_load_ambient_kw_per_k != 0.0);
+  const std::string reason(climate_conflict_reason(conflict));
+  if (conflict == ClimateConflict::humidity_without_ac)
+    throw std::invalid_argument("--humidity-pct: " + reason + " on this cycle; add --ac automatic or --ac on");
+  if (conflict == ClimateConflict::ac_beside_ambient_effect)
+    throw std::invalid_argument("--effect auxiliary_load_ambient: " + reason + " (--ac, or the cycle's own: " +
+                                procedure.name + "); give --ac off or leave the effect out");
   sim.record_history = history;
   return sim;
 }
 
-}  // namespace
-
-int cycle_command(int argc, const char* const* argv) {
-  po::options_description options(
-      "lab2road cycle: drive one vehicle over a driving cycle or a recorded trip\n\n"
-      "usage: lab2road cycle --vehicle V.vehicle.json --cycle NAME|TRIP.csv [options]\n\noptions");
+struct CycleArguments {
   std::string vehicle_path, cycle, timeseries_path, cycles_dir;
   std::vector<std::string> effects;
   double step_s = 0.0;
-  RoadLoadArguments road_load_arguments;
-  options.add_options()("help,h", "show this help")("vehicle", po::value(&vehicle_path)->required(),
+  RoadLoadArguments road_load;
+};
+
+po::options_description cycle_options(CycleArguments& a) {
+  po::options_description options(
+      "lab2road cycle: drive one vehicle over a driving cycle or a recorded trip\n\n"
+      "usage: lab2road cycle --vehicle V.vehicle.json --cycle NAME|TRIP.csv [options]\n\noptions");
+  options.add_options()("help,h", "show this help")("vehicle", po::value(&a.vehicle_path)->required(),
                                                     "vehicle spec (*.vehicle.json) or calibrated model (*.model.json)")(
-      "cycle", po::value(&cycle)->required(), ("cycle name (" + cycle_names() + ") or a trip CSV path").c_str())(
+      "cycle", po::value(&a.cycle)->required(), ("cycle name (" + cycle_names() + ") or a trip CSV path").c_str())(
       "ambient-c", po::value<double>(), "ambient temperature, °C (default: the trip's, else 23)")(
       "humidity-pct", po::value<double>(), "relative humidity, % (default: the cycle's, else 40), for the A/C")(
       "ac", po::value<std::string>(), "A/C: off, automatic (on from 25 °C) or on (default: the cycle's, else off)")(
       "start-coolant-c", po::value<double>(),
       "coolant temperature at the start, °C (default: the trip's first row, else ambient: a cold start)")(
-      "step-s", po::value(&step_s)->default_value(0.0), "step length, s (0: one step per sample of the cycle)")(
-      "effect", po::value(&effects)->composing(),
+      "step-s", po::value(&a.step_s)->default_value(0.0), "step length, s (0: one step per sample of the cycle)")(
+      "effect", po::value(&a.effects)->composing(),
       ("switch on an effect, NAME=STRENGTH; repeatable. NAME: " + effect_names()).c_str())(
-      "timeseries", po::value(&timeseries_path), "write the per-step signals to this CSV")(
+      "timeseries", po::value(&a.timeseries_path), "write the per-step signals to this CSV")(
       "json", "print one JSON object on stdout instead of the table")(
-      "cycles-dir", po::value(&cycles_dir),
+      "cycles-dir", po::value(&a.cycles_dir),
       "directory of the cycle CSVs (default: $LAB2ROAD_CYCLES_DIR, else cycles/ in the data directory: "
       "$LAB2ROAD_DATA_DIR, data/ of the build tree or share/lab2road/data/ of the install)");
-  add_road_load_options(options, road_load_arguments);
-  po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, options), vm);
-  if (vm.count("help")) {
-    std::cout << options << "\nOutputs total and per-phase CO2 g/km and l/100 km; ftp75 is EPA-weighted.\n";
-    return kExitOk;
-  }
-  po::notify(vm);
-  if (!kModelStepOption.contains(step_s))
-    throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
+  add_road_load_options(options, a.road_load);
+  return options;
+}
 
-  const RoadLoadOverride road_load = road_load_override(vm, road_load_arguments);
-  LoadedVehicle vehicle = load_vehicle(vehicle_path);
-  apply_road_load_override(vehicle.params.road_load, road_load);
-  Effects asked;
-  for (const std::string& effect : effects) set_effect_from_assignment(asked, effect);
-  require_effects_act(asked, vehicle.params.powertrain);
-  vehicle.params.effects = combined(vehicle.params.effects, asked);  // on top of a diagnosed model's
-  const TestProcedure procedure =
-      load_procedure(cycle, cycles_dir.empty() ? cli::cycles_dir() : std::filesystem::path(cycles_dir));
-
-  const SimulationOptions sim = simulation_options(vm, step_s, !timeseries_path.empty());
-  const ProcedureResult result = simulate_procedure(vehicle.params, procedure, sim);
-
-  const std::vector<std::string> warnings = run_warnings(vehicle, procedure, result);
-  for (const std::string& warning : warnings) std::cerr << "lab2road cycle: warning: " << warning << "\n";
-
-  if (!timeseries_path.empty()) write_file_atomically(timeseries_path, timeseries_csv(result));
-  std::optional<ChargeBalance> balance;
-  if (is_hybrid(vehicle.params.powertrain)) {
-    SimulationOptions quiet = sim;
-    quiet.record_history = false;
-    balance = charge_balance(vehicle.params, procedure, quiet, result);
-  }
-  if (vm.count("json")) {
+// The table, or one JSON object; a hybrid's charge balance with either.
+void report_cycle(const LoadedVehicle& vehicle, const ProcedureResult& result, const std::vector<std::string>& warnings,
+                  const std::optional<ChargeBalance>& balance, double step_s, bool as_json) {
+  if (as_json) {
     nlohmann::json json = result_json(vehicle.params, result, vehicle, warnings, step_s);
     if (balance) json["charge_balance"] = charge_balance_json(*balance);
     std::cout << json.dump(2) << "\n";
@@ -296,6 +282,47 @@ int cycle_command(int argc, const char* const* argv) {
     print_text(result, vehicle.params, step_s);
     if (balance) print_charge_balance(*balance);
   }
+}
+
+}  // namespace
+
+int cycle_command(int argc, const char* const* argv) {
+  CycleArguments a;
+  const po::options_description options = cycle_options(a);
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, options), vm);
+  if (vm.count("help")) {
+    std::cout << options << "\nOutputs total and per-phase CO2 g/km and l/100 km; ftp75 is EPA-weighted.\n";
+    return kExitOk;
+  }
+  po::notify(vm);
+  if (!kModelStepOption.contains(a.step_s))
+    throw std::invalid_argument("--step-s: expected 0 (as sampled) or a step length up to 10 s");
+
+  const RoadLoadOverride road_load = road_load_override(vm, a.road_load);
+  LoadedVehicle vehicle = load_vehicle(a.vehicle_path);
+  apply_road_load_override(vehicle.params.road_load, road_load);
+  Effects asked;
+  for (const std::string& effect : a.effects) set_effect_from_assignment(asked, effect);
+  require_effects_act(asked, vehicle.params.powertrain);
+  vehicle.params.effects = combined(vehicle.params.effects, asked);  // on top of a diagnosed model's
+  const TestProcedure procedure =
+      load_procedure(a.cycle, a.cycles_dir.empty() ? cli::cycles_dir() : std::filesystem::path(a.cycles_dir));
+
+  const SimulationOptions sim = simulation_options(vm, procedure, asked, a.step_s, !a.timeseries_path.empty());
+  const ProcedureResult result = simulate_procedure(vehicle.params, procedure, sim);
+
+  const std::vector<std::string> warnings = run_warnings(vehicle, procedure, result);
+  for (const std::string& warning : warnings) std::cerr << "lab2road cycle: warning: " << warning << "\n";
+
+  if (!a.timeseries_path.empty()) write_file_atomically(a.timeseries_path, timeseries_csv(result));
+  std::optional<ChargeBalance> balance;
+  if (is_hybrid(vehicle.params.powertrain)) {
+    SimulationOptions quiet = sim;
+    quiet.record_history = false;
+    balance = charge_balance(vehicle.params, procedure, quiet, result);
+  }
+  report_cycle(vehicle, result, warnings, balance, a.step_s, vm.count("json") > 0);
   return kExitOk;
 }
 

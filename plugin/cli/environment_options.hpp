@@ -43,19 +43,19 @@ inline void add_environment_options(boost::program_options::options_description&
   add_road_load_options(options, arguments.road_load);
 }
 
-// --ac and --humidity-pct. The humidity acts only through the A/C: without it, an error.
+// --ac and --humidity-pct, refused where they cannot take effect (climate_conflict()).
 inline void apply_climate_options(const boost::program_options::variables_map& vm,
                                   const EnvironmentArguments& arguments, RunEnvironment& environment) {
   environment.air_conditioning = ac_mode_option(arguments.ac);
-  if (const auto pct = checked_option(vm, "humidity-pct", kHumidityOption)) {
-    if (environment.air_conditioning == AcMode::off)
-      throw std::invalid_argument("--humidity-pct: takes effect only through the A/C; add --ac automatic or --ac on");
-    environment.relative_humidity = *pct / 100.0;
-  }
-  // The catalogue's stand-in for the A/C beside the A/C itself would count the compressor twice.
-  if (environment.air_conditioning != AcMode::off && environment.effects.auxiliary_load_ambient_kw_per_k != 0.0)
-    throw std::invalid_argument(
-        "--effect auxiliary_load_ambient: the A/C is modelled by --ac; both would count the compressor twice");
+  const auto pct = checked_option(vm, "humidity-pct", kHumidityOption);
+  if (pct) environment.relative_humidity = *pct / 100.0;
+  const ClimateConflict conflict = climate_conflict(environment.air_conditioning, pct.has_value(),
+                                                    environment.effects.auxiliary_load_ambient_kw_per_k != 0.0);
+  const std::string reason(climate_conflict_reason(conflict));
+  if (conflict == ClimateConflict::humidity_without_ac)
+    throw std::invalid_argument("--humidity-pct: " + reason + "; add --ac automatic or --ac on");
+  if (conflict == ClimateConflict::ac_beside_ambient_effect)
+    throw std::invalid_argument("--effect auxiliary_load_ambient: " + reason + " (--ac); give one of them");
 }
 
 // After notify(): checks and converts what the strings say. Throws std::invalid_argument.

@@ -64,7 +64,7 @@ inline std::optional<double> checked_option(const boost::program_options::variab
 // --ac: the A/C's mode by its name. Throws std::invalid_argument naming the option and the modes.
 inline AcMode ac_mode_option(const std::string& name) {
   if (const auto mode = enum_from_name<AcMode>(kAcModeNames, name)) return *mode;
-  throw std::invalid_argument("--ac: unknown mode '" + name + "'; expected one of: off, automatic, on");
+  throw std::invalid_argument("--ac: unknown mode '" + name + "'; expected one of: " + names_list(kAcModeNames));
 }
 
 }  // namespace lab2road::cli

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "enum_names.hpp"
 #include "hybrid_drive.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
@@ -185,9 +186,7 @@ class SpecReader {
     for (const char* option : allowed) {
       if (*value == option) return *value;
     }
-    std::string options;
-    for (const char* option : allowed) options += std::string(options.empty() ? "" : ", ") + option;
-    fail(prefix + key, "unknown value '" + *value + "'; expected one of: " + options);
+    fail(prefix + key, "unknown value '" + *value + "'; expected one of: " + names_list(allowed));
   }
 
   void note_unknown_keys(const json& obj, const std::string& prefix, std::initializer_list<const char*> known) {

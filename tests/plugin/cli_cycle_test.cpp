@@ -103,6 +103,17 @@ TEST(CliCycle, TheAcAndHumidityOptionsSetTheTestCell) {
   const CliRun bad_humidity = run("cycle --vehicle " + kVehicle + " --cycle udds --humidity-pct 140");
   EXPECT_EQ(bad_humidity.status, 2);
   EXPECT_NE(bad_humidity.out.find("--humidity-pct"), std::string::npos) << bad_humidity.out;
+  // What cannot take effect on the mode the cycle runs with is refused, as run refuses it: a humidity
+  // with the A/C off (the UDDS's default), the stand-in beside the A/C (SC03's own).
+  const CliRun humidity_no_ac = run("cycle --vehicle " + kVehicle + " --cycle udds --humidity-pct 80");
+  EXPECT_EQ(humidity_no_ac.status, 2);
+  EXPECT_NE(humidity_no_ac.out.find("--humidity-pct: takes effect only through the A/C"), std::string::npos)
+      << humidity_no_ac.out;
+  const CliRun twice = run("cycle --vehicle " + kVehicle + " --cycle sc03 --effect auxiliary_load_ambient=0.1");
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_NE(twice.out.find("count the compressor twice"), std::string::npos) << twice.out;
+  EXPECT_EQ(run("cycle --vehicle " + kVehicle + " --cycle sc03 --ac off --effect auxiliary_load_ambient=0.1").status,
+            0);
 }
 
 TEST(CliCycle, HelpListsTheOptions) {

@@ -70,5 +70,18 @@ TEST(AirConditioning, Sc03LoadIsWithinTheCompressorsRange) {
   EXPECT_LE(compressor_kw(60.0, 1.0), kGeneric.max_compressor_kw);
 }
 
+TEST(AirConditioning, AHumidityOrTheStandInConflictsOnlyWhereItCannotTakeEffect) {
+  // Every mode against both flags: the humidity needs an A/C that can run, the stand-in an A/C that is off.
+  for (const AcMode mode : {AcMode::off, AcMode::automatic, AcMode::on}) {
+    const bool off = mode == AcMode::off;
+    EXPECT_EQ(climate_conflict(mode, false, false), ClimateConflict::none);
+    EXPECT_EQ(climate_conflict(mode, true, false), off ? ClimateConflict::humidity_without_ac : ClimateConflict::none);
+    EXPECT_EQ(climate_conflict(mode, false, true),
+              off ? ClimateConflict::none : ClimateConflict::ac_beside_ambient_effect);
+  }
+  EXPECT_TRUE(climate_conflict_reason(ClimateConflict::none).empty());
+  EXPECT_NE(climate_conflict_reason(ClimateConflict::ac_beside_ambient_effect).find("twice"), std::string_view::npos);
+}
+
 }  // namespace
 }  // namespace lab2road
