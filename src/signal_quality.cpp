@@ -82,21 +82,63 @@ SignalQuality assess_signal(const Trip& trip, std::string_view signal_name, cons
   return assess_signal(trip, signal_name, values, default_signal_limits(signal_name));
 }
 
+namespace {
+
+// One value per sample, as the speed has: else an error naming the trip and the signal.
+void check_signal_size(const Trip& trip, const std::string& signal, std::size_t value_count) {
+  const std::size_t n = trip.size();
+  if (trip.speed_kmh.size() != n) {
+    throw InputError(trip.source, signal,
+                     std::to_string(trip.speed_kmh.size()) + " speeds for " + std::to_string(n) +
+                         " times; expected one speed per sample");
+  }
+  if (value_count != 0 && value_count != n) {
+    throw InputError(trip.source, signal,
+                     std::to_string(value_count) + " values for " + std::to_string(n) +
+                         " samples; expected one value per sample (NaN where not measured)");
+  }
+}
+
+// A run of equal values and the time it is held while the speed changes: a frozen sensor holds its
+// value while the car accelerates, a real one at a standstill or a steady cruise may not change.
+struct StuckRun {
+  bool in_run = false;  // the previous measured value equals the one before it
+  double run_s = 0.0;   // time the current value has been held while the speed changes
+  double run_from_s = 0.0;
+
+  // From the measured sample `previous` to the next measured one, `i`.
+  void extend(const Trip& trip, const std::vector<double>& values, std::size_t previous, std::size_t i,
+              const SignalLimits& limits, SignalQuality& quality) {
+    const double value = values[i];
+    if (value != values[previous] || value <= limits.stuck_checked_above || value >= limits.stuck_checked_below) {
+      in_run = false;
+      return;
+    }
+    if (!in_run) {
+      in_run = true;
+      run_s = 0.0;
+      run_from_s = trip.time_s[previous];
+    }
+    for (std::size_t k = previous + 1; k <= i; ++k) {
+      const double dt_s = trip.time_s[k] - trip.time_s[k - 1];
+      if (std::abs(trip.speed_kmh[k] - trip.speed_kmh[k - 1]) >= kSpeedChanging_kmh_per_s * dt_s) run_s += dt_s;
+    }
+    if (run_s > quality.longest_stuck_s) {
+      quality.longest_stuck_s = run_s;
+      quality.stuck_value = value;
+      quality.stuck_from_s = run_from_s;
+    }
+  }
+};
+
+}  // namespace
+
 SignalQuality assess_signal(const Trip& trip, std::string_view signal_name, const std::vector<double>& values,
                             const SignalLimits& limits) {
   SignalQuality quality;
   quality.signal = std::string(signal_name);
+  check_signal_size(trip, quality.signal, values.size());
   const std::size_t n = trip.size();
-  if (trip.speed_kmh.size() != n) {
-    throw InputError(trip.source, quality.signal,
-                     std::to_string(trip.speed_kmh.size()) + " speeds for " + std::to_string(n) +
-                         " times; expected one speed per sample");
-  }
-  if (!values.empty() && values.size() != n) {
-    throw InputError(trip.source, quality.signal,
-                     std::to_string(values.size()) + " values for " + std::to_string(n) +
-                         " samples; expected one value per sample (NaN where not measured)");
-  }
   if (n == 0) return quality;
   quality.trip_from_s = trip.time_s.front();
   quality.trip_to_s = trip.time_s.back();
@@ -105,10 +147,8 @@ SignalQuality assess_signal(const Trip& trip, std::string_view signal_name, cons
   std::size_t measured = 0;
   std::size_t first = n;
   std::size_t last = n;
-  bool in_run = false;  // the previous measured value equals the one before it
-  double run_s = 0.0;   // time the current value has been held while the speed changes
-  double run_from_s = 0.0;
   std::size_t previous = n;  // the previous measured sample
+  StuckRun stuck;
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_measured(values[i])) continue;
     ++measured;
@@ -120,25 +160,7 @@ SignalQuality assess_signal(const Trip& trip, std::string_view signal_name, cons
         quality.longest_gap_s = gap_s;
         quality.gap_from_s = trip.time_s[previous];
       }
-      const double value = values[i];
-      if (value == values[previous] && value > limits.stuck_checked_above && value < limits.stuck_checked_below) {
-        if (!in_run) {
-          in_run = true;
-          run_s = 0.0;
-          run_from_s = trip.time_s[previous];
-        }
-        for (std::size_t k = previous + 1; k <= i; ++k) {
-          const double dt_s = trip.time_s[k] - trip.time_s[k - 1];
-          if (std::abs(trip.speed_kmh[k] - trip.speed_kmh[k - 1]) >= kSpeedChanging_kmh_per_s * dt_s) run_s += dt_s;
-        }
-        if (run_s > quality.longest_stuck_s) {
-          quality.longest_stuck_s = run_s;
-          quality.stuck_value = value;
-          quality.stuck_from_s = run_from_s;
-        }
-      } else {
-        in_run = false;
-      }
+      stuck.extend(trip, values, previous, i, limits, quality);
     }
     previous = i;
   }

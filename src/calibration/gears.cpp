@@ -182,9 +182,9 @@ struct ObservedTable {
   GearStrategy strategy;
   std::size_t identified = 0, shifts = 0, filled = 0;  // samples in gear, shifts seen, speeds from the rule
 };
-ObservedTable observed_shift_table(const Context& ctx, const std::vector<double>& ratios, double k) {
-  const std::size_t gears = ratios.size();
-  ObservedTable table;
+// Every trip's shifts, from its measured gear or the gear identified on the ratios; counts the samples in gear.
+ShiftObservations observe_shifts(const Context& ctx, const std::vector<double>& ratios, double k,
+                                 std::size_t& identified) {
   ShiftObservations obs;
   for (const PreparedTrip& p : ctx.prepared) {
     if (!p.engine_speed_usable && !p.gear_usable) continue;
@@ -194,17 +194,41 @@ ObservedTable observed_shift_table(const Context& ctx, const std::vector<double>
     } else {
       seq = identify_gears(p.trip, k, ctx.params.engine.idle_speed_rpm, ratios);
     }
-    for (const int g : seq.gear) table.identified += g > 0;
-    collect_shifts(p.trip, seq.gear, gears, obs);
+    for (const int g : seq.gear) identified += g > 0;
+    collect_shifts(p.trip, seq.gear, ratios.size(), obs);
   }
-  // Generic shift speeds for these ratios, for shifts the trips never made.
-  GearboxParams generic_box = ctx.params.gearbox;
-  generic_box.gear_count = static_cast<int>(gears);
-  for (std::size_t g = 0; g < gears; ++g) generic_box.ratios[g] = ratios[g];
+  return obs;
+}
+
+// Generic shift speeds for these ratios, for shifts the trips never made.
+GearboxParams generic_shift_box(const Context& ctx, const std::vector<double>& ratios, double k) {
+  GearboxParams box = ctx.params.gearbox;
+  box.gear_count = static_cast<int>(ratios.size());
+  for (std::size_t g = 0; g < ratios.size(); ++g) box.ratios[g] = ratios[g];
   const EngineParams& engine = ctx.params.engine;
-  set_generic_shift_speeds(generic_box, k,
-                           engine.idle_speed_rpm + 0.15 * (engine.rated_speed_rpm - engine.idle_speed_rpm),
+  set_generic_shift_speeds(box, k, engine.idle_speed_rpm + 0.15 * (engine.rated_speed_rpm - engine.idle_speed_rpm),
                            engine.idle_speed_rpm * 1.1);
+  return box;
+}
+
+// A usable strategy: upshift speeds rise with the gear, and each downshift lies below the upshift
+// into that gear (hysteresis), else the gearbox would hunt.
+void make_usable(GearStrategy& strategy) {
+  const std::size_t gears = strategy.ratios.size();
+  for (std::size_t g = 1; g + 1 < gears; ++g) {
+    strategy.upshift_speed_mps[g] = std::max(strategy.upshift_speed_mps[g], 1.05 * strategy.upshift_speed_mps[g - 1]);
+  }
+  for (std::size_t g = 1; g < gears; ++g) {
+    strategy.downshift_speed_mps[g] =
+        std::min(strategy.downshift_speed_mps[g], 0.9 * strategy.upshift_speed_mps[g - 1]);
+  }
+}
+
+ObservedTable observed_shift_table(const Context& ctx, const std::vector<double>& ratios, double k) {
+  const std::size_t gears = ratios.size();
+  ObservedTable table;
+  const ShiftObservations obs = observe_shifts(ctx, ratios, k, table.identified);
+  const GearboxParams generic_box = generic_shift_box(ctx, ratios, k);
   GearStrategy& strategy = table.strategy;
   strategy.ratios = ratios;
   strategy.upshift_speed_mps.assign(gears, 1e9);
@@ -221,6 +245,7 @@ ObservedTable observed_shift_table(const Context& ctx, const std::vector<double>
       down_scale.push_back(strategy.downshift_speed_mps[g] / generic_box.downshift_speed_mps[g]);
     }
   }
+  // Speeds never seen: the generic ones, scaled as the seen ones are to theirs.
   const double up_fill = up_scale.empty() ? 1.0 : median(up_scale);
   const double down_fill = down_scale.empty() ? 1.0 : median(down_scale);
   for (std::size_t g = 0; g < gears; ++g) {
@@ -233,15 +258,7 @@ ObservedTable observed_shift_table(const Context& ctx, const std::vector<double>
       ++table.filled;
     }
   }
-  // A usable strategy: upshift speeds rise with the gear, and each downshift lies below the upshift
-  // into that gear (hysteresis), else the gearbox would hunt.
-  for (std::size_t g = 1; g + 1 < gears; ++g) {
-    strategy.upshift_speed_mps[g] = std::max(strategy.upshift_speed_mps[g], 1.05 * strategy.upshift_speed_mps[g - 1]);
-  }
-  for (std::size_t g = 1; g < gears; ++g) {
-    strategy.downshift_speed_mps[g] =
-        std::min(strategy.downshift_speed_mps[g], 0.9 * strategy.upshift_speed_mps[g - 1]);
-  }
+  make_usable(strategy);
   return table;
 }
 
