@@ -29,6 +29,30 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
+// The example studies a user starts from (scenarios/*/studies/) are read as study files are: a change
+// of the rules (a key refused, a combination that cannot take effect) must not leave one unusable.
+TEST(Study, EveryExampleStudyIsAValidStudy) {
+  std::size_t studies = 0;
+  for (const auto& scenario :
+       std::filesystem::directory_iterator(std::filesystem::path(LAB2ROAD_SOURCE_DIR) / "scenarios")) {
+    const std::filesystem::path dir = scenario.path() / "studies";
+    if (!std::filesystem::is_directory(dir)) continue;
+    for (const auto& file : std::filesystem::directory_iterator(dir)) {
+      if (file.path().extension() != ".json") continue;
+      std::ifstream in(file.path());
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (text.find("\"variants\"") == std::string::npos) continue;  // a vehicle spec beside the studies
+      ++studies;
+      try {
+        EXPECT_GE(parse_study(text, file.path()).variants.size(), 2u) << file.path();
+      } catch (const InputError& error) {
+        ADD_FAILURE() << error.what();
+      }
+    }
+  }
+  EXPECT_GE(studies, 5u);  // hot_day_ac, town_centre_30, fleet_renewal, mountain_town, electrification
+}
+
 TEST(Study, VariantsInheritTheBaselineAndBecomeRunArguments) {
   const Study study = parse_study(R"({"scenario": "hill.sumocfg", "seeds": [1, 2], "end_s": 300,
       "baseline": {"ambient_c": 30},
