@@ -56,6 +56,19 @@ void add_step(TripResult& result, const StepOutput& out, double distance_km, dou
   ++result.steps;
 }
 
+// The step's amounts into the phase it starts in, if any: the phases in time order, the cursor moving on.
+void add_to_phase(std::vector<PhaseResult>& phases, std::size_t& phase_index, double time_s, const StepOutput& out,
+                  double distance_km, double h_s) {
+  while (phase_index < phases.size() && time_s >= phases[phase_index].end_s) ++phase_index;
+  if (phase_index >= phases.size() || time_s < phases[phase_index].start_s) return;
+  PhaseResult& phase = phases[phase_index];
+  phase.distance_km += distance_km;
+  phase.co2_g += out.co2_gps * h_s;
+  phase.fuel_g += out.fuel_gps * h_s;
+  phase.battery_wh += out.battery_kw * h_s / 3.6;
+  phase.wall_wh += out.wall_kw * h_s / 3.6;
+}
+
 // A procedure's segment added to its totals.
 void add_segment(ProcedureResult& result, TripResult trip) {
   result.distance_km += trip.distance_km;
@@ -177,18 +190,8 @@ TripResult simulate_trip(const VehicleParams& params, VehicleState& state, const
       const StepOutput out = key_off ? soak_step(params, state, input, h_s) : step(params, state, input, h_s);
 
       const double distance_km = input.speed_mps * h_s / 1000.0;
-      const double co2_g = out.co2_gps * h_s, fuel_g = out.fuel_gps * h_s;
-      const double battery_wh = out.battery_kw * h_s / 3.6, wall_wh = out.wall_kw * h_s / 3.6;
       add_step(result, out, distance_km, h_s, cold);
-      while (phase_index < result.phases.size() && time_s >= result.phases[phase_index].end_s) ++phase_index;
-      if (phase_index < result.phases.size() && time_s >= result.phases[phase_index].start_s) {
-        PhaseResult& phase = result.phases[phase_index];
-        phase.distance_km += distance_km;
-        phase.co2_g += co2_g;
-        phase.fuel_g += fuel_g;
-        phase.battery_wh += battery_wh;
-        phase.wall_wh += wall_wh;
-      }
+      add_to_phase(result.phases, phase_index, time_s, out, distance_km, h_s);
       if (options.record_history) result.history.push_back({time_s, input, out});
     }
   }
