@@ -28,6 +28,28 @@ constexpr int kGoldenIterations = 20;
 constexpr int kFolds = 5;
 constexpr double kKjPerWh = 3.6;
 constexpr double kFoldMinute_s = 60.0;
+// A hybrid's charge correction: the other start charges a tenth of the window either side (as
+// charge_balance's); a plug-in's trip beyond this share of its fuel's energy from the battery is
+// charge-depleting.
+constexpr double kStartOffsetOfWindow = 0.1;
+constexpr double kChargeDepletingShare = 0.1;
+
+// A rate corrected for the battery's charge change (J1711 / GTR 15): CO2 − K_CO2·(energy out, Wh/s),
+// K_CO2 negative; NaN where the battery is not measured.
+std::vector<double> corrected_for_charge(const std::vector<double>& co2_gps, const std::vector<double>& battery_kw,
+                                         double k_co2_g_per_wh) {
+  std::vector<double> out(co2_gps.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = co2_gps[i] - k_co2_g_per_wh * battery_kw[i] / kKjPerWh;
+  return out;
+}
+
+// A plug-in hybrid is diagnosed charge-sustaining: its simulation starts at its energy management's
+// target, where a charge-sustaining trip keeps it, not charged.
+VehicleParams charge_sustaining(const VehicleParams& base) {
+  VehicleParams params = base;
+  if (params.powertrain == Powertrain::plugin_hybrid) params.hybrid.initial_soc = params.hybrid.ecms.target_soc;
+  return params;
+}
 
 // Which samples a residual sum covers: all (fold < 0), the training minutes of a fold, or its
 // held-out minutes. Minute m of a trip belongs to fold m mod kFolds.
@@ -40,7 +62,10 @@ struct Samples {
 class Diagnoser {
  public:
   Diagnoser(const VehicleParams& base, std::span<const MeasuredTrip> trips, const DiagnosisOptions& options)
-      : base_(base), options_(options), electric_(base.powertrain == Powertrain::electric) {
+      : base_(charge_sustaining(base)),
+        options_(options),
+        electric_(base.powertrain == Powertrain::electric),
+        hybrid_(is_hybrid(base.powertrain)) {
     for (const MeasuredTrip& m : trips) {
       const std::vector<double> co2 = measured_rate(m);
       if (co2.empty() && !m.bags.empty()) {
@@ -49,18 +74,8 @@ class Diagnoser {
         continue;
       }
       if (co2.empty()) continue;
-      PreparedRoadTrip p{&m.trip, {}, {}, {}, {}, {}, 0.0, 0.0, 0.0};
-      const Simulated sim = simulate(base_, p);
-      const TimeShift shift = estimate_time_shift(m.trip.time_s, sim.signals.co2_gps, co2, options_.max_time_shift_s);
-      p.co2_time_shift_s = shift.shift_s;
-      p.measured_gps = shifted_signal(m.trip.time_s, co2, shift.shift_s);
-      p.measured_smooth = moving_mean(m.trip.time_s, p.measured_gps, options_.smoothing_s);
-      // The measured total from the unshifted signal: a delay moves grams, it does not add any.
-      const TripIntegral total = integrate_trip(m.trip, co2, m.trip.time_s.front(), m.trip.time_s.back());
-      p.measured_g = total.co2_g;
-      p.distance_km = total.distance_km;
-      refuse_zero_base(p);
-      trips_.push_back(std::move(p));
+      trips_.push_back(prepare_per_second(m, co2));
+      refuse_zero_base(trips_.back());
     }
     if (trips_.empty() && electric_) {
       throw std::invalid_argument(
@@ -76,6 +91,7 @@ class Diagnoser {
   DiagnosisResult run() {
     DiagnosisResult result;
     if (electric_) result.quantity = {"drive battery energy", "kW", "kJ", "Wh/km"};
+    if (hybrid_) result.quantity = {"charge-corrected CO2", "g/s", "g", "g/km"};
     stage("the base model's residuals");
     std::vector<Simulated> before;
     for (const PreparedRoadTrip& p : trips_) before.push_back(simulate(base_, p));
@@ -181,8 +197,10 @@ class Diagnoser {
   }
 
   // The measured rate the residual compares: CO2 (g/s), or an electric car's drive battery power at
-  // its terminals (kW). Bags are CO2: an electric car's trip needs its battery measured per sample.
+  // its terminals (kW). Bags are CO2: an electric car's trip needs its battery measured per sample, and
+  // so does a hybrid's (its CO2 is compared with its charge change, prepare_per_second).
   std::vector<double> measured_rate(const MeasuredTrip& m) const {
+    if (hybrid_) return measured_hybrid_co2_gps(m);
     if (!electric_) return measured_co2_gps(m.trip, base_.fuel_constants);
     if (measured_drive_battery_kw(m.trip).empty() && !m.bags.empty()) {
       throw InputError(m.trip.source, "",
@@ -190,6 +208,23 @@ class Diagnoser {
                        "and drive_battery_current_a");
     }
     return measured_drive_battery_kw(m.trip);
+  }
+
+  std::vector<double> measured_hybrid_co2_gps(const MeasuredTrip& m) const {
+    if (measured_drive_battery_kw(m.trip).empty()) {
+      throw InputError(m.trip.source, "",
+                       "a hybrid's fuel is compared with its drive battery's charge change, and this trip does not "
+                       "measure it; expected the columns drive_battery_voltage_v and drive_battery_current_a");
+    }
+    std::vector<double> co2 = measured_co2_gps(m.trip, base_.fuel_constants);
+    if (co2.empty()) {
+      throw InputError(m.trip.source, "",
+                       m.bags.empty() ? "a hybrid's trip needs its fuel per second; expected co2_gps, fuel_gps or "
+                                        "fuel_ccps"
+                                      : "bags do not say when a hybrid's battery charged or drained; a hybrid's trip "
+                                        "needs co2_gps, fuel_gps or fuel_ccps per second");
+    }
+    return co2;
   }
 
   double rated_power_kw() const {
@@ -210,8 +245,11 @@ class Diagnoser {
     Simulated out;
     out.result = simulate_trip(params, state, *p.trip, sim);
     out.signals = simulated_per_sample(*p.trip, out.result);
-    // An electric car's compared rate is its drive battery's terminal power, in the slot of the CO2's.
-    if (electric_) out.signals.co2_gps = diagnosis::simulated_battery_terminal_kw(*p.trip, out.result);
+    if (electric_ || hybrid_) out.battery_kw = diagnosis::simulated_battery_terminal_kw(*p.trip, out.result);
+    // An electric car's compared rate is its drive battery's terminal power, in the slot of the CO2's; a
+    // hybrid's is its CO2 corrected for the charge change (raw until the trip's slope is known).
+    if (electric_) out.signals.co2_gps = out.battery_kw;
+    if (hybrid_) out.signals.co2_gps = corrected_for_charge(out.signals.co2_gps, out.battery_kw, p.k_co2_g_per_wh);
     out.smooth = moving_mean(p.trip->time_s, out.signals.co2_gps, options_.smoothing_s);
     return out;
   }
@@ -220,6 +258,73 @@ class Diagnoser {
     VehicleParams params = base_;
     params.effects.*(info.strength) += strength;
     return params;
+  }
+
+  // A trip measured per second: the measured rate after its time shift (found on the raw CO2, which
+  // the analyser delays; the battery's current is not), and for a hybrid corrected for the charge change.
+  PreparedRoadTrip prepare_per_second(const MeasuredTrip& m, const std::vector<double>& rate) const {
+    PreparedRoadTrip p{&m.trip, {}, {}, {}, {}, {}, 0.0, 0.0, 0.0};
+    const Simulated sim = simulate(base_, p);
+    const TimeShift shift = estimate_time_shift(m.trip.time_s, sim.signals.co2_gps, rate, options_.max_time_shift_s);
+    p.co2_time_shift_s = shift.shift_s;
+    p.measured_gps = shifted_signal(m.trip.time_s, rate, shift.shift_s);
+    std::vector<double> unshifted = rate;  // the total from it: a delay moves grams, it does not add any
+    if (hybrid_) {
+      p.k_co2_g_per_wh = charge_correction_g_per_wh(p);
+      const std::vector<double> battery_kw = measured_drive_battery_kw(m.trip);
+      p.measured_battery_wh =
+          integrate_trip(m.trip, battery_kw, m.trip.time_s.front(), m.trip.time_s.back()).co2_g / kKjPerWh;
+      p.measured_gps = corrected_for_charge(p.measured_gps, battery_kw, p.k_co2_g_per_wh);
+      unshifted = corrected_for_charge(unshifted, battery_kw, p.k_co2_g_per_wh);
+      refuse_charge_depleting(p, m, rate);
+    }
+    p.measured_smooth = moving_mean(m.trip.time_s, p.measured_gps, options_.smoothing_s);
+    const TripIntegral total = integrate_trip(m.trip, unshifted, m.trip.time_s.front(), m.trip.time_s.back());
+    p.measured_g = total.co2_g;
+    p.distance_km = total.distance_km;
+    return p;
+  }
+
+  // SAE J1711 / UN GTR 15's K_CO2 on this trip (charge_balance): the base model driven over it from
+  // three start charges, the least-squares line of its CO2 against its battery's energy out. The same
+  // slope corrects the measured and every simulated rate: it is the car's, not a candidate's.
+  double charge_correction_g_per_wh(const PreparedRoadTrip& p) const {
+    const HybridParams& h = base_.hybrid;
+    const double offset = kStartOffsetOfWindow * (h.battery.max_soc - h.battery.min_soc);
+    std::array<double, 3> x{}, y{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      VehicleParams shifted = base_;
+      shifted.hybrid.initial_soc =
+          std::clamp(h.initial_soc + (static_cast<double>(i) - 1.0) * offset, h.battery.min_soc, h.battery.max_soc);
+      const Simulated s = simulate(shifted, p);
+      const Trip& t = *p.trip;
+      x[i] = integrate_trip(t, s.battery_kw, t.time_s.front(), t.time_s.back()).co2_g / kKjPerWh;
+      y[i] = s.result.co2_g;
+    }
+    const double mean_x = (x[0] + x[1] + x[2]) / 3.0, mean_y = (y[0] + y[1] + y[2]) / 3.0;
+    double sxy = 0.0, sxx = 0.0;
+    for (std::size_t i = 0; i < 3; ++i)
+      sxy += (x[i] - mean_x) * (y[i] - mean_y), sxx += (x[i] - mean_x) * (x[i] - mean_x);
+    if (!(sxx > 1e-6)) {
+      throw InputError(p.trip->source, "",
+                       "the base model's CO2 does not change with its start charge on this trip, so its charge change "
+                       "cannot be corrected (J1711's line has no slope); check the hybrid's battery parameters");
+    }
+    return sxy / sxx;
+  }
+
+  // A plug-in hybrid is diagnosed charge-sustaining (charge_sustaining()): a trip that drew on its
+  // battery beyond a tenth of its fuel's energy was charge-depleting, which the line cannot correct.
+  void refuse_charge_depleting(const PreparedRoadTrip& p, const MeasuredTrip& m, const std::vector<double>& co2) const {
+    if (!base_.hybrid.plug_in) return;
+    const double fuel_g = integrate_trip(m.trip, co2, m.trip.time_s.front(), m.trip.time_s.back()).co2_g /
+                          base_.fuel_constants.co2_g_per_fuel_g;
+    const double fuel_wh = fuel_g * base_.fuel_constants.lower_heating_value_kj_per_kg / 3600.0;
+    if (!(p.measured_battery_wh > kChargeDepletingShare * fuel_wh)) return;
+    throw InputError(m.trip.source, "",
+                     format("draws %.0f Wh from the drive battery against %.0f Wh of fuel: a charge-depleting trip; a "
+                            "plug-in hybrid is diagnosed on charge-sustaining trips only",
+                            p.measured_battery_wh, fuel_wh));
   }
 
   PreparedRoadTrip prepare_bags(const MeasuredTrip& m) const {
@@ -322,9 +427,10 @@ class Diagnoser {
   // Over the bags' phases where the trip is measured by bags, else over the trip. An electric car's
   // energy from its terminal power (kW·s = kJ) over the measured trip's distance, in Wh/km.
   double simulated_gkm(const Simulated& s, const PreparedRoadTrip& p) const {
-    if (electric_) {
+    if (electric_ || hybrid_) {
       const Trip& t = *p.trip;
-      return integrate_trip(t, s.signals.co2_gps, t.time_s.front(), t.time_s.back()).co2_g / p.distance_km / kKjPerWh;
+      return integrate_trip(t, s.signals.co2_gps, t.time_s.front(), t.time_s.back()).co2_g / p.distance_km /
+             (electric_ ? kKjPerWh : 1.0);
     }
     if (p.bags.empty()) return s.result.co2_g / s.result.distance_km;
     double g = 0.0;
@@ -370,9 +476,10 @@ class Diagnoser {
     }
   }
 
-  const VehicleParams& base_;
+  VehicleParams base_;
   DiagnosisOptions options_;
   bool electric_;  // compares the drive battery's energy, not CO2
+  bool hybrid_;    // compares the CO2 corrected for the drive battery's charge change
   std::vector<PreparedRoadTrip> trips_;
   double base_sse_all_ = 0.0;
   std::array<double, kFolds> base_sse_training_{}, base_sse_held_out_{};
@@ -412,20 +519,17 @@ std::string driving_signal(std::string_view effect, bool electric) {
 bool is_candidate(std::string_view effect, Powertrain powertrain) {
   const EffectInfo* info = find_effect(effect);
   if (info == nullptr) return false;
+  // A hybrid's step (hybrid_step) has no high-load extra (its energy management keeps the engine off
+  // full load), no thermal state of its drive battery and no electric cabin heater (its cabin heats
+  // from the coolant): high_load, battery_cold and cabin_heating would change nothing, so they are
+  // not offered (docs/diagnosis.md, Hybrids).
+  if (is_hybrid(powertrain) && effect == "high_load") return false;
   return effect_acts_on(*info, powertrain == Powertrain::electric);
 }
 
 DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips,
                          const DiagnosisOptions& options) {
   if (road_trips.empty()) throw std::invalid_argument("no road trips to diagnose");
-  // A hybrid's CO2 depends on its battery's charge over the trip, which a CO2 residual alone cannot
-  // tell from an effect (docs/diagnosis.md, *Hybrids*).
-  if (is_hybrid(base.powertrain)) {
-    throw std::invalid_argument(
-        "a hybrid cannot be diagnosed yet: its CO2 depends on the drive battery's charge change, and the "
-        "diagnosis compares CO2 alone; what is missing is the fuel and the battery's energy compared together "
-        "(docs/diagnosis.md, Hybrids)");
-  }
   return Diagnoser(base, road_trips, options).run();
 }
 

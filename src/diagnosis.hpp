@@ -101,7 +101,8 @@ struct StrengthRange {
 StrengthRange strength_range(std::string_view effect);
 
 // Throws std::invalid_argument when no road trip measures CO2 or fuel per second (for an electric car:
-// the drive battery's voltage and current), or for a hybrid (not yet: docs/diagnosis.md).
+// the drive battery's voltage and current); InputError for a hybrid's trip without its drive
+// battery's voltage and current (its CO2 is compared corrected for the charge change, SAE J1711).
 DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips,
                          const DiagnosisOptions& options);
 
@@ -112,7 +113,7 @@ std::string driving_signal(std::string_view effect, bool electric = false);
 
 // Whether the diagnosis offers an effect as a candidate for a powertrain: an engine's effects
 // (cold_start, altitude_engine, high_load) not for an electric car, the battery's and the cabin's
-// (battery_cold, cabin_heating) only for one.
+// (battery_cold, cabin_heating) only for one; a hybrid's the combustion car's but high_load.
 bool is_candidate(std::string_view effect, Powertrain powertrain);
 
 }  // namespace lab2road

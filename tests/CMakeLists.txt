@@ -62,6 +62,7 @@ add_executable(model_tests
   src/io/model_json_test.cpp
   src/diagnosis_generator_test.cpp
   src/diagnosis_electric_generator_test.cpp
+  src/diagnosis_hybrid_generator_test.cpp
   src/diagnosis_test.cpp
   src/diagnosis/locate_test.cpp
   src/diagnosis/trips_test.cpp

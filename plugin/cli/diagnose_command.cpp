@@ -248,16 +248,20 @@ BaseModel given_model(const std::string& model_path) {
 }
 
 // An electric car's base model: the generic one from its spec (an electric car is not calibrated yet,
-// issue 16), written as a model file with nothing fitted so that model.json carries the effect.
-BaseModel generic_electric_model(const DiagnoseArguments& a, const std::string& text, const VehicleSpec& spec) {
-  if (!a.calibration_trip.empty() || !a.bags.empty()) {
+// issue 16), written as a model file with nothing fitted so that model.json carries the effect; a
+// hybrid's too when no calibration trip is given.
+BaseModel generic_spec_model(const DiagnoseArguments& a, const std::string& text, const VehicleSpec& spec) {
+  const bool electric = spec.powertrain == Powertrain::electric;
+  if (electric && (!a.calibration_trip.empty() || !a.bags.empty())) {
     throw std::invalid_argument(
         "--calibration-trip: an electric car cannot be calibrated yet; leave it out, the spec's generic model is "
         "the base (docs/diagnosis.md, Electric cars)");
   }
   CalibrationResult generic;
   generic.params = generic_calibration(spec).params;
-  generic.not_fitted.push_back({"electric", "an electric car is not calibrated yet: the spec's generic model"});
+  generic.not_fitted.push_back(
+      {electric ? "electric" : "hybrid", electric ? "an electric car is not calibrated yet: the spec's generic model"
+                                                  : "no --calibration-trip given: the spec's generic hybrid model"});
   BaseModel base;
   base.document = json::parse(
       calibrated_model_json(parse_json_text(text, a.vehicle_path), a.vehicle_path, generic, {}, LAB2ROAD_VERSION));
@@ -267,16 +271,19 @@ BaseModel generic_electric_model(const DiagnoseArguments& a, const std::string& 
 }
 
 // Calibrated here on the lab trip; throws CalibrationRefused when the trip cannot support it. An
-// electric spec's base is its generic model.
+// electric spec's base is its generic model, and a hybrid's without a calibration trip.
 BaseModel calibrated_model(const DiagnoseArguments& a, const SimulationOptions& simulation,
                            const StageProgress& progress) {
   const std::string text = read_input_file(a.vehicle_path, "file");
   const VehicleSpecFile spec = parse_vehicle_spec(text, a.vehicle_path);
-  if (spec.spec.powertrain == Powertrain::electric) return generic_electric_model(a, text, spec.spec);
+  if (spec.spec.powertrain == Powertrain::electric ||
+      (is_hybrid(spec.spec.powertrain) && a.calibration_trip.empty() && a.bags.empty())) {
+    return generic_spec_model(a, text, spec.spec);
+  }
   if (a.calibration_trip.empty()) {
     throw std::invalid_argument(
         "--vehicle needs --calibration-trip (the lab trip to calibrate on), or use --model; only an electric car's "
-        "spec is taken without one");
+        "or a hybrid's spec is taken without one (its generic model)");
   }
   std::vector<std::string> bags_files;
   if (!a.bags.empty()) bags_files.push_back(a.bags);
@@ -323,8 +330,8 @@ void add_diagnose_options(po::options_description& options, DiagnoseArguments& a
   options.add_options()("help,h", "show this help")(
       "vehicle", po::value(&a.vehicle_path),
       "vehicle spec (*.vehicle.json), calibrated on --calibration-trip (an electric car: its generic model, "
-      "without one)")("calibration-trip", po::value(&a.calibration_trip),
-                      "the lab trip the base model is calibrated on")(
+      "without one; a hybrid: its generic model when none is given)")(
+      "calibration-trip", po::value(&a.calibration_trip), "the lab trip the base model is calibrated on")(
       "bags", po::value(&a.bags), "bag values of the calibration trip, phase,start_s,end_s,co2_gkm")(
       "trip-bags", po::value(&a.trip_bags)->composing(),
       "bag values of a road trip without per-second CO2 (a lab test as the 'road'); the k-th belongs to the k-th "
@@ -332,7 +339,7 @@ void add_diagnose_options(po::options_description& options, DiagnoseArguments& a
                 "a calibrated model (*.model.json) instead of --vehicle and --calibration-trip")(
       "trip", po::value(&a.trip_files)->composing()->required(),
       "a road trip with measured CO2 or fuel per second (an electric car: drive_battery_voltage_v and "
-      "drive_battery_current_a); repeatable")(
+      "drive_battery_current_a; a hybrid: both, its CO2 corrected for the charge change); repeatable")(
       "report", po::value(&a.report_dir)->required(),
       "output directory: report.json, report.md, residuals.csv, model.json, plots")(
       "min-explained-share", po::value(&diagnosis.min_explained_share)->default_value(0.5),
@@ -358,7 +365,7 @@ int diagnose_command(int argc, const char* const* argv) {
   if (vm.count("help")) {
     std::cout << options << "\nCandidates: " << effect_names()
               << " (an electric car: those that act on it, without cold_start, altitude_engine and high_load; "
-                 "battery_cold and cabin_heating only for one)"
+                 "battery_cold and cabin_heating only for one; a hybrid: the combustion car's but high_load)"
               << ".\nEach is fitted (one strength) and scored by 5-fold cross-validation over interleaved minutes of "
                  "the trips; the best is named "
                  "when it explains at least --min-explained-share of the held-out CO2-rate residual, else none.\n"

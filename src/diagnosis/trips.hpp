@@ -22,11 +22,17 @@ struct PreparedRoadTrip {
   std::vector<double> measured_smooth;
   double co2_time_shift_s = 0.0;
   double measured_g = 0.0, distance_km = 0.0;
+  // A hybrid's: the CO2 per Wh out of the drive battery's terminals on this trip (negative: a trip that
+  // drew on the battery burnt less), the slope the compared rates are corrected along (charge_balance's
+  // K_CO2), and the measured trip's net energy out of the battery.
+  double k_co2_g_per_wh = 0.0;
+  double measured_battery_wh = 0.0;
 };
 
 struct Simulated {
   TripResult result;
-  SimulatedSignals signals;
+  SimulatedSignals signals;        // signals.co2_gps: the compared rate (a hybrid's corrected, an electric car's kW)
+  std::vector<double> battery_kw;  // an electrified car's drive battery at its terminals, per sample
   std::vector<double> smooth;
 };
 

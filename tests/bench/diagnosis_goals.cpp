@@ -5,7 +5,7 @@
 // (docs/validation.md): `build/diagnosis_goals`. `build/diagnosis_goals --seed N` draws other
 // measurement noise and hills (lab seed N, road seed N + 6; the tests' cases are N = 1).
 // `build/diagnosis_goals --winter` runs only the winter rows (issue 15), `--electric` only the electric
-// cars' (issue 16).
+// cars' (issue 16), `--hybrid` only the hybrids'.
 // Beside each case, the trip MAE of the base model with the hidden effect added at its TRUE strength,
 // and how much of the gap that closes: what a diagnosis that finds the truth exactly achieves. The base
 // model's own error on the trips stays; a fitted strength closes more only by absorbing some of it.
@@ -86,6 +86,39 @@ void electric_rows(std::uint32_t road_seed, int& met, int& cases) {
   }
 }
 
+// Hybrids (issue 16): the generic hybrid from the spec asked about road trips of the hybrid generator
+// (diagnosis_hybrid_generator.hpp: its own rule-based energy management) with one effect hidden, the
+// CO2 compared corrected for the charge change: named, strength within 30 % of the truth, the gap down
+// by at least 70 %; `none` without a hidden effect. Also the generic model's own error on the lab WLTCs.
+void hybrid_rows(std::uint32_t road_seed, int& met, int& cases) {
+  for (const auto& car : {truth::prius_like(), truth::p2_like()}) {
+    const VehicleParams base = test::hybrid_base_model(car);
+    const MeasuredTrip lab{truth::hybrid_lab_test(car, truth::kLabSeed), {}};
+    const DiagnosisResult on_lab = diagnose(base, std::vector<MeasuredTrip>{lab}, {});
+    std::printf("| %s | (lab WLTC ×2, base error %+.1f %%) | | | | | | | | |\n", car.car.name.c_str(),
+                on_lab.trips.front().before_error_pct);
+    std::map<std::string, double> effects = truth::hybrid_hidden_strengths();
+    effects["none"] = 0.0;
+    for (const auto& [effect, strength] : effects) {
+      const auto start = std::chrono::steady_clock::now();
+      const DiagnosisResult r = test::diagnose_hybrid_hidden(car, {effect, strength}, road_seed);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const bool hidden = effect != "none", named = r.effect == effect;
+      const double shrink = hidden ? 1.0 - r.after_mae_pct / r.before_mae_pct : 0.0;
+      const double ratio = named && hidden ? r.strength / strength : 0.0;
+      const bool goals = hidden ? named && std::abs(ratio - 1.0) <= 0.3 && shrink >= 0.7 : named;
+      met += goals, ++cases;
+      std::printf("| %s | %s | %s (%.0f %%) | %s (%.0f %%) | %s | %s | %.1f %% → %.1f %% | %.0f %% | %s | %.1f s |\n",
+                  car.car.name.c_str(), effect.c_str(), r.candidates.front().effect.c_str(),
+                  100.0 * r.candidates.front().explained_share, r.candidates[1].effect.c_str(),
+                  100.0 * r.candidates[1].explained_share, r.effect.c_str(),
+                  ratio != 0.0 ? std::to_string(ratio).substr(0, 4).c_str() : "–", r.before_mae_pct, r.after_mae_pct,
+                  100.0 * shrink, goals ? "yes" : "**no**", seconds);
+      std::fflush(stdout);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -104,8 +137,17 @@ int main(int argc, char** argv) {
     electric_rows(truth::kRoadSeed, met, cases);
     std::printf("\n%d of %d electric cases meet every goal.\n", met, cases);
     return met == cases ? EXIT_SUCCESS : EXIT_FAILURE;
+  } else if (argc == 2 && std::strcmp(argv[1], "--hybrid") == 0) {
+    int met = 0, cases = 0;
+    std::printf(
+        "| car | hidden | best (held-out share) | next | named | strength / truth | trip MAE | gap shrinks | goals | "
+        "time |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n");
+    hybrid_rows(truth::kRoadSeed, met, cases);
+    std::printf("\n%d of %d hybrid cases meet every goal.\n", met, cases);
+    return met == cases ? EXIT_SUCCESS : EXIT_FAILURE;
   } else if (argc != 1) {
-    std::fprintf(stderr, "usage: diagnosis_goals [--seed N | --winter | --electric]\n");
+    std::fprintf(stderr, "usage: diagnosis_goals [--seed N | --winter | --electric | --hybrid]\n");
     return 2;
   }
   const std::uint32_t road_seed = lab_seed + (truth::kRoadSeed - truth::kLabSeed);
@@ -172,6 +214,8 @@ int main(int argc, char** argv) {
   winter_rows(lab_seed, road_seed, met, cases);
   std::printf("\nElectric cars (issue 16):\n\n");
   electric_rows(road_seed, met, cases);
+  std::printf("\nHybrids (issue 16):\n\n");
+  hybrid_rows(road_seed, met, cases);
   std::printf("\n%d of %d cases meet every goal.\n", met, cases);
   return 0;
 }

@@ -1,9 +1,12 @@
 // `lab2road diagnose` run as a user runs it, on the real CO2MPAS demo car and the Camry.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
+#include "../src/diagnosis_hybrid_generator.hpp"  // the hybrid generator's trips, written as a user's files
 #include "cli_support.hpp"
 
 namespace lab2road::test {
@@ -151,6 +154,75 @@ TEST(Diagnose, AnElectricCarsTripsAreComparedInBatteryEnergy) {
                                  trip.string() + " --report " + dir.string());
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.out.find("cannot be calibrated yet"), std::string::npos) << refused.out;
+}
+
+// A trip of the hybrid generator as a user's CSV file: the columns a PEMS and a battery logger record.
+std::filesystem::path write_hybrid_trip(const Trip& trip, const std::string& name) {
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "time_s,speed_kmh,altitude_m,ambient_temp_c,co2_gps,engine_speed_rpm,coolant_temp_c,drive_battery_voltage_v,"
+         "drive_battery_current_a\n";
+  for (std::size_t k = 0; k < trip.size(); ++k) {
+    csv << trip.time_s[k] << ',' << trip.speed_kmh[k] << ',' << trip.altitude_m[k] << ',' << trip.ambient_temp_c[k]
+        << ',' << trip.co2_gps[k] << ',' << trip.engine_speed_rpm[k] << ',' << trip.coolant_temp_c[k] << ','
+        << trip.drive_battery_voltage_v[k] << ',' << trip.drive_battery_current_a[k] << '\n';
+  }
+  return temp_file(name, csv.str());
+}
+
+// The generator's Prius-like car as its public spec (diagnosis_hybrid_generator.hpp, prius_like()).
+std::filesystem::path write_prius_like_spec() {
+  return temp_file("prius_like.vehicle.json", R"({
+  "id": "truth_prius_like", "powertrain": "hybrid", "fuel": "gasoline", "category": "passenger",
+  "engine": {"capacity_cc": 1798, "rated_power_kw": 72, "rated_speed_rpm": 5200, "peak_torque_nm": 142,
+             "idle_speed_rpm": 1000, "stroke_mm": 88.3, "cylinders": 4, "turbo": false},
+  "transmission": {"type": "cvt", "final_drive": 3.267, "torque_converter": false},
+  "vehicle": {"mass_kg": 1380, "test_mass_kg": 1474, "f0_n": 82, "f1_n_per_kmh": 0.45, "f2_n_per_kmh2": 0.0215,
+              "tyre": "195/65 R15"},
+  "battery": {"capacity_kwh": 1.3, "voltage_v": 201.6},
+  "motor": {"rated_power_kw": 53},
+  "hybrid": {"architecture": "power_split"}
+})");
+}
+
+// A hybrid (issue 16): calibrated on the generator's lab test (two WLTCs, the battery's voltage and
+// current, its bags), asked about five road trips whose consumers draw 1 kW more: the CO2 is compared
+// corrected for the charge change, the extra load is named and the gap closes.
+TEST(Diagnose, AHybridsExtraLoadIsNamedOnGeneratedTrips) {
+  const truth::TrueHybridCar car = truth::prius_like();
+  const Trip lab = truth::hybrid_lab_test(car, truth::kLabSeed);
+  std::ostringstream bags;
+  bags << "phase,start_s,end_s,co2_gkm\n";
+  bags.precision(10);
+  for (const Bag& bag : truth::hybrid_lab_bags(lab))
+    bags << bag.phase << ',' << bag.start_s << ',' << bag.end_s << ',' << bag.co2_gkm << '\n';
+  std::string trips;
+  for (const Trip& trip : truth::hybrid_road_trips(car, {"auxiliary_load_constant", 1.0}, truth::kRoadSeed))
+    trips += " --trip " + write_hybrid_trip(trip, trip.source).string();
+  const auto dir = temp_path("diagnose_hybrid");
+  std::filesystem::remove_all(dir);
+  const CliRun r =
+      run_cli("diagnose --vehicle " + write_prius_like_spec().string() + " --calibration-trip " +
+              write_hybrid_trip(lab, "prius_like_lab.csv").string() + " --bags " +
+              temp_file("prius_like_lab.bags.csv", bags.str()).string() + trips + " --report " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto report = nlohmann::json::parse(read_file(dir / "report.json"));
+  EXPECT_EQ(report["quantity"]["name"], "charge-corrected CO2");
+  EXPECT_EQ(report["effect"], "auxiliary_load_constant") << report["evidence"];
+  EXPECT_LT(report["after_mae_pct"].get<double>(), 0.3 * report["before_mae_pct"].get<double>());
+  std::set<std::string> candidates;
+  for (const auto& c : report["candidates"]) candidates.insert(c["effect"].get<std::string>());
+  for (const char* not_offered : {"high_load", "battery_cold", "cabin_heating"})
+    EXPECT_FALSE(candidates.count(not_offered)) << not_offered;
+  EXPECT_TRUE(candidates.count("cold_start"));
+  // A hybrid's trip without the battery's current: refused, naming the file and the columns.
+  std::string csv = read_file(write_hybrid_trip(lab, "prius_like_no_current.csv"));
+  csv = csv.substr(0, csv.find(",drive_battery_voltage_v")) + "\n" + "0,0,0,23,0,0,23\n" + "1,0,0,23,0,0,23\n";
+  const CliRun refused = run_cli("diagnose --vehicle " + write_prius_like_spec().string() + " --trip " +
+                                 temp_file("prius_like_no_current.csv", csv).string() + " --report " + dir.string());
+  EXPECT_EQ(refused.status, 2) << refused.out;
+  EXPECT_NE(refused.out.find("drive_battery_current_a"), std::string::npos) << refused.out;
+  EXPECT_NE(refused.out.find("prius_like_no_current.csv"), std::string::npos) << refused.out;
 }
 
 }  // namespace

@@ -65,6 +65,12 @@ set_tests_properties(
   [=[Diagnosis/ElectricNoHiddenEffectTest.AnswersNone/"bolt_like"]=]
   [=[Diagnosis/ElectricNoHiddenEffectTest.AnswersNone/"model3_like"]=]
   [=[Diagnose.AnElectricCarsTripsAreComparedInBatteryEnergy]=]
+  # The hybrid diagnoses (issue 16 item 6): a hybrid calibration on two WLTCs and a diagnosis of five
+  # trips each, 29-34 s in Release (docs/diagnosis.md, Hybrids).
+  [=[Diagnosis/HybridHiddenEffectTest.IsNamedAndShrinksTheGap/prius_like_auxiliary_load_constant  # GetParam() = prius_like/auxiliary_load_constant]=]
+  [=[Diagnosis/HybridNoHiddenEffectTest.AnswersNone/"prius_like"]=]
+  [=[Diagnosis/HybridNoHiddenEffectTest.AnswersNone/"p2_like"]=]
+  [=[Diagnose.AHybridsExtraLoadIsNamedOnGeneratedTrips]=]
   PROPERTIES LABELS heavy_calibration)
 
 # The SUMO runs that take longest instrumented (CTestCostData of build-sanitize on a clean clone:

@@ -14,6 +14,7 @@
 #include "diagnosis.hpp"
 #include "diagnosis_electric_generator.hpp"
 #include "diagnosis_generator.hpp"
+#include "diagnosis_hybrid_generator.hpp"
 #include "effects.hpp"
 #include "generic_calibration.hpp"
 
@@ -96,6 +97,32 @@ inline std::vector<MeasuredTrip> measured_electric_trips(const truth::TrueElectr
 inline DiagnosisResult diagnose_electric_hidden(const truth::TrueElectricCar& car, const truth::HiddenEffect& hidden,
                                                 std::uint32_t road_seed = truth::kRoadSeed) {
   return diagnose(electric_base_model(car), measured_electric_trips(car, hidden, road_seed), {});
+}
+
+// Hybrids (issue 16): the base model is the spec's generic hybrid calibrated on the generator's lab
+// test (two WLTCs with the drive battery's voltage and current, and its bags), as `lab2road diagnose
+// --vehicle V --calibration-trip LAB --bags B` does; the road trips measure the CO2 and the battery.
+inline std::vector<MeasuredTrip> measured_hybrid_lab_test(const truth::TrueHybridCar& car) {
+  Trip lab = truth::hybrid_lab_test(car, truth::kLabSeed);
+  std::vector<Bag> bags = truth::hybrid_lab_bags(lab);
+  return {{std::move(lab), std::move(bags)}};
+}
+
+inline VehicleParams hybrid_base_model(const truth::TrueHybridCar& car) {
+  return calibrate(generic_calibration(car.car.spec).params, measured_hybrid_lab_test(car), {}).params;
+}
+
+inline std::vector<MeasuredTrip> measured_hybrid_trips(const truth::TrueHybridCar& car,
+                                                       const truth::HiddenEffect& hidden,
+                                                       std::uint32_t seed = truth::kRoadSeed) {
+  std::vector<MeasuredTrip> road;
+  for (Trip& trip : truth::hybrid_road_trips(car, hidden, seed)) road.push_back({std::move(trip), {}});
+  return road;
+}
+
+inline DiagnosisResult diagnose_hybrid_hidden(const truth::TrueHybridCar& car, const truth::HiddenEffect& hidden,
+                                              std::uint32_t road_seed = truth::kRoadSeed) {
+  return diagnose(hybrid_base_model(car), measured_hybrid_trips(car, hidden, road_seed), {});
 }
 
 }  // namespace lab2road::test

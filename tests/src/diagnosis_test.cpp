@@ -136,9 +136,10 @@ TEST(Diagnosis, RefusesTripsWithoutMeasuredCo2) {
   EXPECT_THROW(diagnose(generic_calibration(truth::gasoline_manual().spec).params, road, {}), std::invalid_argument);
 }
 
-// Not yet diagnosed (docs/diagnosis.md, *Hybrids*): said, with what is missing, not answered with a CO2
-// gap the battery's charge change could make.
-TEST(Diagnosis, RefusesAHybridSayingWhatIsMissing) {
+// A hybrid's CO2 is compared corrected for its drive battery's charge change (docs/diagnosis.md,
+// *Hybrids*): a trip without the battery's voltage and current is refused, naming the file and the
+// columns, not answered with a CO2 gap the charge change could make.
+TEST(Diagnosis, RefusesAHybridsTripWithoutItsDriveBattery) {
   std::vector<MeasuredTrip> road;
   for (Trip& trip : truth::road_trips(truth::gasoline_manual(), {"none", 0.0}, 1))
     road.push_back({std::move(trip), {}});
@@ -148,11 +149,24 @@ TEST(Diagnosis, RefusesAHybridSayingWhatIsMissing) {
   ASSERT_TRUE(is_hybrid(hybrid.powertrain));
   try {
     diagnose(hybrid, road, {});
-    FAIL() << "a hybrid was diagnosed";
-  } catch (const std::invalid_argument& error) {
+    FAIL() << "a hybrid was diagnosed without its battery";
+  } catch (const std::exception& error) {
     const std::string message = error.what();
-    EXPECT_NE(message.find("hybrid"), std::string::npos) << message;
-    EXPECT_NE(message.find("charge"), std::string::npos) << message;
+    EXPECT_NE(message.find(road.front().trip.source), std::string::npos) << message;
+    EXPECT_NE(message.find("drive_battery_voltage_v"), std::string::npos) << message;
+    EXPECT_NE(message.find("charge change"), std::string::npos) << message;
+  }
+}
+
+// What a hybrid is offered: the combustion car's candidates but high_load (its step has no high-load
+// extra), and neither the battery's cold nor the cabin's heating (neither is in its step).
+TEST(Diagnosis, AHybridIsOfferedTheEffectsItsStepReads) {
+  for (const Powertrain p : {Powertrain::hybrid, Powertrain::plugin_hybrid}) {
+    for (const char* offered : {"payload_mass", "rolling_resistance", "aero_drag", "auxiliary_load_ambient",
+                                "auxiliary_load_constant", "altitude_engine", "cold_start"})
+      EXPECT_TRUE(is_candidate(offered, p)) << offered;
+    for (const char* not_offered : {"high_load", "battery_cold", "cabin_heating"})
+      EXPECT_FALSE(is_candidate(not_offered, p)) << not_offered;
   }
 }
 
@@ -219,6 +233,41 @@ TEST(Diagnosis, RefusesElectricTripsWithoutTheDriveBatteryMeasured) {
     EXPECT_NE(std::string(error.what()).find("drive_battery_current_a"), std::string::npos) << error.what();
   }
 }
+
+// Hybrids (issue 16): the hybrid generator's road trips (diagnosis_hybrid_generator.hpp: its own
+// rule-based energy management, electric half and battery; measured as CO2 and the drive battery's
+// voltage and current) against the generic hybrid from the spec, compared as CO2 corrected for the
+// charge change.
+class HybridHiddenEffectTest : public ::testing::TestWithParam<ElectricCase> {};
+
+// Named and the gap down by 70 % (`build/diagnosis_goals --hybrid`, docs/validation.md).
+TEST_P(HybridHiddenEffectTest, IsNamedAndShrinksTheGap) {
+  const ElectricCase& c = GetParam();
+  const double strength = truth::hybrid_hidden_strengths().at(c.effect);
+  const DiagnosisResult result = test::diagnose_hybrid_hidden(truth::hybrid_car_named(c.car), {c.effect, strength});
+  ASSERT_EQ(result.trips.size(), truth::hybrid_plans().size());
+  EXPECT_EQ(result.quantity.name, "charge-corrected CO2");
+  for (const CandidateEffect& candidate : result.candidates)
+    EXPECT_TRUE(is_candidate(candidate.effect, Powertrain::hybrid)) << candidate.effect;
+  ASSERT_EQ(result.effect, c.effect) << result.evidence;
+  EXPECT_LE(result.after_mae_pct, 0.3 * result.before_mae_pct) << result.evidence;
+}
+
+std::vector<ElectricCase> hybrid_cases() { return {{"prius_like", "auxiliary_load_constant"}}; }
+
+INSTANTIATE_TEST_SUITE_P(Diagnosis, HybridHiddenEffectTest, ::testing::ValuesIn(hybrid_cases()),
+                         [](const ::testing::TestParamInfo<ElectricCase>& param_info) {
+                           return param_info.param.car + "_" + param_info.param.effect;
+                         });
+
+class HybridNoHiddenEffectTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HybridNoHiddenEffectTest, AnswersNone) {
+  const DiagnosisResult result = test::diagnose_hybrid_hidden(truth::hybrid_car_named(GetParam()), {"none", 0.0});
+  EXPECT_EQ(result.effect, "none") << result.evidence;
+}
+
+INSTANTIATE_TEST_SUITE_P(Diagnosis, HybridNoHiddenEffectTest, ::testing::Values("prius_like", "p2_like"));
 
 }  // namespace
 }  // namespace lab2road
