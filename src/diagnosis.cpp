@@ -466,6 +466,8 @@ class Diagnoser {
       t.before_error_pct = error_pct(before[j], p);
       t.after_error_pct = error_pct(after[j], p);
       t.co2_time_shift_s = p.co2_time_shift_s;
+      t.k_co2_g_per_wh = p.k_co2_g_per_wh;
+      t.measured_battery_wh = p.measured_battery_wh;
       t.time_s = trip.time_s;
       t.speed_kmh = trip.speed_kmh;
       diagnosis::per_sample_inputs(before[j], trip, rated_power_kw(), electric_, t);

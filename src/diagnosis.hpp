@@ -38,8 +38,14 @@ struct TripDiagnosis {
   double before_gkm = 0.0, after_gkm = 0.0;
   double before_error_pct = 0.0, after_error_pct = 0.0;
   double co2_time_shift_s = 0.0;
-  // Per trip sample: the signals the residual is binned against, and the smoothed residuals.
-  std::vector<double> time_s, speed_kmh, accel_mps2, grade_pct, altitude_m, ambient_c, coolant_c, engine_load;
+  // A hybrid's: the charge correction's slope (g CO2 per Wh out of the drive battery, SAE J1711's
+  // K_CO2; 0 for other cars) and the measured trip's energy out of the battery (Wh).
+  double k_co2_g_per_wh = 0.0, measured_battery_wh = 0.0;
+  // Per trip sample: the signals the residual is binned against, and the smoothed residuals. The
+  // powertrain's temperature is the engine's coolant, an electric car's cells; its load the engine's
+  // power (an electric car's motor's) over its rated power.
+  std::vector<double> time_s, speed_kmh, accel_mps2, grade_pct, altitude_m, ambient_c, powertrain_temp_c,
+      powertrain_load;
   std::vector<double> measured_gps, before_gps, after_gps;  // smoothed CO2 rates
 };
 

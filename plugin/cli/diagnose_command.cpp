@@ -39,20 +39,31 @@ using nlohmann::json;
 
 namespace {
 
-json report_json(const DiagnosisResult& d, const std::vector<std::string>& names, double min_explained_share) {
+// Per trip; a hybrid's with its charge correction's slope and the measured battery's energy out.
+json trips_json(const DiagnosisResult& d, const std::vector<std::string>& names) {
   json trips = json::array();
   for (std::size_t j = 0; j < d.trips.size(); ++j) {
     const TripDiagnosis& t = d.trips[j];
-    trips.push_back({{"file", t.file},
-                     {"name", names[j]},
-                     {"distance_km", t.distance_km},
-                     {"measured_gkm", t.measured_gkm},
-                     {"before_gkm", t.before_gkm},
-                     {"after_gkm", t.after_gkm},
-                     {"before_error_pct", t.before_error_pct},
-                     {"after_error_pct", t.after_error_pct},
-                     {"co2_time_shift_s", t.co2_time_shift_s}});
+    json trip = {{"file", t.file},
+                 {"name", names[j]},
+                 {"distance_km", t.distance_km},
+                 {"measured_gkm", t.measured_gkm},
+                 {"before_gkm", t.before_gkm},
+                 {"after_gkm", t.after_gkm},
+                 {"before_error_pct", t.before_error_pct},
+                 {"after_error_pct", t.after_error_pct},
+                 {"co2_time_shift_s", t.co2_time_shift_s}};
+    if (t.k_co2_g_per_wh != 0.0) {
+      trip["k_co2_g_per_wh"] = t.k_co2_g_per_wh;
+      trip["measured_battery_wh"] = t.measured_battery_wh;
+    }
+    trips.push_back(std::move(trip));
   }
+  return trips;
+}
+
+json report_json(const DiagnosisResult& d, const std::vector<std::string>& names, double min_explained_share) {
+  const json trips = trips_json(d, names);
   json candidates = json::array();
   for (const CandidateEffect& c : d.candidates) {
     candidates.push_back({{"effect", c.effect},
@@ -119,8 +130,8 @@ std::string residuals_csv(const DiagnosisResult& d, const std::vector<std::strin
                                            {&t.grade_pct, "%.2f"},
                                            {&t.altitude_m, "%.1f"},
                                            {&t.ambient_c, "%.1f"},
-                                           {&t.coolant_c, "%.1f"},
-                                           {&t.engine_load, "%.4f"},
+                                           {&t.powertrain_temp_c, "%.1f"},
+                                           {&t.powertrain_load, "%.4f"},
                                            {&t.measured_gps, "%.4f"},
                                            {&t.before_gps, "%.4f"},
                                            {&t.after_gps, "%.4f"}}) {

@@ -21,15 +21,15 @@ const SignalBins kSignals[] = {
     {"grade_pct", "%", {-30, -4, -1.5, 1.5, 4, 30}, &TripDiagnosis::grade_pct},
     {"altitude_m", "m", {-500, 300, 600, 900, 1200, 1500, 2000, 5000}, &TripDiagnosis::altitude_m},
     {"ambient_c", "°C", {-40, 0, 10, 20, 25, 30, 35, 60}, &TripDiagnosis::ambient_c},
-    {"coolant_c", "°C", {-40, 40, 60, 75, 85, 150}, &TripDiagnosis::coolant_c},
-    {"engine_load", "share of rated power", {-1, 0, 0.1, 0.2, 0.4, 0.6, 2}, &TripDiagnosis::engine_load},
+    {"coolant_c", "°C", {-40, 40, 60, 75, 85, 150}, &TripDiagnosis::powertrain_temp_c},
+    {"engine_load", "share of rated power", {-1, 0, 0.1, 0.2, 0.4, 0.6, 2}, &TripDiagnosis::powertrain_load},
 };
 
 // An electric car's: the cells' temperature (in the coolant's slot) where the cold derates them, and the
 // motor's load (in the engine's).
 const SignalBins kElectricSignals[] = {
-    {"battery_c", "°C", {-40, -10, 0, 10, 20, 30, 60}, &TripDiagnosis::coolant_c},
-    {"motor_load", "share of rated power", {-2, -0.1, 0, 0.1, 0.2, 0.4, 2}, &TripDiagnosis::engine_load},
+    {"battery_c", "°C", {-40, -10, 0, 10, 20, 30, 60}, &TripDiagnosis::powertrain_temp_c},
+    {"motor_load", "share of rated power", {-2, -0.1, 0, 0.1, 0.2, 0.4, 2}, &TripDiagnosis::powertrain_load},
 };
 
 ConditionAnalysis bin_residual(const SignalBins& s, std::span<const PreparedRoadTrip> trips,
@@ -101,7 +101,8 @@ std::vector<ConditionAnalysis> locate_in_conditions(std::span<const PreparedRoad
                                                     std::span<const TripDiagnosis> signals, bool electric) {
   std::vector<ConditionAnalysis> conditions;
   for (const SignalBins& s : kSignals) {
-    if (electric && (s.values == &TripDiagnosis::coolant_c || s.values == &TripDiagnosis::engine_load)) continue;
+    if (electric && (s.values == &TripDiagnosis::powertrain_temp_c || s.values == &TripDiagnosis::powertrain_load))
+      continue;
     conditions.push_back(bin_residual(s, trips, before, signals));
   }
   if (electric) {

@@ -26,7 +26,7 @@ std::vector<double> moving_mean(const std::vector<double>& time_s, const std::ve
 
 void per_sample_inputs(const Simulated& s, const Trip& trip, double rated_power_kw, bool electric, TripDiagnosis& t) {
   const std::size_t n = trip.size();
-  for (auto* v : {&t.accel_mps2, &t.grade_pct, &t.altitude_m, &t.ambient_c, &t.coolant_c, &t.engine_load})
+  for (auto* v : {&t.accel_mps2, &t.grade_pct, &t.altitude_m, &t.ambient_c, &t.powertrain_temp_c, &t.powertrain_load})
     v->assign(n, kNaN);
   std::size_t k = 0;
   for (const StepRecord& r : s.result.history) {
@@ -36,8 +36,8 @@ void per_sample_inputs(const Simulated& s, const Trip& trip, double rated_power_
     t.grade_pct[k] = r.input.grade_pct;
     t.altitude_m[k] = r.input.altitude_m;
     t.ambient_c[k] = r.input.ambient_c;
-    t.coolant_c[k] = electric ? r.output.battery_c : r.output.coolant_c;
-    t.engine_load[k] = (electric ? r.output.motor_kw : r.output.engine_power_kw) / rated_power_kw;
+    t.powertrain_temp_c[k] = electric ? r.output.battery_c : r.output.coolant_c;
+    t.powertrain_load[k] = (electric ? r.output.motor_kw : r.output.engine_power_kw) / rated_power_kw;
   }
 }
 

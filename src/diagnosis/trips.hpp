@@ -40,8 +40,8 @@ struct Simulated {
 std::vector<double> moving_mean(const std::vector<double>& time_s, const std::vector<double>& values, double window_s);
 
 // The step inputs and outputs at each trip sample (the step starting there): the signals the residual
-// is binned against. Engine load is a share of `rated_power_kw`; for an electric car (`electric`) the
-// slots coolant_c and engine_load hold the cells' temperature and the motor's load instead.
+// is binned against. The powertrain's load is a share of `rated_power_kw`; its temperature and load
+// are the coolant's and the engine's, for an electric car (`electric`) the cells' and the motor's.
 void per_sample_inputs(const Simulated& s, const Trip& trip, double rated_power_kw, bool electric, TripDiagnosis& t);
 
 // The simulated drive battery's terminal power per trip sample (kW, the mean of the steps in it): what

@@ -215,6 +215,10 @@ TEST(Diagnose, AHybridsExtraLoadIsNamedOnGeneratedTrips) {
   for (const char* not_offered : {"high_load", "battery_cold", "cabin_heating"})
     EXPECT_FALSE(candidates.count(not_offered)) << not_offered;
   EXPECT_TRUE(candidates.count("cold_start"));
+  for (const auto& trip : report["trips"]) {
+    EXPECT_LT(trip["k_co2_g_per_wh"].get<double>(), 0.0) << "a trip that drew on the battery burnt less";
+    EXPECT_TRUE(trip.contains("measured_battery_wh"));
+  }
   // A hybrid's trip without the battery's current: refused, naming the file and the columns.
   std::string csv = read_file(write_hybrid_trip(lab, "prius_like_no_current.csv"));
   csv = csv.substr(0, csv.find(",drive_battery_voltage_v")) + "\n" + "0,0,0,23,0,0,23\n" + "1,0,0,23,0,0,23\n";

@@ -36,7 +36,7 @@ Fixture fixture(Extra extra_gps) {
   f.before.push_back(std::move(s));
   TripDiagnosis t;
   t.speed_kmh = f.trip.speed_kmh;
-  for (auto* v : {&t.accel_mps2, &t.grade_pct, &t.altitude_m, &t.ambient_c, &t.coolant_c, &t.engine_load}) {
+  for (auto* v : {&t.accel_mps2, &t.grade_pct, &t.altitude_m, &t.ambient_c, &t.powertrain_temp_c, &t.powertrain_load}) {
     v->assign(kSamples, kNaN);  // unknown: left out of the sums
   }
   f.signals.push_back(std::move(t));
