@@ -1,6 +1,7 @@
 // `lab2road diagnose` run as a user runs it, on the real CO2MPAS demo car and the Camry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -156,7 +157,8 @@ TEST(Diagnose, AnElectricCarsTripsAreComparedInBatteryEnergy) {
   EXPECT_NE(refused.out.find("cannot be calibrated yet"), std::string::npos) << refused.out;
 }
 
-// A trip of the hybrid generator as a user's CSV file: the columns a PEMS and a battery logger record.
+// A trip of the hybrid generator as a user's CSV file: the columns a PEMS and a battery logger record
+// (a stopped engine's speed as 0: the generator's ±15 rpm of noise goes below it).
 std::filesystem::path write_hybrid_trip(const Trip& trip, const std::string& name) {
   std::ostringstream csv;
   csv.precision(10);
@@ -164,8 +166,8 @@ std::filesystem::path write_hybrid_trip(const Trip& trip, const std::string& nam
          "drive_battery_current_a\n";
   for (std::size_t k = 0; k < trip.size(); ++k) {
     csv << trip.time_s[k] << ',' << trip.speed_kmh[k] << ',' << trip.altitude_m[k] << ',' << trip.ambient_temp_c[k]
-        << ',' << trip.co2_gps[k] << ',' << trip.engine_speed_rpm[k] << ',' << trip.coolant_temp_c[k] << ','
-        << trip.drive_battery_voltage_v[k] << ',' << trip.drive_battery_current_a[k] << '\n';
+        << ',' << trip.co2_gps[k] << ',' << std::max(0.0, trip.engine_speed_rpm[k]) << ',' << trip.coolant_temp_c[k]
+        << ',' << trip.drive_battery_voltage_v[k] << ',' << trip.drive_battery_current_a[k] << '\n';
   }
   return temp_file(name, csv.str());
 }
