@@ -15,8 +15,11 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "diagnosis_cases.hpp"
+#include "io/text_format.hpp"
 
 using namespace lab2road;
 namespace truth = lab2road::test::truth;
@@ -86,11 +89,31 @@ void electric_rows(std::uint32_t road_seed, int& met, int& cases) {
   }
 }
 
+// The strength / truth column: the named effect's, or in parentheses the best candidate's when it is
+// the hidden effect but not named (how near the fit came).
+std::string strength_over_truth(const DiagnosisResult& r, const std::string& effect, double strength) {
+  if (effect == "none") return "–";
+  const double fitted = r.effect == effect ? r.strength : r.candidates.front().strength;
+  const std::string ratio = format("%.2f", fitted / strength);
+  if (r.effect == effect) return ratio;
+  return r.candidates.front().effect == effect ? "(" + ratio + ")" : "–";
+}
+
+// Per road trip without a hidden effect: where the base model's own error is, and the charge
+// correction's slope and the measured charge change (docs/diagnosis.md, Hybrids).
+void print_hybrid_trips(const std::string& car, const DiagnosisResult& r) {
+  std::printf("\n%s without a hidden effect, per trip: error, K_CO2, measured battery energy out\n\n", car.c_str());
+  for (const TripDiagnosis& t : r.trips)
+    std::printf("  %-40s %+6.1f %%  K_CO2 %6.3f g/Wh  ΔE %+7.0f Wh\n", t.file.c_str(), t.before_error_pct,
+                t.k_co2_g_per_wh, t.measured_battery_wh);
+}
+
 // Hybrids (issue 16): the generic hybrid from the spec asked about road trips of the hybrid generator
 // (diagnosis_hybrid_generator.hpp: its own rule-based energy management) with one effect hidden, the
 // CO2 compared corrected for the charge change: named, strength within 30 % of the truth, the gap down
 // by at least 70 %; `none` without a hidden effect. Also the generic model's own error on the lab WLTCs.
 void hybrid_rows(std::uint32_t road_seed, int& met, int& cases) {
+  std::vector<std::pair<std::string, DiagnosisResult>> without_effect;
   for (const auto& car : {truth::prius_like(), truth::p2_like()}) {
     const VehicleParams base = test::hybrid_base_model(car);
     const MeasuredTrip lab{truth::hybrid_lab_test(car, truth::kLabSeed), {}};
@@ -106,17 +129,19 @@ void hybrid_rows(std::uint32_t road_seed, int& met, int& cases) {
       const bool hidden = effect != "none", named = r.effect == effect;
       const double shrink = hidden ? 1.0 - r.after_mae_pct / r.before_mae_pct : 0.0;
       const double ratio = named && hidden ? r.strength / strength : 0.0;
+      if (!hidden) without_effect.emplace_back(car.car.name, r);
       const bool goals = hidden ? named && std::abs(ratio - 1.0) <= 0.3 && shrink >= 0.7 : named;
       met += goals, ++cases;
       std::printf("| %s | %s | %s (%.0f %%) | %s (%.0f %%) | %s | %s | %.1f %% → %.1f %% | %.0f %% | %s | %.1f s |\n",
                   car.car.name.c_str(), effect.c_str(), r.candidates.front().effect.c_str(),
                   100.0 * r.candidates.front().explained_share, r.candidates[1].effect.c_str(),
                   100.0 * r.candidates[1].explained_share, r.effect.c_str(),
-                  ratio != 0.0 ? std::to_string(ratio).substr(0, 4).c_str() : "–", r.before_mae_pct, r.after_mae_pct,
-                  100.0 * shrink, goals ? "yes" : "**no**", seconds);
+                  strength_over_truth(r, effect, strength).c_str(), r.before_mae_pct, r.after_mae_pct, 100.0 * shrink,
+                  goals ? "yes" : "**no**", seconds);
       std::fflush(stdout);
     }
   }
+  for (const auto& [car, r] : without_effect) print_hybrid_trips(car, r);
 }
 
 }  // namespace

@@ -76,11 +76,11 @@ set_tests_properties(
   [=[HybridDemoCalibration.FollowsTheStateOfChargeWithin35PointsRmsNotThe3PointGoal]=]
   [=[CalibrateHybrid.WritesAModelWhoseCycleReproducesTheDemosPhases]=]
   # The hybrid diagnoses (issue 16 item 6): a hybrid calibration on two WLTCs and a diagnosis of five
-  # trips each, 29-34 s in Release (docs/diagnosis.md, Hybrids).
-  [=[Diagnosis/HybridHiddenEffectTest.IsNamedAndShrinksTheGap/prius_like_auxiliary_load_constant  # GetParam() = prius_like/auxiliary_load_constant]=]
+  # trips each (docs/diagnosis.md, Hybrids; the run times there).
+  [=[Diagnosis.AHybridsHiddenExtraLoadIsItsBestCandidateAtItsStrength]=]
   [=[Diagnosis/HybridNoHiddenEffectTest.AnswersNone/"prius_like"]=]
   [=[Diagnosis/HybridNoHiddenEffectTest.AnswersNone/"p2_like"]=]
-  [=[Diagnose.AHybridsExtraLoadIsNamedOnGeneratedTrips]=]
+  [=[Diagnose.AHybridsExtraLoadIsTheBestCandidateOnGeneratedTrips]=]
   PROPERTIES LABELS heavy_calibration)
 
 # The SUMO runs that take longest instrumented (CTestCostData of build-sanitize on a clean clone:

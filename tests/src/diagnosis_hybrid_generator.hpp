@@ -321,6 +321,16 @@ inline Trip measure_hybrid(const Trip& route, const TrueHybridSignals& truth, st
 // The cars: a Prius-like power split and a P2 parallel with a six-speed dual-clutch gearbox. The public
 // spec is what the model gets; the engine's and the electric half's other numbers are this file's own.
 
+namespace detail {
+
+// The spec states the car's 12 V consumers, as a user with its data sheet or a measured idle current
+// gives them: without it the model takes the generic hybrid's (generic_hybrid.cpp: 600 W, an average
+// of the EPA list's cars that drive electrically), another car than the one this file drives, and
+// the diagnosis would be asked about a difference the spec, not the road, makes.
+inline void state_the_low_voltage_load(TrueHybridCar& h) { h.car.spec.vehicle.electric_load_w = h.low_voltage_w; }
+
+}  // namespace detail
+
 // A Toyota Prius (2022): 1.8 L Atkinson 72 kW, MG2 53 kW, 1.3 kWh NiMH at 201.6 V, final drive 3.27;
 // 1474 kg equivalent test weight, 195/65 R15.
 inline TrueHybridCar prius_like() {
@@ -345,6 +355,7 @@ inline TrueHybridCar prius_like() {
   s.motor.rated_power_kw = h.motor_kw;
   s.hybrid.architecture = HybridArchitecture::power_split;
   detail::take_public_data(car, 195, 65, 15);
+  detail::state_the_low_voltage_load(h);
   TrueEngine& e = car.engine;  // Atkinson: late intake closing, little throttling, a high efficiency
   e.torque_knee_rpm = 3600, e.idle_torque_fraction = 0.75, e.eta_i_max = 0.43, e.best_rpm = 2000;
   e.pmep_throttle_bar = 0.22, e.fmep_c0_bar = 0.65;
@@ -380,7 +391,8 @@ inline TrueHybridCar p2_like() {
   s.hybrid.architecture = HybridArchitecture::parallel;
   s.hybrid.motor_position = MotorPosition::p2;
   detail::take_public_data(car, 225, 45, 17);
-  TrueEngine& e = car.engine;
+  detail::state_the_low_voltage_load(h);
+  TrueEngine& e = car.engine;  // Hyundai's Kappa 1.6 GDi, an Atkinson engine built for the hybrid
   e.torque_knee_rpm = 4000, e.idle_torque_fraction = 0.75, e.eta_i_max = 0.41, e.best_rpm = 2000;
   e.pmep_throttle_bar = 0.30;
   car.gears.up_rpm = 2000, car.gears.down_rpm = 1150, car.gears.first_gear_below_kmh = 10;
