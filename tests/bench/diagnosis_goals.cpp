@@ -60,12 +60,40 @@ void winter_rows(std::uint32_t lab_seed, std::uint32_t road_seed, int& met, int&
 // road trips of the electric generator (diagnosis_electric_generator.hpp) with one effect hidden: named,
 // strength within 30 % of the truth, the gap down by at least 70 %; `none` without a hidden effect.
 // Also the generic model's own error on the generator's lab WLTC.
+// The base model with the hidden effect at its true strength, diagnosed: what a diagnosis that found the
+// truth exactly would leave of the gap (the base model's own error on these trips).
+DiagnosisResult with_true_strength(const VehicleParams& base, const truth::TrueElectricCar& car,
+                                   const std::string& effect, double strength, std::uint32_t road_seed) {
+  VehicleParams with_truth = base;
+  set_effect(with_truth.effects, effect, strength);
+  return diagnose(with_truth, test::measured_electric_trips(car, {effect, strength}, road_seed), {});
+}
+
+struct TripErrors {
+  std::string label;
+  DiagnosisResult found, with_truth;
+};
+
+// Per trip: the base model's error, after the diagnosis, and with the true strength (docs/diagnosis.md,
+// Electric cars: why payload_mass stops short of the gap's 70 %).
+void print_electric_trips(const std::vector<TripErrors>& cases) {
+  for (const TripErrors& c : cases) {
+    std::printf("\n%s, per trip: base model, after the diagnosis, with the true strength\n\n", c.label.c_str());
+    for (std::size_t j = 0; j < c.found.trips.size(); ++j) {
+      const TripDiagnosis& t = c.found.trips[j];
+      std::printf("  %-40s %+6.1f %%  %+6.1f %%  %+6.1f %%\n", t.file.c_str(), t.before_error_pct, t.after_error_pct,
+                  c.with_truth.trips[j].before_error_pct);
+    }
+  }
+}
+
 void electric_rows(std::uint32_t road_seed, int& met, int& cases) {
+  std::vector<TripErrors> per_trip;
   for (const auto& car : {truth::bolt_like(), truth::model3_like()}) {
     const VehicleParams base = test::electric_base_model(car);
     const MeasuredTrip lab{truth::electric_lab_test(car, truth::kLabSeed), {}};
     const DiagnosisResult on_lab = diagnose(base, std::vector<MeasuredTrip>{lab}, {});
-    std::printf("| %s | (lab WLTC, base error %+.1f %%) | | | | | | | | |\n", car.name.c_str(),
+    std::printf("| %s | (lab WLTC, base error %+.1f %%) | | | | | | | | | |\n", car.name.c_str(),
                 on_lab.trips.front().before_error_pct);
     std::map<std::string, double> effects = truth::electric_hidden_strengths();
     effects["none"] = 0.0;
@@ -78,15 +106,22 @@ void electric_rows(std::uint32_t road_seed, int& met, int& cases) {
       const double ratio = named && hidden ? r.strength / strength : 0.0;
       const bool goals = hidden ? named && std::abs(ratio - 1.0) <= 0.3 && shrink >= 0.7 : named;
       met += goals, ++cases;
-      std::printf("| %s | %s | %s (%.0f %%) | %s (%.0f %%) | %s | %s | %.1f %% → %.1f %% | %.0f %% | %s | %.1f s |\n",
-                  car.name.c_str(), effect.c_str(), r.candidates.front().effect.c_str(),
-                  100.0 * r.candidates.front().explained_share, r.candidates[1].effect.c_str(),
-                  100.0 * r.candidates[1].explained_share, r.effect.c_str(),
-                  ratio != 0.0 ? std::to_string(ratio).substr(0, 4).c_str() : "–", r.before_mae_pct, r.after_mae_pct,
-                  100.0 * shrink, goals ? "yes" : "**no**", seconds);
+      const DiagnosisResult truth_r = hidden ? with_true_strength(base, car, effect, strength, road_seed) : r;
+      const double truth_mae_pct = truth_r.before_mae_pct;
+      if (effect == "payload_mass" || !hidden) per_trip.push_back({car.name + ", " + effect, r, truth_r});
+      std::printf(
+          "| %s | %s | %s (%.0f %%) | %s (%.0f %%) | %s | %s | %.1f %% → %.1f %% | %.0f %% | %.1f %% (%.0f %%) | %s | "
+          "%.1f s |\n",
+          car.name.c_str(), effect.c_str(), r.candidates.front().effect.c_str(),
+          100.0 * r.candidates.front().explained_share, r.candidates[1].effect.c_str(),
+          100.0 * r.candidates[1].explained_share, r.effect.c_str(),
+          ratio != 0.0 ? std::to_string(ratio).substr(0, 4).c_str() : "–", r.before_mae_pct, r.after_mae_pct,
+          100.0 * shrink, truth_mae_pct, hidden ? 100.0 * (1.0 - truth_mae_pct / r.before_mae_pct) : 0.0,
+          goals ? "yes" : "**no**", seconds);
       std::fflush(stdout);
     }
   }
+  print_electric_trips(per_trip);
 }
 
 // The strength / truth column: the named effect's, or in parentheses the best candidate's when it is
@@ -156,9 +191,9 @@ int main(int argc, char** argv) {
   } else if (argc == 2 && std::strcmp(argv[1], "--electric") == 0) {
     int met = 0, cases = 0;
     std::printf(
-        "| car | hidden | best (held-out share) | next | named | strength / truth | trip MAE | gap shrinks | goals | "
-        "time |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n");
+        "| car | hidden | best (held-out share) | next | named | strength / truth | trip MAE | gap shrinks | "
+        "trip MAE with the true strength (gap shrinks) | goals | time |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n");
     electric_rows(truth::kRoadSeed, met, cases);
     std::printf("\n%d of %d electric cases meet every goal.\n", met, cases);
     return met == cases ? EXIT_SUCCESS : EXIT_FAILURE;
