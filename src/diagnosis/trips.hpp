@@ -22,11 +22,17 @@ struct PreparedRoadTrip {
   std::vector<double> measured_smooth;
   double co2_time_shift_s = 0.0;
   double measured_g = 0.0, distance_km = 0.0;
+  // A hybrid's: the CO2 per Wh out of the drive battery's terminals on this trip (negative: a trip that
+  // drew on the battery burnt less), the slope the compared rates are corrected along (charge_balance's
+  // K_CO2), and the measured trip's net energy out of the battery.
+  double k_co2_g_per_wh = 0.0;
+  double measured_battery_wh = 0.0;
 };
 
 struct Simulated {
   TripResult result;
-  SimulatedSignals signals;
+  SimulatedSignals signals;        // signals.co2_gps: the compared rate (a hybrid's corrected, an electric car's kW)
+  std::vector<double> battery_kw;  // an electrified car's drive battery at its terminals, per sample
   std::vector<double> smooth;
 };
 
@@ -34,8 +40,8 @@ struct Simulated {
 std::vector<double> moving_mean(const std::vector<double>& time_s, const std::vector<double>& values, double window_s);
 
 // The step inputs and outputs at each trip sample (the step starting there): the signals the residual
-// is binned against. Engine load is a share of `rated_power_kw`; for an electric car (`electric`) the
-// slots coolant_c and engine_load hold the cells' temperature and the motor's load instead.
+// is binned against. The powertrain's load is a share of `rated_power_kw`; its temperature and load
+// are the coolant's and the engine's, for an electric car (`electric`) the cells' and the motor's.
 void per_sample_inputs(const Simulated& s, const Trip& trip, double rated_power_kw, bool electric, TripDiagnosis& t);
 
 // The simulated drive battery's terminal power per trip sample (kW, the mean of the steps in it): what
