@@ -107,10 +107,7 @@ inline TrueElectricSignals drive_electric(const TrueElectricCar& car, const Trip
   using namespace detail;
   check_electric_effect(effect);
   const RoadLoadSpec& rl = car.spec.vehicle.road_load.value();
-  const double test_mass_kg = car.spec.vehicle.test_mass_kg.value();
-  const double mass_kg = test_mass_kg + effect_strength(effect, "payload_mass");
-  const double f0_n = rl.f0_n * mass_kg / test_mass_kg * (1.0 + effect_strength(effect, "rolling_resistance"));
-  const double f2 = rl.f2_n_per_kmh2 * (1.0 + effect_strength(effect, "aero_drag"));
+  const auto [mass_kg, f0_n, f2] = loaded_road(car.spec, effect);
   const double cold = effect_strength(effect, "battery_cold");
   const double cabin = 1.0 + effect_strength(effect, "cabin_heating");
   const double low_voltage_w = car.low_voltage_w + 1000.0 * effect_strength(effect, "auxiliary_load_constant");

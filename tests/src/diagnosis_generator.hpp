@@ -230,6 +230,19 @@ inline void check_effect(const HiddenEffect& effect) {
   throw std::invalid_argument("unknown hidden effect '" + effect.id + "'");
 }
 
+// A car's road under a hidden effect, for every generator (combustion, electric, hybrid): the payload
+// adds to the test mass; coast-down F0 is mostly rolling resistance, which scales with the wheel load.
+struct LoadedRoad {
+  double mass_kg, f0_n, f2_n_per_kmh2;
+};
+inline LoadedRoad loaded_road(const VehicleSpec& spec, const HiddenEffect& effect) {
+  const RoadLoadSpec& rl = spec.vehicle.road_load.value();
+  const double test_mass_kg = spec.vehicle.test_mass_kg.value();
+  const double mass_kg = test_mass_kg + effect_strength(effect, "payload_mass");
+  return {mass_kg, rl.f0_n * mass_kg / test_mass_kg * (1.0 + effect_strength(effect, "rolling_resistance")),
+          rl.f2_n_per_kmh2 * (1.0 + effect_strength(effect, "aero_drag"))};
+}
+
 }  // namespace detail
 
 // Drives a route (time_s, speed_kmh, altitude_m, grade_pct, ambient_temp_c, start_coolant_c) and returns the
@@ -242,11 +255,7 @@ inline TrueSignals drive(const TrueCar& car, const Trip& route, const HiddenEffe
   const TrueEngine& e = car.engine;
   const TrueThermal& th = car.thermal;
   const RoadLoadSpec& rl = car.spec.vehicle.road_load.value();
-  const double test_mass_kg = car.spec.vehicle.test_mass_kg.value();
-  const double mass_kg = test_mass_kg + effect_strength(effect, "payload_mass");
-  // Coast-down F0 is mostly rolling resistance, which scales with the wheel load.
-  const double f0_n = rl.f0_n * mass_kg / test_mass_kg * (1.0 + effect_strength(effect, "rolling_resistance"));
-  const double f2_n_per_kmh2 = rl.f2_n_per_kmh2 * (1.0 + effect_strength(effect, "aero_drag"));
+  const auto [mass_kg, f0_n, f2_n_per_kmh2] = loaded_road(car.spec, effect);
   const double cold_factor = 1.0 + effect_strength(effect, "cold_start");
   const double alt_per_km = effect_strength(effect, "altitude_engine");
   const double high_load = effect_strength(effect, "high_load");

@@ -244,11 +244,7 @@ inline TrueHybridSignals drive_hybrid(const TrueHybridCar& h, const Trip& route,
   const TrueCar& car = h.car;
   const TrueEngine& e = car.engine;
   const TrueThermal& th = car.thermal;
-  const RoadLoadSpec& rl = car.spec.vehicle.road_load.value();
-  const double test_mass_kg = car.spec.vehicle.test_mass_kg.value();
-  const double mass_kg = test_mass_kg + effect_strength(effect, "payload_mass");
-  const double f0_n = rl.f0_n * mass_kg / test_mass_kg * (1.0 + effect_strength(effect, "rolling_resistance"));
-  const double f2 = rl.f2_n_per_kmh2 * (1.0 + effect_strength(effect, "aero_drag"));
+  const auto [mass_kg, f0_n, f2] = loaded_road(car.spec, effect);
   const double cold_factor = 1.0 + effect_strength(effect, "cold_start");
   const double extra_w = 1000.0 * effect_strength(effect, "auxiliary_load_constant");
   const std::size_t n = route.size();
