@@ -26,6 +26,21 @@ namespace truth = lab2road::test::truth;
 
 namespace {
 
+// The goals of one case, `effect` hidden at `strength` (or "none"): named, the strength within 30 % of
+// the truth and the gap down by at least 70 %; without a hidden effect, `none` named.
+struct CaseScore {
+  bool hidden, named;
+  double ratio, shrink;  // fitted over true strength (0 unless named), 1 − MAE after / before
+  bool goals;
+};
+CaseScore score_case(const DiagnosisResult& r, const std::string& effect, double strength) {
+  CaseScore c{effect != "none", r.effect == effect, 0.0, 0.0, false};
+  c.shrink = c.hidden ? 1.0 - r.after_mae_pct / r.before_mae_pct : 0.0;
+  c.ratio = c.named && c.hidden ? r.strength / strength : 0.0;
+  c.goals = c.hidden ? c.named && std::abs(c.ratio - 1.0) <= 0.3 && c.shrink >= 0.7 : c.named;
+  return c;
+}
+
 // Winter (issue 15): cold starts at −10 to 0 °C with the heater on and a warm winter trip. The hidden
 // cold_start (truth::hidden_strengths().at("cold_start")) is to be named with the gap at least halved (its strength is
 // not the truth's: model and generator formulate winter differently, the effect absorbs it); without
@@ -101,10 +116,7 @@ void electric_rows(std::uint32_t road_seed, int& met, int& cases) {
       const auto start = std::chrono::steady_clock::now();
       const DiagnosisResult r = test::diagnose_electric_hidden(car, {effect, strength}, road_seed);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const bool hidden = effect != "none", named = r.effect == effect;
-      const double shrink = hidden ? 1.0 - r.after_mae_pct / r.before_mae_pct : 0.0;
-      const double ratio = named && hidden ? r.strength / strength : 0.0;
-      const bool goals = hidden ? named && std::abs(ratio - 1.0) <= 0.3 && shrink >= 0.7 : named;
+      const auto [hidden, named, ratio, shrink, goals] = score_case(r, effect, strength);
       met += goals, ++cases;
       const DiagnosisResult truth_r = hidden ? with_true_strength(base, car, effect, strength, road_seed) : r;
       const double truth_mae_pct = truth_r.before_mae_pct;
@@ -161,18 +173,15 @@ void hybrid_rows(std::uint32_t road_seed, int& met, int& cases) {
       const auto start = std::chrono::steady_clock::now();
       const DiagnosisResult r = test::diagnose_hybrid_hidden(car, {effect, strength}, road_seed);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const bool hidden = effect != "none", named = r.effect == effect;
-      const double shrink = hidden ? 1.0 - r.after_mae_pct / r.before_mae_pct : 0.0;
-      const double ratio = named && hidden ? r.strength / strength : 0.0;
-      if (!hidden) without_effect.emplace_back(car.car.name, r);
-      const bool goals = hidden ? named && std::abs(ratio - 1.0) <= 0.3 && shrink >= 0.7 : named;
-      met += goals, ++cases;
+      const CaseScore score = score_case(r, effect, strength);
+      if (!score.hidden) without_effect.emplace_back(car.car.name, r);
+      met += score.goals, ++cases;
       std::printf("| %s | %s | %s (%.0f %%) | %s (%.0f %%) | %s | %s | %.1f %% → %.1f %% | %.0f %% | %s | %.1f s |\n",
                   car.car.name.c_str(), effect.c_str(), r.candidates.front().effect.c_str(),
                   100.0 * r.candidates.front().explained_share, r.candidates[1].effect.c_str(),
                   100.0 * r.candidates[1].explained_share, r.effect.c_str(),
-                  strength_over_truth(r, effect, strength).c_str(), r.before_mae_pct, r.after_mae_pct, 100.0 * shrink,
-                  goals ? "yes" : "**no**", seconds);
+                  strength_over_truth(r, effect, strength).c_str(), r.before_mae_pct, r.after_mae_pct,
+                  100.0 * score.shrink, score.goals ? "yes" : "**no**", seconds);
       std::fflush(stdout);
     }
   }
@@ -227,10 +236,7 @@ int main(int argc, char** argv) {
       const std::vector<MeasuredTrip> road = test::measured_road_trips(car, {effect, strength}, road_seed);
       const DiagnosisResult r = diagnose(base, road, {});
       const double true_mae_pct = test::mae_with_effect_pct(base, road, effect, strength);
-      const bool named = r.effect == effect;
-      const double ratio = named ? r.strength / strength : 0.0;
-      const double shrink = 1.0 - r.after_mae_pct / r.before_mae_pct;
-      const bool goals = named && std::abs(ratio - 1.0) <= 0.3 && shrink >= 0.7;
+      const auto [hidden, named, ratio, shrink, goals] = score_case(r, effect, strength);  // every effect hidden
       met += goals;
       ++cases;
       std::size_t rank = 1;
