@@ -12,10 +12,10 @@ namespace {
 struct GasolineCorrection {
   double a_factor, l_factor;
 };
-// a_factor refitted by 0.13 % (1.1568, 1.1460 before) with the generic high-load extra in place, which
-// adds 0.12–0.14 % on FTP-75 and HWFET (docs/validation.md, "US06").
-constexpr GasolineCorrection kGasolineNaturalCorrection{1.1583, 0.9578};
-constexpr GasolineCorrection kGasolineTurboCorrection{1.1475, 1.2657};
+// Fitted without a high-load extra; a conventional generic model, which carries one, refits a with it
+// (generic_high_load_conversion_factor, high_load.hpp).
+constexpr GasolineCorrection kGasolineNaturalCorrection{1.1568, 0.9578};
+constexpr GasolineCorrection kGasolineTurboCorrection{1.1460, 1.2657};
 constexpr double kGasolineColdExponent = 3.79;
 }  // namespace
 

@@ -187,7 +187,11 @@ void set_willans_and_thermal(const VehicleSpec& spec, bool turbo, VehicleParams&
   const EngineSpec& es = spec.engine;
   p.willans = default_willans(spec.fuel, turbo);
   p.high_load_shape = default_high_load(spec.fuel, turbo);
-  p.high_load = generic_high_load(spec.fuel, turbo);
+  // A hybrid's step has no high-load extra (hybrid_step.cpp): its line stays the one fitted without.
+  if (!is_hybrid(spec.powertrain)) {
+    p.high_load = generic_high_load(spec.fuel, turbo);
+    p.willans.a *= generic_high_load_conversion_factor(spec.fuel, turbo);
+  }
   if (!diesel) {
     // Gasoline engines of high specific power run with more friction and convert a little better;
     // large ones have less friction per displacement (cylinder deactivation, long strokes).

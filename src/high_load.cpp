@@ -64,6 +64,11 @@ HighLoadParams generic_high_load(FuelType fuel, bool turbo) {
   return params;
 }
 
+double generic_high_load_conversion_factor(FuelType fuel, bool turbo) {
+  if (fuel == FuelType::diesel) return 1.0;
+  return turbo ? 1.1475 / 1.1460 : 1.1583 / 1.1568;  // fuel.cpp's a factors, refitted and before
+}
+
 HighLoadExtra high_load_extra(const HighLoadParams& params, double load_fraction, double power_fraction,
                               double speed_share, double lagged_load_fraction) {
   HighLoadExtra extra;

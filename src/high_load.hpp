@@ -38,6 +38,11 @@ HighLoadParams default_high_load(FuelType fuel, bool turbo);
 // transient, which fires on every drive-off of the light cycles. Diesel: none (no diesel US06 row).
 HighLoadParams generic_high_load(FuelType fuel, bool turbo);
 
+// The factor on the generic Willans line's a (default_willans) that goes with generic_high_load: the
+// gasoline a refitted on FTP-75 and HWFET with the extra in place, which adds 0.12–0.14 % there
+// (docs/validation.md, "US06"). A model without the extra (a hybrid: its step has none) keeps 1.
+double generic_high_load_conversion_factor(FuelType fuel, bool turbo);
+
 // The three extras and their sum, fractions of the Willans fuel.
 struct HighLoadExtra {
   double knock = 0.0, enrichment = 0.0, transient = 0.0;

@@ -227,6 +227,22 @@ StepOutput step_electric(const VehicleParams& params, VehicleState& state, const
   return out;
 }
 
+// A combustion car's consumers: the 12 V side's (through the alternator) and the engine's accessories.
+struct Consumers {
+  double electric_load_w, auxiliary_kw;
+};
+
+Consumers conventional_consumers(const VehicleParams& params, VehicleState& state, const StepInput& input) {
+  const Effects& effects = params.effects;
+  const AcLoad& ac = cached_ac_load(params.air_conditioning, state, input);
+  // The heater's blower runs in proportion to the heat the cabin asks (0 in mild weather).
+  const double blower_w =
+      params.thermal.heater_blower_w_per_kw * heater_demand_w(params.thermal, input.ambient_c) / 1000.0;
+  return {params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw + ac.electric_w + blower_w,
+          params.engine.auxiliary_power_kw + ac.compressor_kw +
+              effects.auxiliary_load_ambient_kw_per_k * std::max(0.0, input.ambient_c - kAuxiliaryAmbientThreshold_c)};
+}
+
 }  // namespace
 
 const AcLoad& update_ambient_caches(const VehicleParams& params, VehicleState& state, const StepInput& input) {
@@ -242,25 +258,16 @@ StepOutput step(const VehicleParams& params, VehicleState& state, const StepInpu
     return out;
   }
   const EngineParams& engine = params.engine;
-  const Effects& effects = params.effects;
   const double speed_mps = std::max(0.0, input.speed_mps);
   StepOutput out;
 
   update_ambient_factors(params, state, input.altitude_m, input.ambient_c);
-  const double force_n = wheel_force_n(params.road_load, effects, speed_mps, input.accel_mps2, input.grade_pct,
+  const double force_n = wheel_force_n(params.road_load, params.effects, speed_mps, input.accel_mps2, input.grade_pct,
                                        state.air_density_ratio, state.tyre_rolling_ratio);
   const double wheel_power_kw = force_n * speed_mps / 1000.0;
   out.wheel_power_kw = wheel_power_kw;
 
-  const AcLoad& ac = cached_ac_load(params.air_conditioning, state, input);
-  // The heater's blower runs in proportion to the heat the cabin asks (0 in mild weather).
-  const double blower_w =
-      params.thermal.heater_blower_w_per_kw * heater_demand_w(params.thermal, input.ambient_c) / 1000.0;
-  const double electric_load_w =
-      params.electrics.electric_load_w + 1000.0 * effects.auxiliary_load_constant_kw + ac.electric_w + blower_w;
-  const double auxiliary_kw =
-      engine.auxiliary_power_kw + ac.compressor_kw +
-      effects.auxiliary_load_ambient_kw_per_k * std::max(0.0, input.ambient_c - kAuxiliaryAmbientThreshold_c);
+  const auto [electric_load_w, auxiliary_kw] = conventional_consumers(params, state, input);
 
   // Gear and the gearbox input speed.
   const double rpm_per_mps_per_ratio = params.drivetrain.final_drive_ratio * kRpmPerRadps / params.dynamic_radius_m;

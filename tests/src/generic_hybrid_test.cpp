@@ -7,6 +7,7 @@
 
 #include "charge_balance.hpp"
 #include "generic_calibration.hpp"
+#include "high_load.hpp"
 #include "io/vehicle_json.hpp"
 #include "test_vehicles.hpp"
 
@@ -124,21 +125,34 @@ TEST(GenericHybrid, PluginOnAConverterAutomaticStaysNearItsConventionalTwin) {
 
 // The Atkinson factor goes with the engine, not only the architecture: a power split's V6 (the Lexus
 // LC 500h's 3.5 l) keeps the conventional conversion, its four-cylinder has Toyota's 40 %; a P2's
-// low-specific-power engine (Hyundai's Kappa 1.6, 48 kW/l) has it, a turbo's (82 kW/l) not.
+// low-specific-power engine (Hyundai's Kappa 1.6, 48 kW/l) has it, a turbo's (82 kW/l) not. The
+// conventional line is refitted beside its high-load extra, which a hybrid has not (high_load.hpp).
 TEST(GenericHybrid, AtkinsonFactorOnlyForFourCylinderOrLowSpecificPowerEngines) {
-  auto conversion = [](Powertrain powertrain, TransmissionType type, double cc, double kw, int cylinders) {
+  auto conversion = [](Powertrain powertrain, TransmissionType type, double cc, double kw, int cylinders, bool turbo) {
     VehicleSpec spec = hybrid_spec(powertrain, type);
     spec.engine.capacity_cc = cc;
     spec.engine.rated_power_kw = kw;
     spec.engine.cylinders = cylinders;
-    return generic_calibration(spec).params.willans.a;
+    spec.engine.turbo = turbo;
+    const double a = generic_calibration(spec).params.willans.a;
+    return is_hybrid(powertrain) ? a : a / generic_high_load_conversion_factor(FuelType::gasoline, turbo);
   };
   const auto hybrid = Powertrain::hybrid, conventional = Powertrain::conventional;
   const auto cvt = TransmissionType::cvt, dct = TransmissionType::dct;
-  EXPECT_DOUBLE_EQ(conversion(hybrid, cvt, 3456, 120, 6), conversion(conventional, cvt, 3456, 120, 6));
-  EXPECT_GT(conversion(hybrid, cvt, 2487, 120, 4), 1.05 * conversion(conventional, cvt, 2487, 120, 4));
-  EXPECT_GT(conversion(hybrid, dct, 1580, 77, 4), 1.05 * conversion(conventional, dct, 1580, 77, 4));
-  EXPECT_DOUBLE_EQ(conversion(hybrid, dct, 1598, 132, 4), conversion(conventional, dct, 1598, 132, 4));
+  EXPECT_DOUBLE_EQ(conversion(hybrid, cvt, 3456, 120, 6, false), conversion(conventional, cvt, 3456, 120, 6, false));
+  EXPECT_GT(conversion(hybrid, cvt, 2487, 120, 4, false), 1.05 * conversion(conventional, cvt, 2487, 120, 4, false));
+  EXPECT_GT(conversion(hybrid, dct, 1580, 77, 4, false), 1.05 * conversion(conventional, dct, 1580, 77, 4, false));
+  EXPECT_DOUBLE_EQ(conversion(hybrid, dct, 1598, 132, 4, true), conversion(conventional, dct, 1598, 132, 4, true));
+}
+
+// A hybrid carries no high-load extra (its step has none), a conventional car the generic one.
+TEST(GenericHybrid, NoHighLoadExtraOnAHybrid) {
+  const VehicleParams split = generic_calibration(hybrid_spec(Powertrain::hybrid, TransmissionType::cvt)).params;
+  const VehicleParams conventional =
+      generic_calibration(hybrid_spec(Powertrain::conventional, TransmissionType::cvt)).params;
+  EXPECT_EQ(split.high_load.knock_max, 0.0);
+  EXPECT_EQ(split.high_load.enrichment_max, 0.0);
+  EXPECT_GT(conventional.high_load.knock_max, 0.0);
 }
 
 // A dual-clutch parallel hybrid with a performance engine (the Audi A7 55 TFSIe: 185 kW for 2268 kg)
