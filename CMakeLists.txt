@@ -221,7 +221,10 @@ if(LAB2ROAD_BUILD_BENCHMARKS)
   # Where a hidden high-load effect's gap sits against the model's high_load shape (docs/validation.md).
   add_executable(high_load_gap tests/bench/high_load_gap.cpp)
   target_link_libraries(high_load_gap PRIVATE lab2road_model)
-  foreach(target diagnose_bench diagnosis_goals diagnosis_base_error high_load_gap)
+  # What a payload costs an electric car, term by term, in the model and the generator (docs/diagnosis.md).
+  add_executable(electric_payload_terms tests/bench/electric_payload_terms.cpp)
+  target_link_libraries(electric_payload_terms PRIVATE lab2road_model)
+  foreach(target diagnose_bench diagnosis_goals diagnosis_base_error high_load_gap electric_payload_terms)
     target_include_directories(${target} PRIVATE tests/src)
     target_compile_definitions(${target} PRIVATE LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}")
   endforeach()
