@@ -47,9 +47,17 @@ struct TrueElectricCar {
   double rotating_mass_share = 0.03;    // wheels, shafts, rotor: m·a·(1 + 0.03)
   double tyre_rr_per_k = 0.008;         // cold tyres: F0 × (1 + this·K) below 20 °C
   // Motor and inverter together, loss (W) = idle + copper·(T/T_peak)² + iron·(ω/ω_base)^1.6: the
-  // copper loss at peak torque, the iron and switching loss at base speed.
+  // copper loss at peak torque, the iron and switching loss at base speed. The copper loss at peak
+  // torque is a share of the rated power (take_public_electric_data): at its peak torque a drive
+  // carries its rated current, so the I²R there grows with the machine. 8 % makes the drive about
+  // 92 % efficient at its corner point (peak torque at base speed) and 95–96 % at 40 % torque, as
+  // published maps of PMSM traction drives are (near 90 % there, 94–97 % at their peak). It was 6300 W
+  // whatever the machine: 4.2 % of the Bolt-like's 149 kW and 2.2 % of the Model-3-like's 293 kW, a
+  // 95–98 % corner point no such drive has (docs/diagnosis.md, Electric cars). Idle and iron keep
+  // the lab WLTC's energy where it was.
   double peak_torque_nm = 0, base_speed_radps = 0;
-  double idle_loss_w = 175, copper_loss_w = 6300, iron_loss_w = 840;
+  double copper_loss_share = 0.08;
+  double idle_loss_w = 145, copper_loss_w = 0, iron_loss_w = 700;
   double regen_full_kmh = 12, regen_zero_kmh = 3;  // the blend: full recuperation above, none below
   double regen_max_kw = 70;                        // the motor's generating limit
   // The battery: OCV linear in the state of charge, resistance at 23 °C; cold cells (below 23 °C) a
@@ -191,6 +199,7 @@ inline void take_public_electric_data(TrueElectricCar& car, double width_mm, dou
   const double rated_kw = car.spec.motor.rated_power_kw.value();
   car.base_speed_radps = 4500.0 * std::numbers::pi / 30.0;
   car.peak_torque_nm = 1000.0 * rated_kw / car.base_speed_radps;
+  car.copper_loss_w = car.copper_loss_share * 1000.0 * rated_kw;
 }
 
 }  // namespace detail
@@ -220,7 +229,7 @@ inline TrueElectricCar model3_like() {
   car.spec.motor.reduction_ratio = car.reduction_ratio = 9.0;
   car.capacity_kwh = 75.0, car.ocv_empty_v = 300, car.ocv_full_v = 395, car.resistance_ohm = 0.06;
   car.charge_max_kw = 100.0, car.regen_max_kw = 90.0;
-  car.copper_loss_w = 6300, car.iron_loss_w = 800, car.idle_loss_w = 140;
+  car.iron_loss_w = 735, car.idle_loss_w = 130;
   detail::take_public_electric_data(car, 235, 45, 18);
   return car;
 }

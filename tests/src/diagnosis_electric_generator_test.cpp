@@ -68,5 +68,24 @@ TEST(TruthElectricCar, AnExtraLoadAddsItsPowerAtEverySample) {
   EXPECT_NEAR(extra_kwh / hours, 1.0 / car.dcdc_efficiency, 0.05);
 }
 
+// The drive's losses are a traction drive's at every size: its copper loss at peak torque grows with the
+// rated power (a drive at its peak torque carries its rated current), so the corner point (peak torque at
+// base speed) is about 90 % efficient and 40 % of the torque there near the map's 94–97 % peak, on the
+// 149 kW car as on the 293 kW one. A fixed copper loss gave the larger drive a 98 % corner point.
+TEST(TruthElectricCar, TheDrivesEfficiencyIsATractionDrivesAtEverySize) {
+  for (const truth::TrueElectricCar& car : {truth::bolt_like(), truth::model3_like()}) {
+    const double omega = car.base_speed_radps;
+    const auto efficiency = [&](double torque_share) {
+      const double shaft_w = torque_share * car.peak_torque_nm * omega;
+      return shaft_w / truth::detail::true_motor_dc_w(car, shaft_w, omega);
+    };
+    EXPECT_GT(efficiency(1.0), 0.88) << car.name;
+    EXPECT_LT(efficiency(1.0), 0.94) << car.name;
+    EXPECT_GT(efficiency(0.4), 0.94) << car.name;
+    EXPECT_LT(efficiency(0.4), 0.97) << car.name;
+    EXPECT_GT(efficiency(0.4), efficiency(1.0)) << car.name;
+  }
+}
+
 }  // namespace
 }  // namespace lab2road

@@ -202,7 +202,7 @@ TEST_P(ElectricHiddenEffectTest, IsNamedAndShrinksTheGap) {
 std::vector<ElectricCase> electric_cases() {
   std::vector<ElectricCase> cases;
   for (const char* car : {"bolt_like", "model3_like"}) {
-    for (const char* effect : {"battery_cold", "cabin_heating", "auxiliary_load_constant"})
+    for (const char* effect : {"battery_cold", "cabin_heating", "auxiliary_load_constant", "payload_mass"})
       cases.push_back({car, effect});
   }
   return cases;
