@@ -224,7 +224,10 @@ if(LAB2ROAD_BUILD_BENCHMARKS)
   # A model's fuel against a measured per-second fuel, binned by load, speeds and gear (docs/validation.md).
   add_executable(fuel_gap tests/bench/fuel_gap.cpp)
   target_link_libraries(fuel_gap PRIVATE lab2road_model)
-  foreach(target diagnose_bench diagnosis_goals diagnosis_base_error high_load_gap)
+  # What a payload costs an electric car, term by term, in the model and the generator (docs/diagnosis.md).
+  add_executable(electric_payload_terms tests/bench/electric_payload_terms.cpp)
+  target_link_libraries(electric_payload_terms PRIVATE lab2road_model)
+  foreach(target diagnose_bench diagnosis_goals diagnosis_base_error high_load_gap electric_payload_terms)
     target_include_directories(${target} PRIVATE tests/src)
     target_compile_definitions(${target} PRIVATE LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}")
   endforeach()
