@@ -59,6 +59,8 @@ void apply_hybrid_fit(const HybridFit& fit, HybridParams& hybrid) {
     hybrid.battery.nominal_voltage_v = *fit.battery_nominal_voltage_v;
   }
   if (fit.motor_loss_scale) hybrid.motor.loss_scale = *fit.motor_loss_scale;
+  if (fit.engine_load_bmep_bar) hybrid.engine_load_bmep_bar = *fit.engine_load_bmep_bar;
+  if (fit.warmup_engine_on_until_s) hybrid.warmup_engine_on_until_s = *fit.warmup_engine_on_until_s;
 }
 
 // What a hybrid's fits leave to the generic model, with the reason: the conventional fits read an
@@ -94,6 +96,9 @@ CalibrationResult calibrate_hybrid(const VehicleParams& generic, std::span<const
   fit_hybrid_battery(ctx);
   ctx.stage("motor efficiency");
   fit_hybrid_motor(ctx);
+  ctx.stage("engine load");
+  fit_hybrid_load(ctx);
+  fit_hybrid_warmup(ctx);
   fit_twice_in_turn(ctx, "energy management and Willans line", [](Context& c) {
     fit_hybrid_ecms(c);
     fit_hybrid_fuel(c);
@@ -107,6 +112,8 @@ CalibrationResult calibrate_hybrid(const VehicleParams& generic, std::span<const
       fit.battery_nominal_voltage_v = h.battery.nominal_voltage_v;
     }
     if (r.component == "motor") fit.motor_loss_scale = h.motor.loss_scale;
+    if (r.component == "engine_load") fit.engine_load_bmep_bar = h.engine_load_bmep_bar;
+    if (r.component == "engine_warmup") fit.warmup_engine_on_until_s = h.warmup_engine_on_until_s;
     if (r.component == "ecms") {
       fit.equivalence_factor = h.ecms.equivalence_factor;
       fit.target_soc = h.ecms.target_soc;

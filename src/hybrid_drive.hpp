@@ -50,6 +50,17 @@ struct HybridParams {
   double engine_start_fuel_g = 0.3;   // a warm restart's fuel, beyond the running engine's
   double min_engine_on_s = 5.0;       // once started the engine runs at least this long while driving
   double regen_fade_speed_mps = 2.0;  // below it recuperation fades to nothing at rest
+  // A parallel hybrid with its motor at P0–P2 whose strategy shifts the engine's load point: while it
+  // runs, the engine holds this load (bar of brake mean effective pressure, its auxiliaries included)
+  // and the motor takes the rest of its power into the battery or gives the shortfall, within its
+  // torque and the battery's limits; the ECMS then chooses only whether the engine runs. 0 (the
+  // default): the ECMS chooses the motor's torque among fixed levels. Fitted only
+  // (calibration/hybrid_load.cpp): the CO2MPAS hybrid demo holds 6–7 bar (docs/validation.md).
+  double engine_load_bmep_bar = 0.0;
+  // A running engine is not stopped while the car moves until this time since the trip's start (s):
+  // after a cold start a hybrid holds its engine on to light off the catalyst. 0 (the default): the
+  // ECMS may stop it after min_engine_on_s. Fitted only (calibration/hybrid_load.cpp).
+  double warmup_engine_on_until_s = 0.0;
   // Power split: the engine runs on its operating line, n = idle + (rated − idle)·P/(line_load·P_rated),
   // so that at each power it turns slowly, at a high load, where a Willans engine is most efficient.
   double operating_line_load = 0.8;  // fraction of the engine's rated power at its rated speed

@@ -25,6 +25,7 @@ struct Demand {
   double soc = 0.0, equivalence = 0.0, dt_s = 1.0;
   double start_cost_w = 0.0;  // the start fuel's power over the shortest run, if the engine is off
   bool engine_was_on = false, electric_allowed = true;
+  bool warming = false;  // the warm-up hold (HybridParams::warmup_engine_on_until_s) keeps a running engine on
   GearChoice gear{0, 0.0};
   DrivelineSpeeds speeds;
   // The same for every candidate, so found once: the battery's limits over the step, and for a
@@ -194,6 +195,22 @@ Candidate parallel_candidate(const VehicleParams& p, const Demand& d, bool engin
   return c;
 }
 
+// A parallel P0–P2 car's engine-on candidate at the engine's held load (HybridParams::
+// engine_load_bmep_bar): the motor's torque that leaves the engine that brake torque, as a level of
+// its limit, at most the limit either way (the engine then gives more or less). Not feasible where
+// the motor cannot turn or the battery cannot take or give its power.
+Candidate held_load_candidate(const VehicleParams& p, const Demand& d) {
+  const double engine_radps = rpm_to_radps(d.coupling.engine_speed_rpm);
+  if (!(d.coupled_motor_limit_nm > 0.0) || !(engine_radps > 0.0)) return Candidate{};
+  // bmep_bar's inverse (engine.hpp): the brake power at the held load and this speed, over the speed.
+  const double brake_w =
+      1000.0 * p.hybrid.engine_load_bmep_bar * d.coupling.engine_speed_rpm * p.engine.capacity_cc / 1.2e6;
+  const double engine_nm = (brake_w - d.coupled_auxiliary_w) / engine_radps;
+  const double motor_nm = motor_torque_for_node_nm(p.hybrid, d.input_nm - engine_nm);
+  const double level = std::clamp(motor_nm / d.coupled_motor_limit_nm, -1.0, 1.0);
+  return parallel_candidate(p, d, true, level, false);
+}
+
 // The power split's engine speed on its operating line for a brake power, within the speeds its
 // generator can turn at and the engine's own.
 double operating_line_rpm(const VehicleParams& p, const Demand& d, double brake_w) {
@@ -316,7 +333,15 @@ Candidate choose_driving(const VehicleParams& p, const Demand& d) {
   if (d.electric_allowed)
     consider(parallel ? parallel_candidate(p, d, false, 0.0, true) : split_candidate(p, d, false, 0.0));
   if (parallel) {
-    for (const double level : kParallelMotorLevels) consider(parallel_candidate(p, d, true, level, false));
+    bool held = false;  // the engine on at its held load, where the car has one and it is feasible
+    if (h.engine_load_bmep_bar > 0.0 && before_gearbox(h.position)) {
+      const Candidate c = held_load_candidate(p, d);
+      held = c.feasible;
+      consider(c);
+    }
+    // Without a held load, or where the engine cannot hold it: the motor's fixed levels.
+    if (!held)
+      for (const double level : kParallelMotorLevels) consider(parallel_candidate(p, d, true, level, false));
   } else {
     const double demand_w = std::max(0.0, d.wheel_w) / p.drivetrain.final_drive_efficiency + d.auxiliary_dc_w;
     for (const double level : kSplitChargeLevels)
@@ -367,6 +392,13 @@ Candidate braking(const VehicleParams& p, const Demand& d) {
     c.motor_torque_nm = -limit_nm;
   }
   c.friction_brake_w = -(1.0 - share) * std::min(0.0, remainder_nm) * node_radps;
+  if (d.warming && !dragged) {  // held on to warm up, declutched: the engine idles on its own fuel
+    c.engine_on = true;
+    c.engine_speed_rpm = p.engine.idle_speed_rpm;
+    c.engine_auxiliary_w = engine_auxiliary_w(p.engine, c.engine_speed_rpm);
+    c.engine_brake_w = c.engine_auxiliary_w;
+    if (!engine_fuel(p, d, c.engine_speed_rpm, c.engine_brake_w, c.fuel_gps)) c.fuel_gps = 0.0;
+  }
   c.feasible = close_electric(h, d, c, 0.0);
   if (!c.feasible) {  // a hair beyond the charge limit: the friction brakes take it all
     c.motor_torque_nm = 0.0;
@@ -429,9 +461,11 @@ Demand step_demand(const VehicleParams& p, VehicleState& state, const StepInput&
   // The cold friction (a pow) only where the engine may run: driving, or braking with a P0/P1 engine
   // dragged; standing and a P2–P4 or power split's braking never read it (docs/performance.md).
   const bool engine_side = parallel && turns_with_engine(h.position);
-  if (d.speed_mps >= kStandstillSpeed_mps && (!(d.wheel_w < 0.0) || engine_side))
+  d.warming = state.hybrid_engine_on && state.time_since_start_s < h.warmup_engine_on_until_s;
+  if (d.speed_mps >= kStandstillSpeed_mps && (!(d.wheel_w < 0.0) || engine_side || d.warming))
     d.cold = cold_friction_multiplier(p.willans, state.coolant_c, effects.cold_start_factor, state.start_coolant_c);
-  d.electric_allowed = !engine_side && !(state.hybrid_engine_on && state.hybrid_engine_on_s < h.min_engine_on_s);
+  d.electric_allowed =
+      !engine_side && !d.warming && !(state.hybrid_engine_on && state.hybrid_engine_on_s < h.min_engine_on_s);
   if (parallel) {
     const double rpm_per_mps_per_ratio = p.drivetrain.final_drive_ratio * kRpmPerRadps / p.dynamic_radius_m;
     d.gear = choose_gear(p.gearbox, p.engine, rpm_per_mps_per_ratio, state.gear, d.speed_mps, input.accel_mps2,

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "calibration/context.hpp"
+#include "calibration/hybrid_trace.hpp"
 #include "io/text_format.hpp"
 #include "signal_quality.hpp"
 #include "units.hpp"
@@ -53,6 +54,27 @@ void collect_shifts(const Trip& trip, const std::vector<int>& gear, std::size_t 
   }
 }
 
+// A hybrid's simulated engine speed per sample where its engine runs; where the model stopped it, the
+// speed the gear it chose would turn it at (at least idle): the measured engine may run where the
+// model's does not, and a 0 there would score the gears by the energy management's starts (on the
+// CO2MPAS hybrid demo it chose upshifts at idle, the engine at 1000 rpm where it measured 1600).
+std::vector<double> hybrid_gear_speeds_rpm(const VehicleParams& params, const Trip& trip, const TripResult& sim) {
+  std::vector<double> rpm(trip.size(), kNaN);
+  const std::vector<std::size_t> at = step_samples(trip, sim);
+  const double rpm_per_mps = rpm_per_mps_per_ratio(params);
+  for (std::size_t j = 0; j < sim.history.size(); ++j) {
+    const StepOutput& out = sim.history[j].output;
+    const int gear = out.gear;
+    if (out.engine_on) {
+      rpm[at[j]] = out.engine_speed_rpm;
+    } else if (gear > 0 && gear <= params.gearbox.gear_count) {
+      const double ratio = params.gearbox.ratios[static_cast<std::size_t>(gear - 1)];
+      rpm[at[j]] = std::max(params.engine.idle_speed_rpm, sim.history[j].input.speed_mps * rpm_per_mps * ratio);
+    }
+  }
+  return rpm;
+}
+
 // Engine-speed MAE over the calibration trips with a gear strategy in place of the current one.
 double engine_speed_mae(const Context& ctx, const GearStrategy& strategy) {
   VehicleParams params = ctx.params;
@@ -63,7 +85,9 @@ double engine_speed_mae(const Context& ctx, const GearStrategy& strategy) {
   std::size_t n = 0;
   for (const PreparedTrip& p : ctx.prepared) {
     if (!p.engine_speed_usable) continue;
-    const SimulatedSignals s = simulated_per_sample(p.trip, simulate(params, p.trip, ctx.options.simulation, true));
+    const TripResult sim = simulate(params, p.trip, ctx.options.simulation, true);
+    SimulatedSignals s = simulated_per_sample(p.trip, sim);
+    if (is_hybrid(params.powertrain)) s.engine_speed_rpm = hybrid_gear_speeds_rpm(params, p.trip, sim);
     for (std::size_t i = 0; i < p.trip.size(); ++i) {
       // Moving samples: the standstill is idle or start-stop, not the gear strategy.
       if (p.trip.speed_kmh[i] <= 0.0 || !std::isfinite(s.engine_speed_rpm[i]) ||

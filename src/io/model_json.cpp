@@ -51,6 +51,8 @@ json hybrid_fit_json(const HybridFit& fit) {
   if (fit.battery_resistance_ohm) h["battery_resistance_ohm"] = *fit.battery_resistance_ohm;
   if (fit.battery_nominal_voltage_v) h["battery_nominal_voltage_v"] = *fit.battery_nominal_voltage_v;
   if (fit.motor_loss_scale) h["motor_loss_scale"] = *fit.motor_loss_scale;
+  if (fit.engine_load_bmep_bar) h["engine_load_bmep_bar"] = *fit.engine_load_bmep_bar;
+  if (fit.warmup_engine_on_until_s) h["warmup_engine_on_until_s"] = *fit.warmup_engine_on_until_s;
   return h;
 }
 
@@ -358,6 +360,8 @@ HybridFit parse_hybrid_fit(const FittedReader& reader, const json& h) {
   fit.battery_resistance_ohm = optional("battery_resistance_ohm", 0.001, 2.0);
   fit.battery_nominal_voltage_v = optional("battery_nominal_voltage_v", 24.0, 1200.0);
   fit.motor_loss_scale = optional("motor_loss_scale", 0.3, 3.0);
+  fit.engine_load_bmep_bar = optional("engine_load_bmep_bar", 1.0, 20.0);
+  fit.warmup_engine_on_until_s = optional("warmup_engine_on_until_s", 0.0, 3600.0);
   return fit;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "engine.hpp"
 #include "generic_calibration.hpp"
 #include "io/vehicle_json.hpp"
 #include "simulation.hpp"
@@ -104,10 +105,19 @@ Totals drive(const VehicleParams& p, const std::string& cycle_name, int repeats 
   return t;
 }
 
+// A P2 car whose engine holds 6.5 bar while it runs (HybridParams::engine_load_bmep_bar, as the
+// CO2MPAS hybrid demo's calibration has it).
+VehicleParams held_load_p2() {
+  VehicleParams p = params_of(parallel_json("P2"));
+  p.hybrid.engine_load_bmep_bar = 6.5;
+  return p;
+}
+
 std::vector<std::pair<std::string, VehicleParams>> hybrids() {
   return {{"power_split", params_of(prius_json())}, {"P0", params_of(parallel_json("P0"))},
           {"P2", params_of(parallel_json("P2"))},   {"P3", params_of(parallel_json("P3"))},
-          {"P4", params_of(parallel_json("P4"))},   {"plugin_P2", params_of(parallel_json("P2", "plugin_hybrid"))}};
+          {"P4", params_of(parallel_json("P4"))},   {"plugin_P2", params_of(parallel_json("P2", "plugin_hybrid"))},
+          {"P2_held_load", held_load_p2()}};
 }
 
 // Fuel and the cells' energy in = the wheels' energy, the friction brakes and every loss out, to 1e-9
@@ -183,6 +193,45 @@ TEST(HybridStep, EcmsDrivesElectricAtLowPowerAndTheEngineAtHigh) {
     EXPECT_EQ(low.fuel_gps > 0.0, name == "P0") << name;
     EXPECT_TRUE(high.engine_on) << name;
     EXPECT_GT(high.fuel_gps, 0.0) << name;
+  }
+}
+
+// With a held load, the running engine gives it where the motor can take the rest or give the
+// shortfall: cruising at 70 km/h (about 10 kW at the wheels) the motor charges, accelerating at
+// 100 km/h (about 50 kW) it assists; the engine's load is the held one either way.
+TEST(HybridStep, AHeldLoadShiftsTheEnginesPointByTheMotor) {
+  const VehicleParams p = held_load_p2();
+  VehicleParams ecms_only = p;
+  ecms_only.hybrid.engine_load_bmep_bar = 0.0;
+  for (const auto& [speed_kmh, accel_mps2] : {std::pair{70.0, 0.0}, std::pair{100.0, 0.6}}) {
+    const double soc = p.hybrid.ecms.target_soc - 0.1;  // below the target: the engine runs
+    const StepOutput out = one_step(p, speed_kmh, accel_mps2, soc);
+    ASSERT_TRUE(out.engine_on) << speed_kmh;
+    EXPECT_NEAR(bmep_bar(out.engine_power_kw, out.engine_speed_rpm, p.engine.capacity_cc), 6.5, 1e-6) << speed_kmh;
+    const double wheel_kw = out.wheel_power_kw;
+    // Charging when the wheels ask less than the engine gives, assisting when more.
+    EXPECT_EQ(out.battery_kw<0.0, out.engine_power_kw> wheel_kw) << speed_kmh;
+    const StepOutput free = one_step(ecms_only, speed_kmh, accel_mps2, soc);
+    EXPECT_NE(free.engine_power_kw, out.engine_power_kw) << speed_kmh;
+  }
+}
+
+// A warm-up hold keeps a running engine on at a low demand that the ECMS drives electrically once
+// the hold is over.
+TEST(HybridStep, AWarmupHoldKeepsTheFirstRunGoing) {
+  VehicleParams p = params_of(parallel_json("P2"));
+  p.hybrid.warmup_engine_on_until_s = 100.0;
+  for (const double time_s : {50.0, 150.0}) {
+    VehicleState state = initial_state(p, 85.0);
+    state.soc = p.hybrid.ecms.target_soc;
+    state.time_since_start_s = time_s;
+    state.hybrid_engine_on = true;
+    state.hybrid_engine_on_s = 20.0;  // beyond the minimum run
+    StepInput input;
+    input.speed_mps = kmh_to_mps(20.0);
+    StepOutput out;
+    (void)hybrid_step(p, state, input, 1.0, out);
+    EXPECT_EQ(out.engine_on, time_s < 100.0) << time_s;
   }
 }
 
