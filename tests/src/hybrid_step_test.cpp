@@ -196,6 +196,20 @@ TEST(HybridStep, EcmsDrivesElectricAtLowPowerAndTheEngineAtHigh) {
   }
 }
 
+// One step with the engine running since 20 s (beyond its minimum run).
+StepOutput running_step(const VehicleParams& p, double speed_kmh, double accel_mps2, double soc) {
+  VehicleState state = initial_state(p, 85.0);
+  state.soc = soc;
+  state.hybrid_engine_on = true;
+  state.hybrid_engine_on_s = 20.0;
+  StepInput input;
+  input.speed_mps = kmh_to_mps(speed_kmh);
+  input.accel_mps2 = accel_mps2;
+  StepOutput out;
+  (void)hybrid_step(p, state, input, 1.0, out);
+  return out;
+}
+
 // With a held load, the running engine gives it where the motor can take the rest or give the
 // shortfall: cruising at 70 km/h (about 10 kW at the wheels) the motor charges, accelerating at
 // 100 km/h (about 50 kW) it assists; the engine's load is the held one either way.
@@ -204,14 +218,15 @@ TEST(HybridStep, AHeldLoadShiftsTheEnginesPointByTheMotor) {
   VehicleParams ecms_only = p;
   ecms_only.hybrid.engine_load_bmep_bar = 0.0;
   for (const auto& [speed_kmh, accel_mps2] : {std::pair{70.0, 0.0}, std::pair{100.0, 0.6}}) {
-    const double soc = p.hybrid.ecms.target_soc - 0.1;  // below the target: the engine runs
-    const StepOutput out = one_step(p, speed_kmh, accel_mps2, soc);
+    // Nearly empty, the engine already running: electricity is dear, the engine stays on.
+    const double soc = p.hybrid.battery.min_soc + 0.02;
+    const StepOutput out = running_step(p, speed_kmh, accel_mps2, soc);
     ASSERT_TRUE(out.engine_on) << speed_kmh;
     EXPECT_NEAR(bmep_bar(out.engine_power_kw, out.engine_speed_rpm, p.engine.capacity_cc), 6.5, 1e-6) << speed_kmh;
     const double wheel_kw = out.wheel_power_kw;
     // Charging when the wheels ask less than the engine gives, assisting when more.
     EXPECT_EQ(out.battery_kw<0.0, out.engine_power_kw> wheel_kw) << speed_kmh;
-    const StepOutput free = one_step(ecms_only, speed_kmh, accel_mps2, soc);
+    const StepOutput free = running_step(ecms_only, speed_kmh, accel_mps2, soc);
     EXPECT_NE(free.engine_power_kw, out.engine_power_kw) << speed_kmh;
   }
 }

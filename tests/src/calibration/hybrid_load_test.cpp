@@ -62,6 +62,8 @@ TEST(HybridLoadFit, APowerSplitIsRefused) {
 TEST(HybridWarmupFit, ReadsTheEndOfTheFirstEngineRun) {
   VehicleParams truth = demo_hybrid();
   truth.hybrid.warmup_engine_on_until_s = 80.0;
+  // Nearly empty: its engine starts as the car first moves, as the demo's did (at 16 s).
+  truth.hybrid.initial_soc = truth.hybrid.battery.min_soc + 0.02;
   HybridFitContext fit(demo_hybrid(), {measured_hybrid_wltc(truth), {}});
   calibration::fit_hybrid_warmup(fit.ctx);
   ASSERT_NE(find_fit(fit.ctx.result, "engine_warmup"), nullptr);
