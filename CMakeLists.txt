@@ -97,6 +97,7 @@ add_library(lab2road_model
   src/calibration/quality.cpp
   src/calibration/hybrid_trace.cpp
   src/calibration/hybrid_battery.cpp
+  src/calibration/hybrid_electrics.cpp
   src/calibration/hybrid_load.cpp
   src/calibration/hybrid_motor.cpp
   src/calibration/hybrid_ecms.cpp

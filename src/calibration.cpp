@@ -10,12 +10,17 @@
 #include "calibration/hybrid_ecms.hpp"
 #include "calibration/hybrid_trace.hpp"
 #include "generic_calibration.hpp"
+#include "io/text_format.hpp"
 
 namespace lab2road {
 
 using namespace calibration;
 
 namespace {
+
+// A plug-in's test starts charge-sustaining within this of its target (UN GTR 15's charge-sustaining
+// test starts at the state of charge the car sustains).
+constexpr double kChargeSustainingStartMargin = 0.05;
 
 bool only_time_shifts(const CalibrationResult& result) {
   return std::all_of(result.fitted.begin(), result.fitted.end(),
@@ -50,7 +55,7 @@ void apply_hybrid_fit(const HybridFit& fit, HybridParams& hybrid) {
   if (fit.equivalence_factor) hybrid.ecms.equivalence_factor = *fit.equivalence_factor;
   if (fit.target_soc) {
     hybrid.ecms.target_soc = *fit.target_soc;
-    if (!hybrid.plug_in) hybrid.ecms.half_window = ecms_half_window(hybrid.battery, *fit.target_soc);
+    hybrid.ecms.half_window = ecms_half_window(hybrid, *fit.target_soc);
   }
   if (fit.penalty_gain) hybrid.ecms.penalty_gain = *fit.penalty_gain;
   if (fit.battery_resistance_ohm) hybrid.battery.resistance_ohm = *fit.battery_resistance_ohm;
@@ -61,6 +66,8 @@ void apply_hybrid_fit(const HybridFit& fit, HybridParams& hybrid) {
   if (fit.motor_loss_scale) hybrid.motor.loss_scale = *fit.motor_loss_scale;
   if (fit.engine_load_bmep_bar) hybrid.engine_load_bmep_bar = *fit.engine_load_bmep_bar;
   if (fit.warmup_engine_on_until_s) hybrid.warmup_engine_on_until_s = *fit.warmup_engine_on_until_s;
+  if (fit.warmup_load_until_s) hybrid.warmup_load_until_s = *fit.warmup_load_until_s;
+  if (fit.warmup_load_bmep_bar) hybrid.warmup_load_bmep_bar = *fit.warmup_load_bmep_bar;
 }
 
 // What a hybrid's fits leave to the generic model, with the reason: the conventional fits read an
@@ -68,7 +75,54 @@ void apply_hybrid_fit(const HybridFit& fit, HybridParams& hybrid) {
 void refuse_conventional_fits(Context& ctx) {
   const std::string why = "not fitted for a hybrid yet: its engine stops while the car drives";
   ctx.refuse("thermal", why + " (the coolant's warm-up follows the engine's share of the demand)");
-  ctx.refuse("electrics", "a hybrid's consumers hang on the DC/DC; its current is not read yet");
+}
+
+// The model file's fitted.hybrid: the values of the components fitted.
+HybridFit hybrid_fit_of(const Context& ctx) {
+  const HybridParams& h = ctx.params.hybrid;
+  HybridFit fit;
+  for (const FitRecord& r : ctx.result.fitted) {
+    if (r.component == "battery") {
+      fit.battery_resistance_ohm = h.battery.resistance_ohm;
+      fit.battery_nominal_voltage_v = h.battery.nominal_voltage_v;
+    }
+    if (r.component == "motor") fit.motor_loss_scale = h.motor.loss_scale;
+    if (r.component == "engine_load") fit.engine_load_bmep_bar = h.engine_load_bmep_bar;
+    if (r.component == "engine_warmup") fit.warmup_engine_on_until_s = h.warmup_engine_on_until_s;
+    if (r.component == "engine_warmup_load") {
+      fit.warmup_load_until_s = h.warmup_load_until_s;
+      fit.warmup_load_bmep_bar = h.warmup_load_bmep_bar;
+    }
+    if (r.component == "ecms") {
+      fit.equivalence_factor = h.ecms.equivalence_factor;
+      fit.target_soc = h.ecms.target_soc;
+      fit.penalty_gain = h.ecms.penalty_gain;
+    }
+  }
+  return fit;
+}
+
+// A plug-in is calibrated as a hybrid on a charge-sustaining test only: from a charge-depleting start
+// its engine runs only where the motor or the battery fall short, so the ECMS's price and target are
+// not read from its starts, and the depleting part is not separated from the sustaining one.
+void check_charge_sustaining_start(const HybridParams& h) {
+  const double ceiling = h.ecms.target_soc + kChargeSustainingStartMargin;
+  if (h.initial_soc > ceiling) {
+    throw CalibrationRefused(
+        format("a plug-in hybrid is calibrated on a charge-sustaining test only: hybrid.initial_soc %.2f is above its "
+               "charge-sustaining target %.2f + %.2f, a charge-depleting start whose depleting part cannot be fitted "
+               "(issue 16 item 3); give a test started at the target",
+               h.initial_soc, h.ecms.target_soc, kChargeSustainingStartMargin));
+  }
+}
+
+// What a charge-sustaining test cannot show of a plug-in.
+void refuse_plug_in_fits(Context& ctx) {
+  if (!ctx.params.hybrid.plug_in) return;
+  ctx.refuse("charge_depleting",
+             "a charge-sustaining test (started at the target) does not show the plug-in's charge-depleting "
+             "operation, from a full battery down to the target: the window above the target is the generic one");
+  ctx.refuse("charger", "a test on the road or the dyno does not show the charger's losses at the wall");
 }
 
 // A hybrid (src/calibration/fits.hpp): battery, motor, then the energy management and the engine's
@@ -94,33 +148,22 @@ CalibrationResult calibrate_hybrid(const VehicleParams& generic, std::span<const
   fit_gears(ctx);
   ctx.stage("drive battery");
   fit_hybrid_battery(ctx);
+  // Before the motor's fit: the cells' power it compares carries the consumers' load.
+  ctx.stage("12 V consumers");
+  fit_hybrid_electrics(ctx);
   ctx.stage("motor efficiency");
   fit_hybrid_motor(ctx);
   ctx.stage("engine load");
   fit_hybrid_load(ctx);
   fit_hybrid_warmup(ctx);
+  fit_hybrid_warmup_load(ctx);
   fit_twice_in_turn(ctx, "energy management and Willans line", [](Context& c) {
     fit_hybrid_ecms(c);
     fit_hybrid_fuel(c);
   });
   refuse_conventional_fits(ctx);
-  const HybridParams& h = ctx.params.hybrid;
-  HybridFit fit;
-  for (const FitRecord& r : ctx.result.fitted) {
-    if (r.component == "battery") {
-      fit.battery_resistance_ohm = h.battery.resistance_ohm;
-      fit.battery_nominal_voltage_v = h.battery.nominal_voltage_v;
-    }
-    if (r.component == "motor") fit.motor_loss_scale = h.motor.loss_scale;
-    if (r.component == "engine_load") fit.engine_load_bmep_bar = h.engine_load_bmep_bar;
-    if (r.component == "engine_warmup") fit.warmup_engine_on_until_s = h.warmup_engine_on_until_s;
-    if (r.component == "ecms") {
-      fit.equivalence_factor = h.ecms.equivalence_factor;
-      fit.target_soc = h.ecms.target_soc;
-      fit.penalty_gain = h.ecms.penalty_gain;
-    }
-  }
-  ctx.result.values.hybrid = fit;
+  refuse_plug_in_fits(ctx);
+  ctx.result.values.hybrid = hybrid_fit_of(ctx);
   ctx.stage("fit quality");
   compute_quality(ctx);
   ctx.result.params = ctx.params;
@@ -174,12 +217,7 @@ CalibrationResult calibrate(const VehicleParams& generic, std::span<const Measur
   if (generic.powertrain == Powertrain::electric) {
     throw CalibrationRefused("an electric powertrain burns no fuel: there is no CO2 or fuel model to fit");
   }
-  if (generic.powertrain == Powertrain::plugin_hybrid) {
-    throw CalibrationRefused(
-        "a plug-in hybrid's calibration is not implemented: its charge-depleting start runs the engine only "
-        "where the motor or battery fall short, so the ECMS's target and price cannot be read from the engine's "
-        "starts as a hybrid's are, and its charge-sustaining part is not separated from it (issue 16 item 3)");
-  }
+  if (generic.powertrain == Powertrain::plugin_hybrid) check_charge_sustaining_start(generic.hybrid);
   if (is_hybrid(generic.powertrain)) return calibrate_hybrid(generic, trips, options);
   Context ctx(generic, options);
   ctx.stage("signals and time shifts");

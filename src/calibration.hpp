@@ -40,7 +40,8 @@ struct StartStopFit {
 // A hybrid's fitted values (issue 16 item 3; src/calibration/hybrid_*.cpp), each set only where fitted:
 // the ECMS's price of electricity, the charge it sustains and its penalty's gain, the drive battery's resistance and
 // open-circuit voltage at half charge (its charge in Ah kept: the energy follows the voltage), the
-// motor's loss scale, the engine's held load (bar BMEP) and its warm-up hold (s).
+// motor's loss scale, the engine's held load (bar BMEP), its warm-up hold (s) and its light load after
+// the first start (until s, bar BMEP).
 struct HybridFit {
   std::optional<double> equivalence_factor;
   std::optional<double> battery_resistance_ohm;
@@ -50,6 +51,8 @@ struct HybridFit {
   std::optional<double> battery_nominal_voltage_v;
   std::optional<double> engine_load_bmep_bar;      // HybridParams::engine_load_bmep_bar
   std::optional<double> warmup_engine_on_until_s;  // HybridParams::warmup_engine_on_until_s
+  std::optional<double> warmup_load_until_s;       // HybridParams::warmup_load_until_s
+  std::optional<double> warmup_load_bmep_bar;      // HybridParams::warmup_load_bmep_bar
 };
 
 struct CalibratedValues {

@@ -61,6 +61,13 @@ struct HybridParams {
   // after a cold start a hybrid holds its engine on to light off the catalyst. 0 (the default): the
   // ECMS may stop it after min_engine_on_s. Fitted only (calibration/hybrid_load.cpp).
   double warmup_engine_on_until_s = 0.0;
+  // Until this time since the trip's start (s) a running engine holds warmup_load_bmep_bar instead of
+  // engine_load_bmep_bar (where that is set): the CO2MPAS hybrid demo, from its first start at 15 s to
+  // 36 s, runs its engine near no load while the motor drives (the battery gives 8–16 kW), heating the
+  // catalyst, and charges at its held load only after. 0 (the default): no such phase. Fitted only
+  // (calibration/hybrid_load.cpp).
+  double warmup_load_until_s = 0.0;
+  double warmup_load_bmep_bar = 0.0;
   // Power split: the engine runs on its operating line, n = idle + (rated − idle)·P/(line_load·P_rated),
   // so that at each power it turns slowly, at a high load, where a Willans engine is most efficient.
   double operating_line_load = 0.8;  // fraction of the engine's rated power at its rated speed

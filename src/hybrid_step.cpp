@@ -25,7 +25,8 @@ struct Demand {
   double soc = 0.0, equivalence = 0.0, dt_s = 1.0;
   double start_cost_w = 0.0;  // the start fuel's power over the shortest run, if the engine is off
   bool engine_was_on = false, electric_allowed = true;
-  bool warming = false;  // the warm-up hold (HybridParams::warmup_engine_on_until_s) keeps a running engine on
+  bool warming = false;        // the warm-up hold (HybridParams::warmup_engine_on_until_s) keeps a running engine on
+  double held_bmep_bar = 0.0;  // the load a running engine holds (HybridParams::engine_load_bmep_bar)
   GearChoice gear{0, 0.0};
   DrivelineSpeeds speeds;
   // The same for every candidate, so found once: the battery's limits over the step, and for a
@@ -203,8 +204,7 @@ Candidate held_load_candidate(const VehicleParams& p, const Demand& d) {
   const double engine_radps = rpm_to_radps(d.coupling.engine_speed_rpm);
   if (!(d.coupled_motor_limit_nm > 0.0) || !(engine_radps > 0.0)) return Candidate{};
   // bmep_bar's inverse (engine.hpp): the brake power at the held load and this speed, over the speed.
-  const double brake_w =
-      1000.0 * p.hybrid.engine_load_bmep_bar * d.coupling.engine_speed_rpm * p.engine.capacity_cc / 1.2e6;
+  const double brake_w = 1000.0 * d.held_bmep_bar * d.coupling.engine_speed_rpm * p.engine.capacity_cc / 1.2e6;
   const double engine_nm = (brake_w - d.coupled_auxiliary_w) / engine_radps;
   const double motor_nm = motor_torque_for_node_nm(p.hybrid, d.input_nm - engine_nm);
   const double level = std::clamp(motor_nm / d.coupled_motor_limit_nm, -1.0, 1.0);
@@ -462,6 +462,7 @@ Demand step_demand(const VehicleParams& p, VehicleState& state, const StepInput&
   // dragged; standing and a P2–P4 or power split's braking never read it (docs/performance.md).
   const bool engine_side = parallel && turns_with_engine(h.position);
   d.warming = state.hybrid_engine_on && state.time_since_start_s < h.warmup_engine_on_until_s;
+  d.held_bmep_bar = state.time_since_start_s < h.warmup_load_until_s ? h.warmup_load_bmep_bar : h.engine_load_bmep_bar;
   if (d.speed_mps >= kStandstillSpeed_mps && (!(d.wheel_w < 0.0) || engine_side || d.warming))
     d.cold = cold_friction_multiplier(p.willans, state.coolant_c, effects.cold_start_factor, state.start_coolant_c);
   d.electric_allowed =

@@ -75,6 +75,7 @@ const std::vector<double>* trip_signal(const Trip& trip, std::string_view name) 
   if (name == "battery_current_a") return &trip.battery_current_a;
   if (name == "drive_battery_voltage_v") return &trip.drive_battery_voltage_v;
   if (name == "drive_battery_current_a") return &trip.drive_battery_current_a;
+  if (name == "dcdc_current_a") return &trip.dcdc_current_a;
   return nullptr;
 }
 

@@ -33,6 +33,9 @@ struct Trip {
   // as battery_current_a): their product is the power the diagnosis compares (drive_battery_kw()).
   std::vector<double> drive_battery_voltage_v;
   std::vector<double> drive_battery_current_a;
+  // A hybrid's DC/DC converter, the drive battery to the 12 V side: its output current there, delivering
+  // negative as alternator_current_a (the 12 V consumers' load is battery_current_a - dcdc_current_a).
+  std::vector<double> dcdc_current_a;
   std::optional<double> start_coolant_c;
   std::vector<Phase> phases;          // empty: the whole trip is one phase
   std::vector<std::string> warnings;  // e.g. implausible accelerations, with their lines

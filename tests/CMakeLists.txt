@@ -55,6 +55,7 @@ add_executable(model_tests
   src/calibration/high_load_test.cpp
   src/calibration/co2_choices_test.cpp
   src/calibration/hybrid_battery_test.cpp
+  src/calibration/hybrid_electrics_test.cpp
   src/calibration/hybrid_load_test.cpp
   src/calibration/hybrid_motor_test.cpp
   src/calibration/hybrid_ecms_test.cpp

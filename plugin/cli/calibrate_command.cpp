@@ -160,9 +160,11 @@ int calibrate_command(int argc, const char* const* argv) {
            "(coolant_temp_c), then the Willans line on the hot part, the cold-start exponent on the cold part and\n"
            "all together (co2_gps, fuel_gps, fuel_ccps or bags). What is not fitted is said, with the reason.\n"
            "A hybrid (\"powertrain\": \"hybrid\"): gears (engine_speed_rpm where the engine runs), the drive\n"
-           "battery's resistance and voltage, the motor's loss scale, the ECMS's equivalence factor, target SOC and\n"
-           "penalty gain (drive_battery_current_a, drive_battery_voltage_v, engine on), then the Willans line on\n"
-           "the bags; no time shifts. A plug-in hybrid is refused.\n";
+           "battery's resistance and voltage, the 12 V load (dcdc_current_a, battery_current_a), the motor's loss\n"
+           "scale, the engine's held load and warm-up hold, the ECMS's equivalence factor, target SOC and penalty\n"
+           "gain (drive_battery_current_a, drive_battery_voltage_v, engine on), then the Willans line on the bags;\n"
+           "no time shifts. A plug-in hybrid the same way, on a charge-sustaining test only (hybrid.initial_soc\n"
+           "within 0.05 of its target); its charge-depleting part is not fitted.\n";
     return kExitOk;
   }
   po::notify(vm);

@@ -28,14 +28,18 @@ void fit_trace_smoothing(Context& ctx);
 void fit_converter_drag(Context& ctx);
 void fit_fuel_cut_delay(Context& ctx);
 // A hybrid's fits (calibrate_hybrid in src/calibration.cpp), in this order: hybrid_battery.cpp, the
-// drive battery's resistance and open-circuit voltage; hybrid_motor.cpp, the motor's loss scale;
-// hybrid_load.cpp, the engine's held load (a parallel P0–P2 car) and its warm-up hold;
+// drive battery's resistance and open-circuit voltage; hybrid_electrics.cpp, the 12 V consumers from the
+// DC/DC's current; hybrid_motor.cpp, the motor's loss scale;
+// hybrid_load.cpp, the engine's held load (a parallel P0–P2 car), its warm-up hold and its light load
+// after the first start;
 // hybrid_ecms.cpp, the ECMS's equivalence factor, target SOC and penalty gain; hybrid_fuel.cpp, the Willans line
 // on the bags. Each throws InputError when a trip lacks the drive battery's current or voltage.
 void fit_hybrid_battery(Context& ctx);
+void fit_hybrid_electrics(Context& ctx);
 void fit_hybrid_motor(Context& ctx);
 void fit_hybrid_load(Context& ctx);
 void fit_hybrid_warmup(Context& ctx);
+void fit_hybrid_warmup_load(Context& ctx);
 void fit_hybrid_ecms(Context& ctx);
 void fit_hybrid_fuel(Context& ctx);
 // quality.cpp: the calibrated and the generic model's error per signal and trip.

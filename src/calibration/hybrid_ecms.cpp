@@ -77,7 +77,9 @@ EcmsAgreement agreement(const std::vector<EcmsTraceResidual>& residuals, const E
 
 }  // namespace
 
-double ecms_half_window(const BatteryParams& battery, double target_soc) {
+double ecms_half_window(const HybridParams& hybrid, double target_soc) {
+  const BatteryParams& battery = hybrid.battery;
+  if (hybrid.plug_in) return std::max(0.05, target_soc - battery.min_soc);
   return std::max(0.05, std::min(target_soc - battery.min_soc, battery.max_soc - target_soc));
 }
 
@@ -86,7 +88,7 @@ VehicleParams with_ecms(const VehicleParams& base, double equivalence_factor, do
   p.hybrid.ecms.equivalence_factor = equivalence_factor;
   p.hybrid.ecms.penalty_gain = penalty_gain;
   p.hybrid.ecms.target_soc = target_soc;
-  if (!p.hybrid.plug_in) p.hybrid.ecms.half_window = ecms_half_window(p.hybrid.battery, target_soc);
+  p.hybrid.ecms.half_window = ecms_half_window(p.hybrid, target_soc);
   return p;
 }
 

@@ -18,8 +18,9 @@ namespace lab2road::calibration {
 inline constexpr double kEcmsSocUnit = 0.01, kEcmsEngineOnWeight = 2.0;
 
 // The SOC's half window the ECMS's penalty spreads over for a target: the generic rule
-// (generic_hybrid.cpp), the nearer edge of the window, at least 0.05.
-double ecms_half_window(const BatteryParams& battery, double target_soc);
+// (generic_hybrid.cpp), the nearer edge of the window, at least 0.05; a plug-in's the distance to the
+// floor (above its target is its charge-depleting range).
+double ecms_half_window(const HybridParams& hybrid, double target_soc);
 
 // The model with the block {equivalence factor, target SOC, penalty gain} applied.
 VehicleParams with_ecms(const VehicleParams& base, double equivalence_factor, double target_soc, double penalty_gain);

@@ -57,9 +57,15 @@ double sample_load_bar(const VehicleParams& p, const StepRecord& step, double en
   return bmep_bar(brake_w / 1000.0, engine_rpm, p.engine.capacity_cc);
 }
 
+// An engine-on driving sample: its trip, its time since the trip's start, its load.
+struct LoadSample {
+  std::size_t trip;
+  double t_s, bar;
+};
+
 // Every engine-on driving sample's load, simulated for the wheels' demand at the trace's speed.
-std::vector<double> sample_loads(const Context& ctx, const std::vector<HybridTrace>& traces) {
-  std::vector<double> loads;
+std::vector<LoadSample> sample_loads(const Context& ctx, const std::vector<HybridTrace>& traces) {
+  std::vector<LoadSample> loads;
   for (std::size_t t = 0; t < ctx.prepared.size(); ++t) {
     const Trip& trip = ctx.prepared[t].trip;
     const HybridTrace& trace = traces[t];
@@ -77,7 +83,7 @@ std::vector<double> sample_loads(const Context& ctx, const std::vector<HybridTra
                                    ? trip.coolant_temp_c[k]
                                    : step.output.coolant_c;
       const double load_bar = sample_load_bar(ctx.params, step, rpm, trace.voltage_v[k] * current_a, coolant_c);
-      if (std::isfinite(load_bar)) loads.push_back(load_bar);
+      if (std::isfinite(load_bar)) loads.push_back({t, trip.time_s[k] - trip.time_s.front(), load_bar});
     }
   }
   return loads;
@@ -90,6 +96,8 @@ double quantile(const std::vector<double>& sorted, double share) {
 
 // A first run at least this long is a warm-up hold, not an ECMS start (the model's minimum run is 5 s).
 constexpr double kMinWarmupRun_s = 30.0;
+// A light load at the start needs this many driving samples below half the held load in a first run.
+constexpr std::size_t kMinLightSamples = 5;
 
 // The first measured run of the engine in a trip: its start and end (s since the trip's start), the
 // end at the first sample it is off again while the car moves (a standstill stops any engine).
@@ -151,7 +159,8 @@ void fit_hybrid_load(Context& ctx) {
   }
   std::vector<HybridTrace> traces;
   for (const PreparedTrip& p : ctx.prepared) traces.push_back(hybrid_trace(p.trip, h));
-  std::vector<double> loads = sample_loads(ctx, traces);
+  std::vector<double> loads;
+  for (const LoadSample& s : sample_loads(ctx, traces)) loads.push_back(s.bar);
   if (loads.size() < kMinLoadSamples) {
     ctx.refuse("engine_load",
                format("%zu steps driven with the engine on (measured, above %.0f m/s, the wheels asking %.0f kW or "
@@ -175,6 +184,52 @@ void fit_hybrid_load(Context& ctx) {
               loads.size()),
        format("held load %.2f bar; the samples' 10, 50, 90 %%: %.2f, %.2f, %.2f bar", held_bar, quantile(loads, 0.1),
               quantile(loads, 0.5), quantile(loads, 0.9))});
+}
+
+// The light load after the first start: in each trip's first engine run, the samples before the first
+// two in a row at half the held load or more; their median is the load, the end of the shortest such
+// phase its end. A phase of fewer than kMinLightSamples samples in any trip is none: refused.
+void fit_hybrid_warmup_load(Context& ctx) {
+  const HybridParams& h = ctx.params.hybrid;
+  if (!(h.engine_load_bmep_bar > 0.0)) {
+    ctx.refuse("engine_warmup_load", "no held engine load to lighten (engine_load not fitted)");
+    return;
+  }
+  std::vector<HybridTrace> traces;
+  for (const PreparedTrip& p : ctx.prepared) traces.push_back(hybrid_trace(p.trip, h));
+  const std::vector<LoadSample> samples = sample_loads(ctx, traces);
+  std::vector<double> light;
+  double until_s = kNaN;
+  std::size_t fewest = samples.size();
+  for (std::size_t t = 0; t < ctx.prepared.size(); ++t) {
+    const EngineRun run = first_run(ctx.prepared[t].trip, traces[t]);
+    std::vector<LoadSample> in_run;
+    for (const LoadSample& s : samples)
+      if (s.trip == t && s.t_s >= run.start_s && !(s.t_s >= run.end_s)) in_run.push_back(s);
+    std::size_t n = 0;
+    while (n + 1 < in_run.size() &&
+           !(in_run[n].bar >= 0.5 * h.engine_load_bmep_bar && in_run[n + 1].bar >= 0.5 * h.engine_load_bmep_bar))
+      ++n;
+    fewest = std::min(fewest, n);
+    if (n < kMinLightSamples) break;
+    for (std::size_t i = 0; i < n; ++i) light.push_back(in_run[i].bar);
+    until_s = std::isnan(until_s) ? in_run[n].t_s : std::min(until_s, in_run[n].t_s);
+  }
+  if (fewest < kMinLightSamples || std::isnan(until_s)) {
+    ctx.refuse("engine_warmup_load",
+               format("%zu driving samples after the first start below half the held load (%.1f bar); expected at "
+                      "least %zu in every trip for a light load at the start",
+                      fewest, 0.5 * h.engine_load_bmep_bar, kMinLightSamples));
+    return;
+  }
+  std::sort(light.begin(), light.end());
+  ctx.params.hybrid.warmup_load_until_s = until_s;
+  ctx.params.hybrid.warmup_load_bmep_bar = std::clamp(quantile(light, 0.5), 0.0, kMaxLoad_bar);
+  ctx.result.fitted.push_back(
+      {"engine_warmup_load", "hybrid.warmup_load_until_s, hybrid.warmup_load_bmep_bar",
+       format("the engine's load in its first run, as for engine_load (%zu steps)", light.size()),
+       format("%.2f bar until %.0f s (the samples' 10, 90 %%: %.2f, %.2f bar)", ctx.params.hybrid.warmup_load_bmep_bar,
+              until_s, quantile(light, 0.1), quantile(light, 0.9))});
 }
 
 }  // namespace lab2road::calibration

@@ -53,6 +53,8 @@ json hybrid_fit_json(const HybridFit& fit) {
   if (fit.motor_loss_scale) h["motor_loss_scale"] = *fit.motor_loss_scale;
   if (fit.engine_load_bmep_bar) h["engine_load_bmep_bar"] = *fit.engine_load_bmep_bar;
   if (fit.warmup_engine_on_until_s) h["warmup_engine_on_until_s"] = *fit.warmup_engine_on_until_s;
+  if (fit.warmup_load_until_s) h["warmup_load_until_s"] = *fit.warmup_load_until_s;
+  if (fit.warmup_load_bmep_bar) h["warmup_load_bmep_bar"] = *fit.warmup_load_bmep_bar;
   return h;
 }
 
@@ -362,6 +364,8 @@ HybridFit parse_hybrid_fit(const FittedReader& reader, const json& h) {
   fit.motor_loss_scale = optional("motor_loss_scale", 0.3, 3.0);
   fit.engine_load_bmep_bar = optional("engine_load_bmep_bar", 1.0, 20.0);
   fit.warmup_engine_on_until_s = optional("warmup_engine_on_until_s", 0.0, 3600.0);
+  fit.warmup_load_until_s = optional("warmup_load_until_s", 0.0, 3600.0);
+  fit.warmup_load_bmep_bar = optional("warmup_load_bmep_bar", 0.0, 20.0);
   return fit;
 }
 

@@ -86,6 +86,11 @@ const Column kColumns[] = {
      {-2000, 2000, "A"},
      "drive_battery_currents_A",
      Conversion::negate},
+    // CO2MPAS's dcdc_converter_currents_A is <= 0 as its alternator's, negative while the converter
+    // delivers to the 12 V side: in the hybrid demo it is -116 to 0 A in bursts while the service battery's
+    // current (charging positive) rises by about the same, their difference steady at 23-37 A per 100 s,
+    // the consumers' load. Read as it is, delivering negative as the trip format's alternator.
+    {"dcdc_current_a", &Trip::dcdc_current_a, false, {-2000, 2000, "A"}, "dcdc_converter_currents_A"},
 };
 
 // A sample's step and the trip's span: from a 100 Hz logger to a minute's gap, and at most a week.

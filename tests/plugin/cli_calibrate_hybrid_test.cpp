@@ -1,6 +1,6 @@
 // `lab2road calibrate` on the CO2MPAS hybrid demo car (its WLTP-H test with the drive battery's voltage
 // and current), as a user runs it: the model it writes, `cycle` on that model, and the errors for a
-// trip without the drive battery's current and for a plug-in hybrid.
+// trip without the drive battery's current and for a plug-in hybrid started charge-depleting.
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
@@ -55,10 +55,13 @@ TEST(CalibrateHybrid, WritesAModelWhoseCycleReproducesTheDemosPhases) {
   ASSERT_EQ(r.status, 0) << r.out;
   const json model = json::parse(read_file(out));
   const json& hybrid = model.at("fitted").at("hybrid");
-  for (const char* key : {"equivalence_factor", "target_soc", "battery_resistance_ohm", "battery_nominal_voltage_v",
-                          "motor_loss_scale", "engine_load_bmep_bar", "warmup_engine_on_until_s"}) {
+  for (const char* key :
+       {"equivalence_factor", "target_soc", "battery_resistance_ohm", "battery_nominal_voltage_v", "motor_loss_scale",
+        "engine_load_bmep_bar", "warmup_engine_on_until_s", "warmup_load_until_s", "warmup_load_bmep_bar"}) {
     EXPECT_TRUE(hybrid.contains(key)) << key << " in " << hybrid.dump(2);
   }
+  // The 12 V load from the demo's DC/DC converter current.
+  EXPECT_TRUE(model.at("fitted").contains("electric_load_w")) << model.at("fitted").dump(2);
   // The conventional fits a hybrid does not have yet are said, with their reasons.
   std::vector<std::string> refused;
   for (const json& n : model.at("not_fitted")) refused.push_back(n.at("component").get<std::string>());
@@ -67,8 +70,9 @@ TEST(CalibrateHybrid, WritesAModelWhoseCycleReproducesTheDemosPhases) {
   // `cycle` on the written model drives the WLTC's own trace (the dyno followed it within 2 km/h), from
   // the lab's 23 °C, its battery from the spec's 52.5 %. The goal, each phase within 2 %, is NOT
   // MET (docs/validation.md): on the WLTC's trace the phases are within 15 % of the bags (reached: the
-  // low phase +14.2 %, the medium −12.7 %; the energy management's engine starts move with the trace),
-  // the test's CO2 within 4 % (reached: +3.2 %; +2.2 % before the held engine load).
+  // low phase +10.1 %, the medium −14.6 %, the high +12.4 %; the energy management's engine starts move
+  // with the trace), the test's CO2 within 4 % (reached: +3.7 %; +3.2 % before the 12 V load from the
+  // DC/DC and the light load after the first start, +2.2 % before the held engine load).
   const CliRun c = run("cycle --vehicle " + out.string() + " --cycle wltc3b --json", false);
   ASSERT_EQ(c.status, 0) << c.out;
   const json cycle = json::parse(c.out);
@@ -123,7 +127,9 @@ TEST(CalibrateHybrid, ATripWithoutTheDriveBatterysCurrentNamesTheFileAndTheColum
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(CalibrateHybrid, APlugInHybridIsRefusedWithTheReason) {
+// A plug-in is calibrated on a charge-sustaining test only (tests/src/calibration/hybrid_demo_test.cpp,
+// its demo from 20 %): one started full is charge-depleting, refused with the reason.
+TEST(CalibrateHybrid, APlugInStartedChargeDepletingIsRefusedWithTheReason) {
   json spec = json::parse(read_file(kSpec));
   spec["powertrain"] = "plugin_hybrid";
   spec["battery"]["capacity_kwh"] = 6.6;  // the plug-in demo's 30 Ah at 220 V
@@ -137,6 +143,7 @@ TEST(CalibrateHybrid, APlugInHybridIsRefusedWithTheReason) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_TRUE(contains(r.out, "refused")) << r.out;
   EXPECT_TRUE(contains(r.out, "charge-depleting")) << r.out;
+  EXPECT_TRUE(contains(r.out, "hybrid.initial_soc 0.90")) << r.out;
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -72,8 +72,11 @@ set_tests_properties(
   [=[Diagnosis/WinterColdStartTest.IsNamed/"diesel_automatic"]=]
   [=[Calibration.ScalesTheHighLoadExtraWhereTheTripReachesHighLoad]=]
   [=[HybridDemoCalibration.FitsTheBatteryTheMotorTheEcmsAndTheEngine]=]
-  [=[HybridDemoCalibration.ReproducesEachPhasesCo2Within8PercentNotThe2PercentGoal]=]
-  [=[HybridDemoCalibration.FollowsTheStateOfChargeWithin35PointsRmsNotThe3PointGoal]=]
+  [=[HybridDemoCalibration.ReproducesEachPhasesCo2Within9PercentNotThe2PercentGoal]=]
+  [=[HybridDemoCalibration.FollowsTheStateOfChargeWithin2PointsRmsNotThe3PointGoal]=]
+  [=[PluginDemoCalibration.FitsAsAHybridAndSaysWhatItsTestCannotShow]=]
+  [=[PluginDemoCalibration.ReproducesEachPhasesCo2Within6PercentNotThe2PercentGoal]=]
+  [=[PluginDemoCalibration.FollowsTheStateOfChargeWithin2PointsAtWorst]=]
   [=[CalibrateHybrid.WritesAModelWhoseCycleReproducesTheDemosPhases]=]
   PROPERTIES LABELS heavy_calibration)
 

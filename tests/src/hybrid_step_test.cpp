@@ -231,6 +231,34 @@ TEST(HybridStep, AHeldLoadShiftsTheEnginesPointByTheMotor) {
   }
 }
 
+// Before the warm-up load's end the running engine holds that light load, after it the held one; the
+// motor gives the difference either way (the warm-up hold keeps the engine on at both times).
+TEST(HybridStep, AWarmupLoadIsHeldUntilItsEnd) {
+  VehicleParams p = held_load_p2();
+  p.hybrid.warmup_engine_on_until_s = 100.0;  // the engine kept running through both times
+  p.hybrid.warmup_load_until_s = 60.0;
+  p.hybrid.warmup_load_bmep_bar = 1.0;
+  for (const double time_s : {30.0, 90.0}) {
+    VehicleState state = initial_state(p, 85.0);
+    state.soc = p.hybrid.ecms.target_soc;
+    state.time_since_start_s = time_s;
+    state.hybrid_engine_on = true;
+    state.hybrid_engine_on_s = 20.0;
+    StepInput input;
+    input.speed_mps = kmh_to_mps(50.0);
+    input.accel_mps2 = 0.5;
+    StepOutput out;
+    (void)hybrid_step(p, state, input, 1.0, out);
+    ASSERT_TRUE(out.engine_on) << time_s;
+    EXPECT_NEAR(bmep_bar(out.engine_power_kw, out.engine_speed_rpm, p.engine.capacity_cc), time_s < 60.0 ? 1.0 : 6.5,
+                1e-6)
+        << time_s;
+    if (time_s < 60.0) {
+      EXPECT_GT(out.battery_kw, 0.0) << "the motor drives: the battery discharges";
+    }
+  }
+}
+
 // A warm-up hold keeps a running engine on at a low demand that the ECMS drives electrically once
 // the hold is over.
 TEST(HybridStep, AWarmupHoldKeepsTheFirstRunGoing) {

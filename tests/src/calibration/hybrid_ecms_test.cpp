@@ -65,7 +65,7 @@ TEST(HybridEcmsFit, RecoversTheEquivalenceTheTargetSocAndTheTrace) {
     sum_sq += std::pow(fitted.history[j].output.soc - truth.history[j].output.soc, 2);
   }
   EXPECT_LT(std::sqrt(sum_sq / static_cast<double>(truth.history.size())), 0.01);
-  EXPECT_DOUBLE_EQ(ecms.half_window, calibration::ecms_half_window(fit.ctx.params.hybrid.battery, ecms.target_soc));
+  EXPECT_DOUBLE_EQ(ecms.half_window, calibration::ecms_half_window(fit.ctx.params.hybrid, ecms.target_soc));
 }
 
 }  // namespace

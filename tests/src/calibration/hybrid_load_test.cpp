@@ -71,6 +71,38 @@ TEST(HybridWarmupFit, ReadsTheEndOfTheFirstEngineRun) {
   EXPECT_LE(fit.ctx.params.hybrid.warmup_engine_on_until_s, 100.0);
 }
 
+// The light load after the first start: a true car whose engine holds 1 bar until 40 s, then 6 bar,
+// its first run held to 80 s. Nearly empty (the floor + 2 points), its engine starts in the first
+// acceleration (at 28 s) and runs light while the motor drives. The phase ends at the first two driving
+// samples at 3 bar or more.
+VehicleParams light_load_car(double light_until_s) {
+  VehicleParams p = demo_hybrid();
+  p.hybrid.engine_load_bmep_bar = 6.0;
+  p.hybrid.warmup_engine_on_until_s = 80.0;
+  p.hybrid.warmup_load_until_s = light_until_s;
+  p.hybrid.warmup_load_bmep_bar = light_until_s > 0.0 ? 1.0 : 0.0;
+  p.hybrid.initial_soc = p.hybrid.battery.min_soc + 0.02;
+  return p;
+}
+
+TEST(HybridWarmupLoadFit, ReadsTheLightLoadAfterTheFirstStart) {
+  HybridFitContext fit(light_load_car(0.0), {measured_hybrid_wltc(light_load_car(40.0)), {}});
+  calibration::fit_hybrid_warmup_load(fit.ctx);
+  const NotFitted* refusal = find_refusal(fit.ctx.result, "engine_warmup_load");
+  ASSERT_NE(find_fit(fit.ctx.result, "engine_warmup_load"), nullptr) << (refusal ? refusal->reason : "");
+  EXPECT_NEAR(fit.ctx.params.hybrid.warmup_load_bmep_bar, 1.0, 0.5);
+  EXPECT_GE(fit.ctx.params.hybrid.warmup_load_until_s, 40.0);
+  EXPECT_LE(fit.ctx.params.hybrid.warmup_load_until_s, 80.0);
+}
+
+TEST(HybridWarmupLoadFit, AnEngineAtItsHeldLoadFromTheStartHasNone) {
+  HybridFitContext fit(light_load_car(0.0), {measured_hybrid_wltc(light_load_car(0.0)), {}});
+  calibration::fit_hybrid_warmup_load(fit.ctx);
+  EXPECT_EQ(find_fit(fit.ctx.result, "engine_warmup_load"), nullptr);
+  ASSERT_NE(find_refusal(fit.ctx.result, "engine_warmup_load"), nullptr);
+  EXPECT_DOUBLE_EQ(fit.ctx.params.hybrid.warmup_load_until_s, 0.0);
+}
+
 TEST(HybridWarmupFit, AShortFirstRunIsNoHold) {
   Trip trip = measured_hybrid_wltc(demo_hybrid());
   for (std::size_t i = 0; i < trip.size(); ++i) trip.engine_speed_rpm[i] = i >= 15 && i < 25 ? 1500.0 : 0.0;

@@ -155,7 +155,9 @@ TEST(ModelJson, AHybridsFittedValuesRoundTrip) {
                                         .penalty_gain = 2.0,
                                         .battery_nominal_voltage_v = 210.0,
                                         .engine_load_bmep_bar = 6.5,
-                                        .warmup_engine_on_until_s = 90.0};
+                                        .warmup_engine_on_until_s = 90.0,
+                                        .warmup_load_until_s = 36.0,
+                                        .warmup_load_bmep_bar = 0.4};
   calibration.params = generic.params;
   apply_calibration(calibration.values, calibration.params);
   const std::string text = calibrated_model_json(spec, "prius.json", calibration, {}, "1");
@@ -170,6 +172,8 @@ TEST(ModelJson, AHybridsFittedValuesRoundTrip) {
   EXPECT_DOUBLE_EQ(p.hybrid.battery.nominal_voltage_v, 210.0);
   EXPECT_DOUBLE_EQ(p.hybrid.engine_load_bmep_bar, 6.5);
   EXPECT_DOUBLE_EQ(p.hybrid.warmup_engine_on_until_s, 90.0);
+  EXPECT_DOUBLE_EQ(p.hybrid.warmup_load_until_s, 36.0);
+  EXPECT_DOUBLE_EQ(p.hybrid.warmup_load_bmep_bar, 0.4);
   EXPECT_NEAR(p.hybrid.battery.capacity_kwh / p.hybrid.battery.nominal_voltage_v,
               generic.params.hybrid.battery.capacity_kwh / generic.params.hybrid.battery.nominal_voltage_v, 1e-12);
   EXPECT_FALSE(json::parse(text)["fitted"]["hybrid"].contains("target_soc"));

@@ -270,6 +270,14 @@ TEST(TripCsv, ReadsTheDriveBatteryAndCo2mpasCountsItsChargingPositive) {
   EXPECT_EQ(co2mpas.drive_battery_current_a, (std::vector<double>{-30.0, 5.0}));
 }
 
+TEST(TripCsv, ReadsCo2mpasDcdcCurrentAsItIsDeliveringNegative) {
+  // CO2MPAS's converter current is <= 0 as its alternator's (the hybrid demo's: -116 to 0 A).
+  const Trip trip = parse_trip_csv("times_s,velocities_kmh,dcdc_converter_currents_A\n0,0,-98.5\n1,1,0\n", kSource);
+  EXPECT_EQ(trip.dcdc_current_a, (std::vector<double>{-98.5, 0.0}));
+  EXPECT_EQ(parse_trip_csv("time_s,speed_kmh,dcdc_current_a\n0,0,-3\n1,1,-4\n", kSource).dcdc_current_a,
+            (std::vector<double>{-3.0, -4.0}));
+}
+
 TEST(TripCsv, ADriveBatteryVoltageWithoutItsCurrentIsAnErrorNamingIt) {
   const std::string message = error_of("time_s,speed_kmh,drive_battery_voltage_v\n0,0,360\n1,5,355\n");
   EXPECT_NE(message.find("drive_battery_current_a"), std::string::npos) << message;
@@ -306,7 +314,8 @@ TEST(TripCsv, ACanonicalNameAndItsCo2mpasAliasTogetherAreAnError) {
                                                         {"alternator_current_a", "alternator_currents_A"},
                                                         {"battery_current_a", "service_battery_currents_A"},
                                                         {"drive_battery_voltage_v", "drive_battery_voltages_V"},
-                                                        {"drive_battery_current_a", "drive_battery_currents_A"}}) {
+                                                        {"drive_battery_current_a", "drive_battery_currents_A"},
+                                                        {"dcdc_current_a", "dcdc_converter_currents_A"}}) {
     std::string header = "time_s,speed_kmh";
     if (canonical == "time_s" || canonical == "speed_kmh") {
       header += "," + alias;
