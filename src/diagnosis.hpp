@@ -38,8 +38,14 @@ struct TripDiagnosis {
   double before_gkm = 0.0, after_gkm = 0.0;
   double before_error_pct = 0.0, after_error_pct = 0.0;
   double co2_time_shift_s = 0.0;
-  // Per trip sample: the signals the residual is binned against, and the smoothed residuals.
-  std::vector<double> time_s, speed_kmh, accel_mps2, grade_pct, altitude_m, ambient_c, coolant_c, engine_load;
+  // A hybrid's: the charge correction's slope (g CO2 per Wh out of the drive battery, SAE J1711's
+  // K_CO2; 0 for other cars) and the measured trip's energy out of the battery (Wh).
+  double k_co2_g_per_wh = 0.0, measured_battery_wh = 0.0;
+  // Per trip sample: the signals the residual is binned against, and the smoothed residuals. The
+  // powertrain's temperature is the engine's coolant, an electric car's cells; its load the engine's
+  // power (an electric car's motor's) over its rated power.
+  std::vector<double> time_s, speed_kmh, accel_mps2, grade_pct, altitude_m, ambient_c, powertrain_temp_c,
+      powertrain_load;
   std::vector<double> measured_gps, before_gps, after_gps;  // smoothed CO2 rates
 };
 
@@ -101,7 +107,8 @@ struct StrengthRange {
 StrengthRange strength_range(std::string_view effect);
 
 // Throws std::invalid_argument when no road trip measures CO2 or fuel per second (for an electric car:
-// the drive battery's voltage and current), or for a hybrid (not yet: docs/diagnosis.md).
+// the drive battery's voltage and current); InputError for a hybrid's trip without its drive
+// battery's voltage and current (its CO2 is compared corrected for the charge change, SAE J1711).
 DiagnosisResult diagnose(const VehicleParams& base, std::span<const MeasuredTrip> road_trips,
                          const DiagnosisOptions& options);
 
@@ -112,7 +119,7 @@ std::string driving_signal(std::string_view effect, bool electric = false);
 
 // Whether the diagnosis offers an effect as a candidate for a powertrain: an engine's effects
 // (cold_start, altitude_engine, high_load) not for an electric car, the battery's and the cabin's
-// (battery_cold, cabin_heating) only for one.
+// (battery_cold, cabin_heating) only for one; a hybrid's the combustion car's but high_load.
 bool is_candidate(std::string_view effect, Powertrain powertrain);
 
 }  // namespace lab2road
