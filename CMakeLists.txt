@@ -98,6 +98,7 @@ add_library(lab2road_model
   src/calibration/hybrid_trace.cpp
   src/calibration/hybrid_battery.cpp
   src/calibration/hybrid_electrics.cpp
+  src/calibration/hybrid_guard.cpp
   src/calibration/hybrid_load.cpp
   src/calibration/hybrid_motor.cpp
   src/calibration/hybrid_ecms.cpp

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "calibration/context.hpp"
 #include "calibration/fits.hpp"
 #include "calibration/hybrid_ecms.hpp"
+#include "calibration/hybrid_guard.hpp"
 #include "calibration/hybrid_trace.hpp"
 #include "generic_calibration.hpp"
 #include "io/text_format.hpp"
@@ -116,6 +118,28 @@ void check_charge_sustaining_start(const HybridParams& h) {
   }
 }
 
+// The energy management and the Willans line in turn, twice (each moves the other: the ECMS prices the
+// fuel the line gives), each kept only where it lowers its error. The second round's records replace
+// the first's; where the second refuses a refit, the first round's value stays, and its record with it.
+void fit_hybrid_rounds(Context& ctx) {
+  const std::size_t fitted = ctx.result.fitted.size(), not_fitted = ctx.result.not_fitted.size();
+  std::vector<FitRecord> first_round;
+  for (int round = 0; round < 2; ++round) {
+    ctx.stage("energy management and Willans line, round " + std::to_string(round + 1) + " of 2");
+    keep_if_lowered(ctx, "ecms", HybridFitMeasure::soc, fit_hybrid_ecms);
+    keep_if_lowered(ctx, "willans", HybridFitMeasure::bags, fit_hybrid_fuel);
+    if (round > 0) break;
+    first_round.assign(ctx.result.fitted.begin() + static_cast<std::ptrdiff_t>(fitted), ctx.result.fitted.end());
+    ctx.result.fitted.resize(fitted);
+    ctx.result.not_fitted.resize(not_fitted);
+  }
+  for (const FitRecord& r : first_round) {
+    const auto same = [&r](const FitRecord& s) { return s.component == r.component; };
+    if (std::none_of(ctx.result.fitted.begin() + static_cast<std::ptrdiff_t>(fitted), ctx.result.fitted.end(), same))
+      ctx.result.fitted.push_back(r);
+  }
+}
+
 // What a charge-sustaining test cannot show of a plug-in.
 void refuse_plug_in_fits(Context& ctx) {
   if (!ctx.params.hybrid.plug_in) return;
@@ -146,21 +170,20 @@ CalibrationResult calibrate_hybrid(const VehicleParams& generic, std::span<const
   }
   ctx.stage("gears");
   fit_gears(ctx);
-  ctx.stage("drive battery");
-  fit_hybrid_battery(ctx);
-  // Before the motor's fit: the cells' power it compares carries the consumers' load.
-  ctx.stage("12 V consumers");
-  fit_hybrid_electrics(ctx);
-  ctx.stage("motor efficiency");
-  fit_hybrid_motor(ctx);
-  ctx.stage("engine load");
-  fit_hybrid_load(ctx);
-  fit_hybrid_warmup(ctx);
-  fit_hybrid_warmup_load(ctx);
-  fit_twice_in_turn(ctx, "energy management and Willans line", [](Context& c) {
-    fit_hybrid_ecms(c);
-    fit_hybrid_fuel(c);
-  });
+  // Each fit kept only where it lowers its own test's error (calibration/hybrid_guard.hpp): the ones
+  // before the energy management by the error they leave after it and the Willans line, in groups (the
+  // light load lightens the held load; one rest of the calibration per group and one with all).
+  ctx.stage("drive battery, 12 V consumers, motor efficiency, engine load; energy management and Willans line");
+  const auto on_bags = HybridFitMeasure::bags;
+  keep_groups_that_lower_error(
+      ctx,
+      {{{{"battery", fit_hybrid_battery}}, on_bags},
+       // The 12 V consumers before the motor's fit: the cells' power it compares carries their load.
+       {{{"electrics", fit_hybrid_electrics}}, on_bags},
+       {{{"motor", fit_hybrid_motor}}, on_bags},
+       {{{"engine_warmup", fit_hybrid_warmup}}, on_bags},
+       {{{"engine_load", fit_hybrid_load}, {"engine_warmup_load", fit_hybrid_warmup_load}}, on_bags}},
+      fit_hybrid_rounds);
   refuse_conventional_fits(ctx);
   refuse_plug_in_fits(ctx);
   ctx.result.values.hybrid = hybrid_fit_of(ctx);

@@ -56,6 +56,7 @@ add_executable(model_tests
   src/calibration/co2_choices_test.cpp
   src/calibration/hybrid_battery_test.cpp
   src/calibration/hybrid_electrics_test.cpp
+  src/calibration/hybrid_guard_test.cpp
   src/calibration/hybrid_load_test.cpp
   src/calibration/hybrid_motor_test.cpp
   src/calibration/hybrid_ecms_test.cpp

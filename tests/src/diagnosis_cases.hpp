@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -108,8 +109,15 @@ inline std::vector<MeasuredTrip> measured_hybrid_lab_test(const truth::TrueHybri
   return {{std::move(lab), std::move(bags)}};
 }
 
+// Calibrated once per car and kept: the hybrid calibration runs its energy management's grid once per
+// group of fits it judges (src/calibration/hybrid_guard.hpp), and every hybrid case asks for the base.
 inline VehicleParams hybrid_base_model(const truth::TrueHybridCar& car) {
-  return calibrate(generic_calibration(car.car.spec).params, measured_hybrid_lab_test(car), {}).params;
+  static std::map<std::string, VehicleParams> calibrated;
+  const auto known = calibrated.find(car.car.name);
+  if (known != calibrated.end()) return known->second;
+  VehicleParams base = calibrate(generic_calibration(car.car.spec).params, measured_hybrid_lab_test(car), {}).params;
+  calibrated.emplace(car.car.name, base);
+  return base;
 }
 
 inline std::vector<MeasuredTrip> measured_hybrid_trips(const truth::TrueHybridCar& car,

@@ -1,10 +1,10 @@
 // The CO2MPAS hybrid and plug-in demo cars calibrated on their WLTP-H tests and scored on the same
-// tests, as issue 16 asks. The hybrid's goals are NOT MET (docs/validation.md, "The CO2MPAS hybrid
-// demo car calibrated"): each phase's CO2 within 2 % of the bag (reached, with the 12 V load from the
-// DC/DC and the light load after the first start: within 8.6 %, −3.5, −8.6, +6.2, +5.5 %), the drive
-// battery's state of charge within 3 points over the test (reached: 1.9 points rms, 4.7 at worst).
-// The plug-in, charge-sustaining from 20 %: its phases within 5.1 % (NOT the 2 % goal), its state of
-// charge within 1.7 points at worst (the goal's 3 met: its 30 Ah move a point for a third of the
+// tests, as issue 16 asks, each fit kept only where it lowers that test's error (branch hycal4). The
+// hybrid's goals are NOT MET (docs/validation.md, "The CO2MPAS hybrid demo car calibrated"): each
+// phase's CO2 within 2 % of the bag (reached: within 5.4 %, −5.0, −4.4, +5.4, +2.0 %), the drive
+// battery's state of charge within 3 points over the test (reached: 1.5 points rms, 3.5 at worst).
+// The plug-in, charge-sustaining from 20 %: its phases within 4.9 % (NOT the 2 % goal), its state of
+// charge within 1.9 points at worst (the goal's 3 met: its 30 Ah move a point for a third of the
 // hybrid's charge). The tests hold what is reached, so that a change that loses it fails. The
 // measured state of charge is the drive battery current integrated over the pack's Ah from the start
 // the inputs give.
@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -83,56 +84,73 @@ std::pair<double, double> soc_gaps(const DemoCalibration& d) {
   return {std::sqrt(sum_sq / static_cast<double>(std::max<std::size_t>(1, sim.history.size()))), worst};
 }
 
-TEST(HybridDemoCalibration, FitsTheBatteryTheMotorTheEcmsAndTheEngine) {
+// Each hybrid fit is kept only where it lowers the error on this test (src/calibration/hybrid_guard.hpp):
+// fitted, or refused with the bags' error without it and with it.
+void expect_fitted_or_refused_with_both_errors(const CalibrationResult& result, const char* component) {
+  if (find_fit(result, component) != nullptr) return;
+  const NotFitted* refusal = find_refusal(result, component);
+  ASSERT_NE(refusal, nullptr) << component;
+  EXPECT_NE(refusal->reason.find("before it"), std::string::npos) << component << ": " << refusal->reason;
+  EXPECT_NE(refusal->reason.find("with it"), std::string::npos) << component << ": " << refusal->reason;
+}
+
+// The engine's operation and the energy management are what this test shows best: they are kept. The
+// battery's and the 12 V load's fits, each left out with the rest refitted, lower the bags' error
+// (docs/validation.md): they may be refused, and where they are fitted their values hold.
+TEST(HybridDemoCalibration, KeepsTheFitsThatLowerItsError) {
   const CalibrationResult& result = demo().result;
-  for (const char* component :
-       {"battery", "electrics", "motor", "engine_load", "engine_warmup", "engine_warmup_load", "ecms", "willans"}) {
+  for (const char* component : {"motor", "engine_load", "engine_warmup", "engine_warmup_load", "ecms", "willans"}) {
     EXPECT_NE(find_fit(result, component), nullptr) << component;
   }
+  for (const char* component : {"battery", "electrics"}) expect_fitted_or_refused_with_both_errors(result, component);
   ASSERT_TRUE(result.values.hybrid);
   const HybridFit& h = *result.values.hybrid;
-  ASSERT_TRUE(h.battery_resistance_ohm && h.equivalence_factor && h.target_soc && h.motor_loss_scale);
+  ASSERT_TRUE(h.equivalence_factor && h.target_soc && h.motor_loss_scale);
   ASSERT_TRUE(h.engine_load_bmep_bar && h.warmup_engine_on_until_s);
   // The demo's engine, where it runs, holds 6–7 bar (its samples' 10–90 %: 5.1–7.4 bar).
   EXPECT_GT(*h.engine_load_bmep_bar, 5.0);
   EXPECT_LT(*h.engine_load_bmep_bar, 8.0);
-  // A pack of 60 power cells: tens of milliohms to a few tenths of an ohm.
-  EXPECT_GT(*h.battery_resistance_ohm, 0.02);
-  EXPECT_LT(*h.battery_resistance_ohm, 0.3);
-  EXPECT_NEAR(*h.battery_nominal_voltage_v, 220.0, 0.15 * 220.0);  // 60 NCA cells, 3.67 V nominal
-  // The 12 V consumers: the DC/DC's 30.7 A less the service battery's 3.35 A, at 14 V; the converter's
-  // current alone (430 W) bounds it from above.
-  ASSERT_TRUE(result.values.electric_load_w);
-  EXPECT_GT(*result.values.electric_load_w, 300.0);
-  EXPECT_LT(*result.values.electric_load_w, 430.0);
+  if (h.battery_resistance_ohm) {
+    // A pack of 60 power cells: tens of milliohms to a few tenths of an ohm.
+    EXPECT_GT(*h.battery_resistance_ohm, 0.02);
+    EXPECT_LT(*h.battery_resistance_ohm, 0.3);
+    EXPECT_NEAR(*h.battery_nominal_voltage_v, 220.0, 0.15 * 220.0);  // 60 NCA cells, 3.67 V nominal
+  }
+  if (result.values.electric_load_w) {
+    // The 12 V consumers: the DC/DC's 30.7 A less the service battery's 3.35 A, at 14 V; the
+    // converter's current alone (430 W) bounds it from above.
+    EXPECT_GT(*result.values.electric_load_w, 300.0);
+    EXPECT_LT(*result.values.electric_load_w, 430.0);
+  }
   // The light load after the first start: the demo's battery gives 8–16 kW from 15 to 36 s.
   ASSERT_TRUE(h.warmup_load_bmep_bar && h.warmup_load_until_s);
   EXPECT_LT(*h.warmup_load_bmep_bar, 2.0);
   EXPECT_GT(*h.warmup_load_until_s, 30.0);
 }
 
-// Goal 2 %, NOT MET: held at the 9 % reached (8.6 %, the medium phase).
-TEST(HybridDemoCalibration, ReproducesEachPhasesCo2Within9PercentNotThe2PercentGoal) {
+// Goal 2 %, NOT MET: held at the 6 % reached (5.4 %, the high phase; hycal3's 8.6 % before the rule).
+TEST(HybridDemoCalibration, ReproducesEachPhasesCo2Within6PercentNotThe2PercentGoal) {
   const DemoCalibration& d = demo();
   const std::vector<double> errors = phase_errors(d);
   ASSERT_EQ(errors.size(), d.measured.bags.size());
-  for (std::size_t b = 0; b < errors.size(); ++b) EXPECT_LE(std::abs(errors[b]), 0.09) << d.measured.bags[b].phase;
+  for (std::size_t b = 0; b < errors.size(); ++b) EXPECT_LE(std::abs(errors[b]), 0.06) << d.measured.bags[b].phase;
 }
 
-// Goal 3 points over the test, NOT MET at worst: held at the 2 points rms and 5 points at worst
-// reached (1.9 and 4.7).
+// Goal 3 points over the test, NOT MET at worst: held at the 2 points rms and 4 points at worst
+// reached (1.5 and 3.5; hycal3's 1.9 and 4.7 before the rule).
 TEST(HybridDemoCalibration, FollowsTheStateOfChargeWithin2PointsRmsNotThe3PointGoal) {
   const auto [rms, worst] = soc_gaps(demo());
   EXPECT_LE(rms, 0.02) << "SOC rms gap, fraction";
-  EXPECT_LE(worst, 0.05) << "largest SOC gap over the test, fraction";
+  EXPECT_LE(worst, 0.04) << "largest SOC gap over the test, fraction";
 }
 
 // The plug-in, charge-sustaining: the same fits, and what its test cannot show said.
 TEST(PluginDemoCalibration, FitsAsAHybridAndSaysWhatItsTestCannotShow) {
   const CalibrationResult& result = plugin_demo().result;
-  for (const char* component : {"battery", "electrics", "motor", "engine_load", "ecms", "willans"}) {
+  for (const char* component : {"battery", "motor", "engine_load", "ecms", "willans"}) {
     EXPECT_NE(find_fit(result, component), nullptr) << component;
   }
+  expect_fitted_or_refused_with_both_errors(result, "electrics");
   EXPECT_NE(find_refusal(result, "charge_depleting"), nullptr);
   EXPECT_NE(find_refusal(result, "charger"), nullptr);
   ASSERT_TRUE(result.values.hybrid && result.values.hybrid->battery_resistance_ohm);
@@ -140,7 +158,7 @@ TEST(PluginDemoCalibration, FitsAsAHybridAndSaysWhatItsTestCannotShow) {
   EXPECT_NEAR(*result.values.hybrid->battery_resistance_ohm, 0.0333, 0.005);
 }
 
-// Goal 2 %, NOT MET: held at the 6 % reached (5.1 %, the medium phase).
+// Goal 2 %, NOT MET: held at the 6 % reached (4.9 %, the medium phase).
 TEST(PluginDemoCalibration, ReproducesEachPhasesCo2Within6PercentNotThe2PercentGoal) {
   const DemoCalibration& d = plugin_demo();
   const std::vector<double> errors = phase_errors(d);
@@ -148,7 +166,8 @@ TEST(PluginDemoCalibration, ReproducesEachPhasesCo2Within6PercentNotThe2PercentG
   for (std::size_t b = 0; b < errors.size(); ++b) EXPECT_LE(std::abs(errors[b]), 0.06) << d.measured.bags[b].phase;
 }
 
-// Goal 3 points over the test, met: 0.7 points rms, 1.6 at worst (held at 1 and 2).
+// Goal 3 points over the test, met: 1.0 points rms, 1.9 at worst (held at 1 and 2; hycal3's 0.7 and
+// 1.6 with the 12 V load's fit, which the rule refuses: docs/validation.md).
 TEST(PluginDemoCalibration, FollowsTheStateOfChargeWithin2PointsAtWorst) {
   const auto [rms, worst] = soc_gaps(plugin_demo());
   EXPECT_LE(rms, 0.01) << "SOC rms gap, fraction";
