@@ -73,9 +73,12 @@ set_tests_properties(
   [=[Diagnosis/WinterColdStartTest.IsNamed/"gasoline_manual"]=]
   [=[Diagnosis/WinterColdStartTest.IsNamed/"diesel_automatic"]=]
   [=[Calibration.ScalesTheHighLoadExtraWhereTheTripReachesHighLoad]=]
-  [=[HybridDemoCalibration.FitsTheBatteryTheMotorTheEcmsAndTheEngine]=]
-  [=[HybridDemoCalibration.ReproducesEachPhasesCo2Within8PercentNotThe2PercentGoal]=]
-  [=[HybridDemoCalibration.FollowsTheStateOfChargeWithin35PointsRmsNotThe3PointGoal]=]
+  [=[HybridDemoCalibration.KeepsTheFitsThatLowerItsError]=]
+  [=[HybridDemoCalibration.ReproducesEachPhasesCo2Within6PercentNotThe2PercentGoal]=]
+  [=[HybridDemoCalibration.FollowsTheStateOfChargeWithin2PointsRmsNotThe3PointGoal]=]
+  [=[PluginDemoCalibration.FitsAsAHybridAndSaysWhatItsTestCannotShow]=]
+  [=[PluginDemoCalibration.ReproducesEachPhasesCo2Within6PercentNotThe2PercentGoal]=]
+  [=[PluginDemoCalibration.FollowsTheStateOfChargeWithin2PointsAtWorst]=]
   [=[CalibrateHybrid.WritesAModelWhoseCycleReproducesTheDemosPhases]=]
   # The hybrid diagnoses (issue 16 item 6): a hybrid calibration on two WLTCs and a diagnosis of five
   # trips each (docs/diagnosis.md, Hybrids; the run times there).
