@@ -13,8 +13,6 @@ namespace {
 // a steady cruise; an OBD speed (1 km/h resolution) at 1 Hz changes by 1 km/h/s or not at all.
 constexpr double kSpeedChanging_kmh_per_s = 0.1;
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
 // Rounded to 0.1 for messages: 1800, 312.5, 808.5, -6.7.
 std::string format_number(double value) {
   std::ostringstream out;
