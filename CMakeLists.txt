@@ -230,7 +230,10 @@ if(LAB2ROAD_BUILD_BENCHMARKS)
   # What a payload costs an electric car, term by term, in the model and the generator (docs/diagnosis.md).
   add_executable(electric_payload_terms tests/bench/electric_payload_terms.cpp)
   target_link_libraries(electric_payload_terms PRIVATE lab2road_model)
-  foreach(target diagnose_bench diagnosis_goals diagnosis_base_error high_load_gap electric_payload_terms)
+  add_executable(hybrid_base_terms tests/bench/hybrid_base_terms.cpp)  # the hybrid base error, term by term
+  target_link_libraries(hybrid_base_terms PRIVATE lab2road_model)
+  foreach(target diagnose_bench diagnosis_goals diagnosis_base_error high_load_gap electric_payload_terms
+                 hybrid_base_terms)
     target_include_directories(${target} PRIVATE tests/src)
     target_compile_definitions(${target} PRIVATE LAB2ROAD_DATA_DIR="${LAB2ROAD_DATA_DIR}")
   endforeach()
