@@ -190,8 +190,9 @@ std::filesystem::path write_prius_like_spec() {
 // A hybrid (issue 16): calibrated on the generator's lab test (two WLTCs, the battery's voltage and
 // current, its bags), asked about five road trips whose consumers draw 1 kW more: the CO2 is compared
 // corrected for the charge change and the extra load is the best candidate, at its strength within
-// 30 %. It is not named yet: it explains 40 % of the held-out residual, 50 % needed (the base model's
-// own error, docs/diagnosis.md, Hybrids).
+// 30 %. In process (Diagnosis.AHybridsHiddenExtraLoadIsNamedAndShrinksTheGap) it is named, explaining
+// 50 % of the held-out residual, just the 50 % needed; through the CSV files' rounding that margin is
+// not asserted here (docs/diagnosis.md, Hybrids).
 TEST(Diagnose, AHybridsExtraLoadIsTheBestCandidateOnGeneratedTrips) {
   const truth::TrueHybridCar car = truth::prius_like();
   const Trip lab = truth::hybrid_lab_test(car, truth::kLabSeed);

@@ -82,7 +82,7 @@ set_tests_properties(
   [=[CalibrateHybrid.WritesAModelWhoseCycleReproducesTheDemosPhases]=]
   # The hybrid diagnoses (issue 16 item 6): a hybrid calibration on two WLTCs and a diagnosis of five
   # trips each (docs/diagnosis.md, Hybrids; the run times there).
-  [=[Diagnosis.AHybridsHiddenExtraLoadIsItsBestCandidateAtItsStrength]=]
+  [=[Diagnosis.AHybridsHiddenExtraLoadIsNamedAndShrinksTheGap]=]
   [=[Diagnosis/HybridNoHiddenEffectTest.AnswersNone/"prius_like"]=]
   [=[Diagnosis/HybridNoHiddenEffectTest.AnswersNone/"p2_like"]=]
   [=[Diagnose.AHybridsExtraLoadIsTheBestCandidateOnGeneratedTrips]=]

@@ -43,9 +43,13 @@ struct TrueHybridCar {
   double capacity_kwh = 1.3, ocv_empty_v = 190, ocv_full_v = 225, resistance_ohm = 0.30;
   double max_discharge_kw = 25, max_charge_kw = 22;
   double start_soc = 0.55, target_soc = 0.55, low_soc = 0.40, high_soc = 0.75;
-  // The traction motor and inverter: loss = idle + copper·(T/T_peak)² + iron·(ω/ω_base)^1.6 (W).
+  // The traction motor and inverter: loss = idle + copper·(T/T_peak)² + iron·(ω/ω_base)^1.6 (W). The
+  // copper loss at peak torque is a share of the rated power (a drive carries its rated current there,
+  // so its I²R grows with the machine: the electric generator's 8 %), set with the rating
+  // (size_the_motor_losses()).
   double motor_kw = 53, motor_peak_nm = 163, motor_base_rpm = 3100, motor_ratio = 1.0;  // over its shaft
-  double motor_idle_loss_w = 120, motor_copper_loss_w = 3500, motor_iron_loss_w = 500;
+  double motor_copper_loss_share = 0.08;
+  double motor_idle_loss_w = 120, motor_copper_loss_w = 0, motor_iron_loss_w = 500;
   // Power split: the share of the engine's power through the generator and back (more at low speed),
   // that path's efficiency, the planetary's and final drive's mechanical efficiency.
   double split_electric_share_low = 0.45, split_electric_share_high = 0.15, split_share_speed_kmh = 100;
@@ -325,6 +329,14 @@ namespace detail {
 // the diagnosis would be asked about a difference the spec, not the road, makes.
 inline void state_the_low_voltage_load(TrueHybridCar& h) { h.car.spec.vehicle.electric_load_w = h.low_voltage_w; }
 
+// The motor's copper loss at peak torque from its rating; its torque-free losses (idle, iron) times
+// `torque_free_factor`, chosen per car so that its lab test's charge-corrected CO2 stays where the
+// fixed 3500 W copper loss had it (build/hybrid_base_terms --lab 0.08).
+inline void size_the_motor_losses(TrueHybridCar& h, double torque_free_factor) {
+  h.motor_copper_loss_w = h.motor_copper_loss_share * 1000.0 * h.motor_kw;
+  h.motor_idle_loss_w *= torque_free_factor, h.motor_iron_loss_w *= torque_free_factor;
+}
+
 }  // namespace detail
 
 // A Toyota Prius (2022): 1.8 L Atkinson 72 kW, MG2 53 kW, 1.3 kWh NiMH at 201.6 V, final drive 3.27;
@@ -356,6 +368,7 @@ inline TrueHybridCar prius_like() {
   e.torque_knee_rpm = 3600, e.idle_torque_fraction = 0.75, e.eta_i_max = 0.43, e.best_rpm = 2000;
   e.pmep_throttle_bar = 0.22, e.fmep_c0_bar = 0.65;
   h.motor_ratio = 2.636;  // MG2's reduction over the ring
+  detail::size_the_motor_losses(h, 0.986);
   return h;
 }
 
@@ -393,6 +406,7 @@ inline TrueHybridCar p2_like() {
   e.pmep_throttle_bar = 0.30;
   car.gears.up_rpm = 2000, car.gears.down_rpm = 1150, car.gears.first_gear_below_kmh = 10;
   car.gears.efficiency = 0.95;
+  detail::size_the_motor_losses(h, 1.063);
   return h;
 }
 

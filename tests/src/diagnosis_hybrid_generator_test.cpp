@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <numeric>
 
 namespace lab2road {
@@ -81,6 +83,45 @@ TEST_P(TruthHybridCarTest, EachHiddenEffectCostsWhatItsMeaningSays) {
 }
 
 INSTANTIATE_TEST_SUITE_P(TruthHybridCar, TruthHybridCarTest, ::testing::Values("prius_like", "p2_like"));
+
+// The motor's loss at its corner point (peak torque at base speed) against its rating: a drive carries
+// its rated current at peak torque, so its copper loss there grows with the machine. The old fixed
+// 3500 W on both cars (6.6 % of the Prius-like's 53 kW, 10.9 % of the P2's 32 kW) fails the first pair.
+TEST(TruthHybridCar, TheMotorsCopperLossGrowsWithItsRating) {
+  for (const truth::TrueHybridCar& car : {truth::prius_like(), truth::p2_like()}) {
+    const double rated_w = 1000.0 * car.motor_kw;
+    EXPECT_GT(car.motor_copper_loss_w, 0.07 * rated_w) << car.car.name;
+    EXPECT_LT(car.motor_copper_loss_w, 0.09 * rated_w) << car.car.name;
+    const double omega = 2.0 * std::numbers::pi * car.motor_base_rpm / 60.0;
+    const auto efficiency = [&](double torque_share) {
+      const double shaft_w = torque_share * car.motor_peak_nm * omega;
+      return shaft_w / truth::detail::true_hybrid_motor_dc_w(car, shaft_w, omega);
+    };
+    EXPECT_GT(efficiency(1.0), 0.88) << car.car.name;  // motor and inverter together, as traction drives are
+    EXPECT_LT(efficiency(1.0), 0.94) << car.car.name;
+    EXPECT_GT(efficiency(0.5), efficiency(1.0)) << car.car.name;
+  }
+}
+
+// The lab test's CO2 corrected to no charge change (the generator's own slope, from a second start
+// charge) is what sizing the motor's losses kept: the old motor's (120 W idle, 3500 W copper, 500 W
+// iron) within 0.1 % (build/hybrid_base_terms --lab 0.08).
+TEST(TruthHybridCar, SizingItsMotorKeptItsLabTestsCorrectedCo2) {
+  const auto corrected_g = [](const truth::TrueHybridCar& car) {
+    const Trip route = truth::lab_route();
+    truth::TrueHybridCar other = car;
+    other.start_soc += 0.05;
+    const truth::TrueHybridSignals a = truth::drive_hybrid(car, route, {});
+    const truth::TrueHybridSignals b = truth::drive_hybrid(other, route, {});
+    const double slope_g_per_j = (sum(b.co2_gps) - sum(a.co2_gps)) / (sum(b.terminal_w) - sum(a.terminal_w));
+    return sum(a.co2_gps) - slope_g_per_j * sum(a.terminal_w);
+  };
+  for (const truth::TrueHybridCar& car : {truth::prius_like(), truth::p2_like()}) {
+    truth::TrueHybridCar old = car;
+    old.motor_idle_loss_w = 120, old.motor_copper_loss_w = 3500, old.motor_iron_loss_w = 500;
+    EXPECT_NEAR(corrected_g(car), corrected_g(old), 1e-3 * corrected_g(old)) << car.car.name;
+  }
+}
 
 TEST(TruthHybridCar, TheLabsBagsAreItsMeasuredCo2PerPhase) {
   const Trip lab = truth::hybrid_lab_test(truth::prius_like(), truth::kLabSeed);

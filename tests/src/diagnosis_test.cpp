@@ -239,11 +239,12 @@ TEST(Diagnosis, RefusesElectricTripsWithoutTheDriveBatteryMeasured) {
 // rule-based energy management, electric half and battery; measured as CO2 and the drive battery's
 // voltage and current) against the generic hybrid from the spec, compared as CO2 corrected for the
 // charge change.
-// The goals (named, the gap down by 70 %) are met by no hidden effect on the hybrids yet
-// (`build/diagnosis_goals --hybrid`, docs/diagnosis.md, Hybrids): the base model's own error on the road
-// trips (4.0 % and 7.9 % mean absolute) leaves the best candidate below half of the held-out residual.
-// What holds, on the Prius-like car: its extra load is the best candidate, at its strength within 30 %.
-TEST(Diagnosis, AHybridsHiddenExtraLoadIsItsBestCandidateAtItsStrength) {
+// The goals (named, strength within 30 %, the gap down by 70 %) are met by the Prius-like car's
+// hidden extra load (`build/diagnosis_goals --hybrid`, docs/diagnosis.md, Hybrids); its payload is named
+// at its strength but the gap shrinks 62 %, and on the P2 the base model's own error on the road trips
+// (6.6 % mean absolute: its lab-fitted engine line, +4 to +20 % at the generator's own points) leaves no
+// hidden effect the best candidate.
+TEST(Diagnosis, AHybridsHiddenExtraLoadIsNamedAndShrinksTheGap) {
   const double strength = truth::hybrid_hidden_strengths().at("auxiliary_load_constant");
   const DiagnosisResult result =
       test::diagnose_hybrid_hidden(truth::prius_like(), {"auxiliary_load_constant", strength});
@@ -251,8 +252,9 @@ TEST(Diagnosis, AHybridsHiddenExtraLoadIsItsBestCandidateAtItsStrength) {
   EXPECT_EQ(result.quantity.name, "charge-corrected CO2");
   for (const CandidateEffect& candidate : result.candidates)
     EXPECT_TRUE(is_candidate(candidate.effect, Powertrain::hybrid)) << candidate.effect;
-  ASSERT_EQ(result.candidates.front().effect, "auxiliary_load_constant") << result.evidence;
-  EXPECT_NEAR(result.candidates.front().strength, strength, 0.3 * strength) << result.evidence;
+  ASSERT_EQ(result.effect, "auxiliary_load_constant") << result.evidence;
+  EXPECT_NEAR(result.strength / strength, 1.0, 0.3) << result.evidence;
+  EXPECT_LE(result.after_mae_pct, 0.3 * result.before_mae_pct) << result.evidence;
 }
 
 class HybridNoHiddenEffectTest : public ::testing::TestWithParam<std::string> {};
