@@ -12,7 +12,6 @@ inline double ramp(double x, double onset) { return std::clamp((x - onset) / (1.
 // lacked 15–25 % at 70–90 % load up to 3000 rpm and 5–9 % above (docs/validation.md), a fade slower
 // than the shape's.
 constexpr double kGenericKnock = 0.3, kGenericKnockSpeedShare = 1.0;
-constexpr double kTurboTransientConversionFactor = 1.0026;
 }  // namespace
 
 // The generic values. The shapes (onsets, knock's speed range, lags) from the physics and the literature
@@ -56,13 +55,9 @@ HighLoadParams default_high_load(FuelType fuel, bool turbo) {
 
 // The sizes: chosen on the even EPA US06 rows within the physical bounds above (docs/validation.md,
 // "US06"); onsets and the knock's speed range as the shape's, so nothing below half load changes.
-// The turbo gasoline engine keeps the shape's transient (0.3 from half load, 2.5 s): what its boost
-// costs on a load step beyond what the engine draws unboosted. The naturally aspirated engine's wall
-// film (1 s) and the diesel's smoke limit are not in it: the even US06 rows' turbo cars were low by
-// 9.6 % below 3 l, the NA ones 7.9 % (docs/validation.md, "US06: the turbo's transient").
 HighLoadParams generic_high_load(FuelType fuel, bool turbo) {
   HighLoadParams params = default_high_load(fuel, turbo);
-  if (fuel == FuelType::diesel || !turbo) params.transient_max = 0.0;
+  params.transient_max = 0.0;
   if (fuel == FuelType::diesel) return params;  // lean: no knock, no enrichment
   params.knock_max = kGenericKnock;
   params.knock_speed_share = kGenericKnockSpeedShare;
@@ -71,9 +66,7 @@ HighLoadParams generic_high_load(FuelType fuel, bool turbo) {
 
 double generic_high_load_conversion_factor(FuelType fuel, bool turbo) {
   if (fuel == FuelType::diesel) return 1.0;
-  // fuel.cpp's a factors, refitted and before; the turbo's with its transient a further 0.26 % (the
-  // transient's mean shift on the even rows' FTP-75 and HWFET turbo cars: +0.22 and +0.30 %).
-  return turbo ? 1.1475 / 1.1460 * kTurboTransientConversionFactor : 1.1583 / 1.1568;
+  return turbo ? 1.1475 / 1.1460 : 1.1583 / 1.1568;  // fuel.cpp's a factors, refitted and before
 }
 
 HighLoadExtra high_load_extra(const HighLoadParams& params, double load_fraction, double power_fraction,

@@ -34,9 +34,8 @@ struct HighLoadParams {
 HighLoadParams default_high_load(FuelType fuel, bool turbo);
 
 // The extra the generic model carries (and a calibration keeps where its trips do not reach high load):
-// the shape's knock and enrichment, sized on the even EPA US06 rows (docs/validation.md, "US06"); the
-// transient only for the turbo gasoline engine (its boost's; the NA wall film's fires on every drive-off
-// of the light cycles for little on US06). Diesel: none (no diesel US06 row).
+// the shape's knock and enrichment, sized on the even EPA US06 rows (docs/validation.md, "US06"); no
+// transient, which fires on every drive-off of the light cycles. Diesel: none (no diesel US06 row).
 HighLoadParams generic_high_load(FuelType fuel, bool turbo);
 
 // The factor on the generic Willans line's a (default_willans) that goes with generic_high_load: the

@@ -186,6 +186,7 @@ TEST(HighLoad, TheEffectActsOnTheGenericModel) {
 TEST(HighLoad, GenericExtraOnlyAboveHalfLoad) {
   for (const EngineType& type : kTypes) {
     const HighLoadParams params = generic_high_load(type.fuel, type.turbo);
+    EXPECT_EQ(params.transient_max, 0.0) << type.name << ": no transient on the light cycles' drive-offs";
     const double bound = params.knock_max + params.enrichment_max;
     EXPECT_LE(bound, 0.5) << type.name;
     for (double speed_share = 0.0; speed_share <= 1.2; speed_share += 0.1) {
@@ -195,10 +196,7 @@ TEST(HighLoad, GenericExtraOnlyAboveHalfLoad) {
         if (load <= 0.5) {
           EXPECT_EQ(steady.total(), 0.0) << type.name << " load " << load;
         }
-        if (load <= params.transient_onset_load) {
-          EXPECT_EQ(high_load_extra(params, load, 0.4, speed_share, 0.0).transient, 0.0) << type.name;
-        }
-        EXPECT_EQ(steady.transient, 0.0) << type.name << ": a steady load has caught up";
+        EXPECT_EQ(high_load_extra(params, load, 0.4, speed_share, 0.0).transient, 0.0) << type.name;
         EXPECT_GE(steady.total(), previous - 1e-12) << type.name << " load " << load << " share " << speed_share;
         EXPECT_LE(steady.total(), bound + 1e-12) << type.name;
         EXPECT_LE(steady_extra(params, load, speed_share + 0.1).knock, steady.knock + 1e-12) << type.name;
@@ -209,46 +207,6 @@ TEST(HighLoad, GenericExtraOnlyAboveHalfLoad) {
       EXPECT_GT(steady_extra(params, 0.8, 0.2).knock, 0.05) << type.name;
     else
       EXPECT_FALSE(adds_high_load(params)) << "a diesel runs lean and does not knock";
-  }
-}
-
-// The generic transient (docs/model.md, "High load"): only the turbo gasoline engine carries one, its boost's
-// (the shape's: 0.3 from half load, 2.5 s); the naturally aspirated engine and the diesel none. Zero on a step
-// that stays below the onset and once the lagged load has caught up, growing with the step, at most its
-// maximum, falling as the boost builds.
-TEST(HighLoad, GenericTransientOnlyForTheTurboGasolineEngine) {
-  for (const EngineType& type : kTypes) {
-    const HighLoadParams params = generic_high_load(type.fuel, type.turbo);
-    if (type.fuel != FuelType::gasoline || !type.turbo) {
-      EXPECT_EQ(params.transient_max, 0.0) << type.name << ": no transient of its own";
-      continue;
-    }
-    const HighLoadParams shape = default_high_load(type.fuel, type.turbo);
-    EXPECT_EQ(params.transient_max, shape.transient_max);
-    EXPECT_EQ(params.transient_onset_load, shape.transient_onset_load);
-    EXPECT_EQ(params.turbo_lag_s, shape.turbo_lag_s);
-    ASSERT_GT(params.transient_max, 0.0);
-    EXPECT_LE(params.transient_max, 0.3) << "at most 30 % of the fuel while the boost catches up";
-    double previous = 0.0;
-    for (double load = 0.0; load <= 1.2001; load += 0.02) {
-      const double step = high_load_extra(params, load, 0.3, 0.2, 0.0).transient;
-      if (load <= params.transient_onset_load) {
-        EXPECT_EQ(step, 0.0) << "load " << load;
-      }
-      EXPECT_GE(step, previous - 1e-12) << "load " << load;
-      EXPECT_LE(step, params.transient_max + 1e-12) << "load " << load;
-      EXPECT_EQ(high_load_extra(params, load, 0.3, 0.2, load).transient, 0.0) << "caught up at " << load;
-      previous = step;
-    }
-    EXPECT_DOUBLE_EQ(previous, params.transient_max) << "a step from idle to full load";
-    double lagged = 0.0, last = high_load_extra(params, 1.0, 0.8, 0.2, lagged).transient;
-    for (int k = 0; k < 10; ++k) {
-      lagged = next_lagged_load_fraction(params, lagged, 1.0, 1.0);
-      const double now = high_load_extra(params, 1.0, 0.8, 0.2, lagged).transient;
-      EXPECT_LE(now, last) << "second " << k + 1 << ": the boost builds";
-      last = now;
-    }
-    EXPECT_LT(last, 0.1 * params.transient_max) << "ten seconds after the step, the boost has nearly caught up";
   }
 }
 
