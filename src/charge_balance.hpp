@@ -7,6 +7,8 @@
 // less). The model finds K_CO2 as the procedure does, from the same test started at other charges.
 #pragma once
 
+#include <array>
+
 #include "io/cycles.hpp"
 #include "simulation.hpp"
 #include "vehicle_model.hpp"
@@ -26,6 +28,17 @@ struct ChargeBalance {
   double k_co2_g_per_wh = 0.0;  // the slope of g/km over Wh/km of the runs
   double raw_co2_gkm = 0.0, corrected_co2_gkm = 0.0;
 };
+
+// The model from another start charge: `side` (−1, 0, +1) tenths of the window from its own, inside the
+// window. The line is drawn through the three.
+VehicleParams with_start_charge_side(const VehicleParams& params, int side);
+
+// The least-squares line of y over x through three runs: its slope (0 where the x do not spread) and
+// the x's spread Σ(x − x̄)², which says whether the slope means anything.
+struct ChargeLine {
+  double slope = 0.0, x_spread = 0.0;
+};
+ChargeLine charge_line(const std::array<double, 3>& x, const std::array<double, 3>& y);
 
 // The balance of a hybrid's result (its runs at three start charges, the result's own among them).
 ChargeBalance charge_balance(const VehicleParams& params, const TestProcedure& procedure,

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "charge_balance.hpp"
 #include "diagnosis/evidence.hpp"
 #include "diagnosis/locate.hpp"
 #include "diagnosis/trips.hpp"
@@ -28,10 +29,8 @@ constexpr int kGoldenIterations = 20;
 constexpr int kFolds = 5;
 constexpr double kKjPerWh = 3.6;
 constexpr double kFoldMinute_s = 60.0;
-// A hybrid's charge correction: the other start charges a tenth of the window either side (as
-// charge_balance's); a plug-in's trip beyond this share of its fuel's energy from the battery is
-// charge-depleting.
-constexpr double kStartOffsetOfWindow = 0.1;
+// A plug-in's trip beyond this share of its fuel's energy from the battery is charge-depleting (the
+// charge correction's other start charges: charge_balance's with_start_charge_side).
 constexpr double kChargeDepletingShare = 0.1;
 
 // A rate corrected for the battery's charge change (J1711 / GTR 15): CO2 − K_CO2·(energy out, Wh/s),
@@ -289,28 +288,20 @@ class Diagnoser {
   // three start charges, the least-squares line of its CO2 against its battery's energy out. The same
   // slope corrects the measured and every simulated rate: it is the car's, not a candidate's.
   double charge_correction_g_per_wh(const PreparedRoadTrip& p) const {
-    const HybridParams& h = base_.hybrid;
-    const double offset = kStartOffsetOfWindow * (h.battery.max_soc - h.battery.min_soc);
     std::array<double, 3> x{}, y{};
     for (std::size_t i = 0; i < 3; ++i) {
-      VehicleParams shifted = base_;
-      shifted.hybrid.initial_soc =
-          std::clamp(h.initial_soc + (static_cast<double>(i) - 1.0) * offset, h.battery.min_soc, h.battery.max_soc);
-      const Simulated s = simulate(shifted, p);
+      const Simulated s = simulate(with_start_charge_side(base_, static_cast<int>(i) - 1), p);
       const Trip& t = *p.trip;
       x[i] = integrate_trip(t, s.battery_kw, t.time_s.front(), t.time_s.back()).co2_g / kKjPerWh;
       y[i] = s.result.co2_g;
     }
-    const double mean_x = (x[0] + x[1] + x[2]) / 3.0, mean_y = (y[0] + y[1] + y[2]) / 3.0;
-    double sxy = 0.0, sxx = 0.0;
-    for (std::size_t i = 0; i < 3; ++i)
-      sxy += (x[i] - mean_x) * (y[i] - mean_y), sxx += (x[i] - mean_x) * (x[i] - mean_x);
-    if (!(sxx > 1e-6)) {
+    const ChargeLine line = charge_line(x, y);
+    if (!(line.x_spread > 1e-6)) {
       throw InputError(p.trip->source, "",
                        "the base model's CO2 does not change with its start charge on this trip, so its charge change "
                        "cannot be corrected (J1711's line has no slope); check the hybrid's battery parameters");
     }
-    return sxy / sxx;
+    return line.slope;
   }
 
   // A plug-in hybrid is diagnosed charge-sustaining (charge_sustaining()): a trip that drew on its

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "charge_balance.hpp"
 #include "diagnosis_cases.hpp"
 #include "engine.hpp"
 #include "fuel.hpp"
@@ -178,20 +179,13 @@ Terms model_terms(const VehicleParams& params, const Trip& trip) {
 // The diagnosis's K_CO2 (diagnosis.cpp, charge_correction_g_per_wh): the base model from its start
 // charge and a tenth of its window either side, the line of its CO2 (g) against its terminal energy (Wh).
 double k_co2_g_per_wh(const VehicleParams& base, const Trip& trip) {
-  const HybridParams& h = base.hybrid;
-  const double offset = 0.1 * (h.battery.max_soc - h.battery.min_soc);
   std::array<double, 3> x{}, y{};
   for (std::size_t i = 0; i < 3; ++i) {
-    VehicleParams shifted = base;
-    shifted.hybrid.initial_soc =
-        std::clamp(h.initial_soc + (static_cast<double>(i) - 1.0) * offset, h.battery.min_soc, h.battery.max_soc);
-    const Terms t = model_terms(shifted, trip);
+    const Terms t = model_terms(with_start_charge_side(base, static_cast<int>(i) - 1), trip);
     x[i] = 1000.0 * t.at("terminal"), y[i] = 1000.0 * t.at("co2_kg");
   }
-  const double mx = (x[0] + x[1] + x[2]) / 3.0, my = (y[0] + y[1] + y[2]) / 3.0;
-  double sxy = 0.0, sxx = 0.0;
-  for (std::size_t i = 0; i < 3; ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
-  return sxx > 1e-6 ? sxy / sxx : 0.0;
+  const ChargeLine line = charge_line(x, y);
+  return line.x_spread > 1e-6 ? line.slope : 0.0;
 }
 
 double term(const Terms& t, const char* name) { return t.count(name) ? t.at(name) : 0.0; }
